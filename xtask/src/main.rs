@@ -31,9 +31,13 @@ macro_rules! fmu {
     };
 }
 
-/// Every FMU the workspace packages. Add a line per FMU crate.
+/// Every FMU the workspace packages (those whose feature is on).
+/// Add one line per FMU crate, behind its feature.
 fn fmus() -> Vec<Fmu> {
-    vec![fmu!("fmu-testmodel", fmu_testmodel::MassSpringDamper)]
+    let mut v = Vec::new();
+    #[cfg(feature = "fmu-testmodel")]
+    v.push(fmu!("fmu-testmodel", fmu_testmodel::MassSpringDamper));
+    v
 }
 
 fn root() -> PathBuf {
