@@ -195,6 +195,14 @@ pub fn check_committed_model_description<M: Model>(workspace_root: &Path) -> Res
 
 /// Emit the 34 FMI 2.0 Co-Simulation entry points for one model type.
 /// Use once, in the FMU crate's `lib.rs`.
+///
+/// The functions always exist as Rust functions in `__fmi2_exports` (tests
+/// and in-process masters call them through the real C ABI signatures), but
+/// get their unmangled C names only when the FMU crate's own `export`
+/// feature is on. `cargo xtask fmu` builds each FMU as a cdylib with that
+/// feature; everywhere else several FMU crates can be linked into one binary
+/// without duplicate `fmi2*` symbols. Every FMU crate therefore declares
+/// `[features] export = []`.
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
@@ -205,152 +213,152 @@ macro_rules! export_fmu {
             use $crate::api as a;
             type M = $model;
 
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
                 a::types_platform()
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub extern "C" fn fmi2GetVersion() -> *const c_char {
                 a::version()
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2SetDebugLogging(
                 c: *mut c_void, on: c_int, n: usize, cats: *const *const c_char,
             ) -> c_int {
                 a::set_debug_logging::<M>(c, on, n, cats)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2Instantiate(
                 name: *const c_char, kind: c_int, guid: *const c_char, res: *const c_char,
                 cb: *const a::CallbackFunctions, visible: c_int, logging_on: c_int,
             ) -> *mut c_void {
                 a::instantiate::<M>(name, kind, guid, res, cb, visible, logging_on)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2FreeInstance(c: *mut c_void) {
                 a::free_instance::<M>(c)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2SetupExperiment(
                 c: *mut c_void, tol_defined: c_int, tol: f64, start: f64, stop_defined: c_int, stop: f64,
             ) -> c_int {
                 a::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: *mut c_void) -> c_int {
                 a::enter_initialization_mode::<M>(c)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2ExitInitializationMode(c: *mut c_void) -> c_int {
                 a::exit_initialization_mode::<M>(c)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2Terminate(c: *mut c_void) -> c_int {
                 a::terminate::<M>(c)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2Reset(c: *mut c_void) -> c_int {
                 a::reset::<M>(c)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2GetReal(c: *mut c_void, vr: *const c_uint, n: usize, v: *mut f64) -> c_int {
                 a::get_real::<M>(c, vr, n, v)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2GetInteger(c: *mut c_void, vr: *const c_uint, n: usize, v: *mut c_int) -> c_int {
                 a::get_integer::<M>(c, vr, n, v)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2GetBoolean(c: *mut c_void, vr: *const c_uint, n: usize, v: *mut c_int) -> c_int {
                 a::get_boolean::<M>(c, vr, n, v)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2GetString(c: *mut c_void, vr: *const c_uint, n: usize, v: *mut *const c_char) -> c_int {
                 a::get_string::<M>(c, vr, n, v)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2SetReal(c: *mut c_void, vr: *const c_uint, n: usize, v: *const f64) -> c_int {
                 a::set_real::<M>(c, vr, n, v)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2SetInteger(c: *mut c_void, vr: *const c_uint, n: usize, v: *const c_int) -> c_int {
                 a::set_integer::<M>(c, vr, n, v)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2SetBoolean(c: *mut c_void, vr: *const c_uint, n: usize, v: *const c_int) -> c_int {
                 a::set_boolean::<M>(c, vr, n, v)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2SetString(c: *mut c_void, vr: *const c_uint, n: usize, v: *const *const c_char) -> c_int {
                 a::set_string::<M>(c, vr, n, v)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2GetFMUstate(c: *mut c_void, s: *mut *mut c_void) -> c_int {
                 a::get_fmu_state::<M>(c, s)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2SetFMUstate(c: *mut c_void, s: *mut c_void) -> c_int {
                 a::set_fmu_state::<M>(c, s)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2FreeFMUstate(c: *mut c_void, s: *mut *mut c_void) -> c_int {
                 a::free_fmu_state::<M>(c, s)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: *mut c_void, s: *mut c_void, size: *mut usize) -> c_int {
                 a::serialized_fmu_state_size::<M>(c, s, size)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2SerializeFMUstate(c: *mut c_void, s: *mut c_void, buf: *mut c_char, size: usize) -> c_int {
                 a::serialize_fmu_state::<M>(c, s, buf, size)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: *mut c_void, buf: *const c_char, size: usize, s: *mut *mut c_void) -> c_int {
                 a::deserialize_fmu_state::<M>(c, buf, size, s)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
                 c: *mut c_void, _u: *const c_uint, _nu: usize, _z: *const c_uint, _nz: usize, _dv: *const f64, _dz: *mut f64,
             ) -> c_int {
                 a::unsupported::<M>(c, "fmi2GetDirectionalDerivative", "providesDirectionalDerivative is false")
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
                 c: *mut c_void, _vr: *const c_uint, _n: usize, _order: *const c_int, _v: *const f64,
             ) -> c_int {
                 a::unsupported::<M>(c, "fmi2SetRealInputDerivatives", "canInterpolateInputs is false")
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
                 c: *mut c_void, _vr: *const c_uint, _n: usize, _order: *const c_int, _v: *mut f64,
             ) -> c_int {
                 a::unsupported::<M>(c, "fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder is 0")
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2DoStep(c: *mut c_void, t: f64, h: f64, no_prior: c_int) -> c_int {
                 a::do_step::<M>(c, t, h, no_prior)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2CancelStep(c: *mut c_void) -> c_int {
                 a::unsupported::<M>(c, "fmi2CancelStep", "canRunAsynchronuously is false: no step is ever pending")
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2GetStatus(c: *mut c_void, kind: c_int, v: *mut c_int) -> c_int {
                 a::get_status::<M>(c, kind, v)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2GetRealStatus(c: *mut c_void, kind: c_int, v: *mut f64) -> c_int {
                 a::get_real_status::<M>(c, kind, v)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2GetIntegerStatus(c: *mut c_void, kind: c_int, v: *mut c_int) -> c_int {
                 a::get_integer_status::<M>(c, kind, v)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2GetBooleanStatus(c: *mut c_void, kind: c_int, v: *mut c_int) -> c_int {
                 a::get_boolean_status::<M>(c, kind, v)
             }
-            #[no_mangle]
+            #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2GetStringStatus(c: *mut c_void, kind: c_int, v: *mut *const c_char) -> c_int {
                 a::get_string_status::<M>(c, kind, v)
             }

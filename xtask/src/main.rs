@@ -75,12 +75,13 @@ fn write_md() -> Result<(), String> {
 }
 
 fn package() -> Result<(), String> {
-    let mut build = cargo();
-    build.args(["build", "--release", "--quiet"]);
     for f in fmus() {
-        build.args(["-p", f.krate]);
+        // A cdylib with the `export` feature: the only build in which the
+        // fmi2* functions get their C names (see fmi_export::export_fmu!).
+        let mut build = cargo();
+        build.args(["rustc", "--release", "--quiet", "--crate-type", "cdylib", "--features", "export", "-p", f.krate]);
+        run(build)?;
     }
-    run(build)?;
     let out_dir = target_dir().join("fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
     for f in fmus() {
