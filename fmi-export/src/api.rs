@@ -59,7 +59,10 @@ unsafe fn call<M: Model>(
         let inst = &mut *inst;
         inst.log(Category::Calls, func);
         if !ok.contains(inst.sim.phase) {
-            return Err(format!("may not be called in state {}", inst.sim.phase.name()));
+            return Err(format!(
+                "may not be called in state {}",
+                inst.sim.phase.name()
+            ));
         }
         body(inst)
     }));
@@ -86,7 +89,9 @@ unsafe fn c_str<'a>(p: *const c_char, what: &str) -> Result<&'a str, String> {
     if p.is_null() {
         return Err(format!("{what} is NULL"));
     }
-    CStr::from_ptr(p).to_str().map_err(|_| format!("{what} is not valid UTF-8"))
+    CStr::from_ptr(p)
+        .to_str()
+        .map_err(|_| format!("{what} is not valid UTF-8"))
 }
 
 unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
@@ -132,8 +137,17 @@ pub unsafe fn instantiate<M: Model>(
     }
     let result = catch_unwind(AssertUnwindSafe(|| {
         let cb = &*cb;
-        let name_str = if name.is_null() { "" } else { CStr::from_ptr(name).to_str().unwrap_or("") };
-        let logger = crate::logging::Logger::new(cb.logger, cb.component_environment, name_str, logging_on != 0);
+        let name_str = if name.is_null() {
+            ""
+        } else {
+            CStr::from_ptr(name).to_str().unwrap_or("")
+        };
+        let logger = crate::logging::Logger::new(
+            cb.logger,
+            cb.component_environment,
+            name_str,
+            logging_on != 0,
+        );
         let fail = |msg: String| {
             logger.log(Category::Error, &format!("fmi2Instantiate: {msg}"));
             std::ptr::null_mut()
@@ -142,11 +156,17 @@ pub unsafe fn instantiate<M: Model>(
             return fail("instanceName is NULL or empty".into());
         }
         if kind != 1 {
-            return fail(format!("fmuType {kind} requested; this FMU supports only fmi2CoSimulation (1)"));
+            return fail(format!(
+                "fmuType {kind} requested; this FMU supports only fmi2CoSimulation (1)"
+            ));
         }
-        let mut decl = Declarations::new();
-        let sim = Sim::<M>::fresh(&mut decl);
-        let own_guid = crate::xml::guid(&M::info(), &decl);
+        let inst = Instance::<M>::new(logger, None);
+        let own_guid = inst.guid.clone();
+        let logger = &inst.logger;
+        let fail = |msg: String| {
+            logger.log(Category::Error, &format!("fmi2Instantiate: {msg}"));
+            std::ptr::null_mut()
+        };
         match c_str(guid, "fmuGUID") {
             Ok(g) if g == own_guid => {}
             Ok(g) => {
@@ -164,15 +184,7 @@ pub unsafe fn instantiate<M: Model>(
                 Err(e) => return fail(e),
             }
         };
-        let inst = Instance::<M> {
-            decl: Arc::new(decl),
-            guid: own_guid,
-            logger,
-            resources,
-            sim,
-            string_out: Vec::new(),
-            status_out: CString::default(),
-        };
+        let inst = Instance { resources, ..inst };
         Box::into_raw(Box::new(inst)) as *mut c_void
     }));
     result.unwrap_or(std::ptr::null_mut())
@@ -182,7 +194,9 @@ pub unsafe fn free_instance<M: Model>(c: *mut c_void) {
     if c.is_null() {
         return;
     }
-    let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(c as *mut Instance<M>))));
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        drop(Box::from_raw(c as *mut Instance<M>))
+    }));
 }
 
 pub unsafe fn set_debug_logging<M: Model>(
@@ -191,17 +205,22 @@ pub unsafe fn set_debug_logging<M: Model>(
     n: usize,
     cats: *const *const c_char,
 ) -> c_int {
-    call::<M>(c, "fmi2SetDebugLogging", allowed::SET_DEBUG_LOGGING, |inst| {
-        let ptrs = slice(cats, n, "categories")?;
-        let names = ptrs
-            .iter()
-            .map(|p| c_str(*p, "a category").map(str::to_string))
-            .collect::<Result<Vec<_>, _>>()?;
-        inst.logger
-            .set_debug_logging(on != 0, &names)
-            .map_err(|bad| format!("unknown log category `{bad}`"))?;
-        Ok(OK)
-    })
+    call::<M>(
+        c,
+        "fmi2SetDebugLogging",
+        allowed::SET_DEBUG_LOGGING,
+        |inst| {
+            let ptrs = slice(cats, n, "categories")?;
+            let names = ptrs
+                .iter()
+                .map(|p| c_str(*p, "a category").map(str::to_string))
+                .collect::<Result<Vec<_>, _>>()?;
+            inst.logger
+                .set_debug_logging(on != 0, &names)
+                .map_err(|bad| format!("unknown log category `{bad}`"))?;
+            Ok(OK)
+        },
+    )
 }
 
 pub unsafe fn setup_experiment<M: Model>(
@@ -212,40 +231,57 @@ pub unsafe fn setup_experiment<M: Model>(
     stop_defined: c_int,
     stop: f64,
 ) -> c_int {
-    call::<M>(c, "fmi2SetupExperiment", allowed::SETUP_EXPERIMENT, |inst| {
-        if !start.is_finite() {
-            return Err(format!("startTime = {start} is not finite"));
-        }
-        let stop_time = if stop_defined != 0 {
-            if !stop.is_finite() || stop < start {
-                return Err(format!("stopTime = {stop} is not a finite time >= startTime = {start}"));
+    call::<M>(
+        c,
+        "fmi2SetupExperiment",
+        allowed::SETUP_EXPERIMENT,
+        |inst| {
+            if !start.is_finite() {
+                return Err(format!("startTime = {start} is not finite"));
             }
-            Some(stop)
-        } else {
-            None
-        };
-        inst.sim.time = start;
-        inst.sim.stop_time = stop_time;
-        Ok(OK)
-    })
+            let stop_time = if stop_defined != 0 {
+                if !stop.is_finite() || stop < start {
+                    return Err(format!(
+                        "stopTime = {stop} is not a finite time >= startTime = {start}"
+                    ));
+                }
+                Some(stop)
+            } else {
+                None
+            };
+            inst.sim.time = start;
+            inst.sim.stop_time = stop_time;
+            Ok(OK)
+        },
+    )
 }
 
 pub unsafe fn enter_initialization_mode<M: Model>(c: *mut c_void) -> c_int {
-    call::<M>(c, "fmi2EnterInitializationMode", allowed::ENTER_INIT, |inst| {
-        inst.sim.phase = Phase::InitializationMode;
-        inst.sim.init_dirty = true;
-        Ok(OK)
-    })
+    call::<M>(
+        c,
+        "fmi2EnterInitializationMode",
+        allowed::ENTER_INIT,
+        |inst| {
+            inst.sim.phase = Phase::InitializationMode;
+            inst.sim.init_dirty = true;
+            Ok(OK)
+        },
+    )
 }
 
 pub unsafe fn exit_initialization_mode<M: Model>(c: *mut c_void) -> c_int {
-    call::<M>(c, "fmi2ExitInitializationMode", allowed::EXIT_INIT, |inst| {
-        inst.refresh()?;
-        check_outputs(inst)?;
-        inst.sim.phase = Phase::StepComplete;
-        inst.sim.inputs_dirty = false;
-        Ok(OK)
-    })
+    call::<M>(
+        c,
+        "fmi2ExitInitializationMode",
+        allowed::EXIT_INIT,
+        |inst| {
+            inst.refresh()?;
+            check_outputs(inst)?;
+            inst.sim.phase = Phase::StepComplete;
+            inst.sim.inputs_dirty = false;
+            Ok(OK)
+        },
+    )
 }
 
 pub unsafe fn terminate<M: Model>(c: *mut c_void) -> c_int {
@@ -265,7 +301,11 @@ pub unsafe fn reset<M: Model>(c: *mut c_void) -> c_int {
 }
 
 /// Look up every value reference of a get/set call and check its type.
-fn lookup<'d>(decl: &'d Declarations, vrs: &[c_uint], kind: Kind) -> Result<Vec<&'d Variable>, String> {
+fn lookup<'d>(
+    decl: &'d Declarations,
+    vrs: &[c_uint],
+    kind: Kind,
+) -> Result<Vec<&'d Variable>, String> {
     vrs.iter()
         .map(|&vr| {
             let var = decl
@@ -313,7 +353,10 @@ fn check_settable<M: Model>(inst: &Instance<M>, vars: &[&Variable]) -> Result<Se
 
 fn check_range(v: &Variable, x: f64) -> Result<(), String> {
     if !x.is_finite() {
-        return Err(format!("`{}` (value reference {}) cannot be set to {x}", v.name, v.vr));
+        return Err(format!(
+            "`{}` (value reference {}) cannot be set to {x}",
+            v.name, v.vr
+        ));
     }
     if v.min.is_some_and(|lo| x < lo) || v.max.is_some_and(|hi| x > hi) {
         return Err(format!(
@@ -347,7 +390,12 @@ fn check_outputs<M: Model>(inst: &Instance<M>) -> Result<(), String> {
     Ok(())
 }
 
-pub unsafe fn get_real<M: Model>(c: *mut c_void, vr: *const c_uint, n: usize, out: *mut f64) -> c_int {
+pub unsafe fn get_real<M: Model>(
+    c: *mut c_void,
+    vr: *const c_uint,
+    n: usize,
+    out: *mut f64,
+) -> c_int {
     call::<M>(c, "fmi2GetReal", allowed::GET, |inst| {
         let (vrs, out) = (slice(vr, n, "vr")?, slice_mut(out, n, "value")?);
         let decl = inst.decl.clone();
@@ -360,7 +408,12 @@ pub unsafe fn get_real<M: Model>(c: *mut c_void, vr: *const c_uint, n: usize, ou
     })
 }
 
-pub unsafe fn get_integer<M: Model>(c: *mut c_void, vr: *const c_uint, n: usize, out: *mut c_int) -> c_int {
+pub unsafe fn get_integer<M: Model>(
+    c: *mut c_void,
+    vr: *const c_uint,
+    n: usize,
+    out: *mut c_int,
+) -> c_int {
     call::<M>(c, "fmi2GetInteger", allowed::GET, |inst| {
         let (vrs, out) = (slice(vr, n, "vr")?, slice_mut(out, n, "value")?);
         let decl = inst.decl.clone();
@@ -373,7 +426,12 @@ pub unsafe fn get_integer<M: Model>(c: *mut c_void, vr: *const c_uint, n: usize,
     })
 }
 
-pub unsafe fn get_boolean<M: Model>(c: *mut c_void, vr: *const c_uint, n: usize, out: *mut c_int) -> c_int {
+pub unsafe fn get_boolean<M: Model>(
+    c: *mut c_void,
+    vr: *const c_uint,
+    n: usize,
+    out: *mut c_int,
+) -> c_int {
     call::<M>(c, "fmi2GetBoolean", allowed::GET, |inst| {
         let (vrs, out) = (slice(vr, n, "vr")?, slice_mut(out, n, "value")?);
         let decl = inst.decl.clone();
@@ -386,7 +444,12 @@ pub unsafe fn get_boolean<M: Model>(c: *mut c_void, vr: *const c_uint, n: usize,
     })
 }
 
-pub unsafe fn get_string<M: Model>(c: *mut c_void, vr: *const c_uint, n: usize, out: *mut *const c_char) -> c_int {
+pub unsafe fn get_string<M: Model>(
+    c: *mut c_void,
+    vr: *const c_uint,
+    n: usize,
+    out: *mut *const c_char,
+) -> c_int {
     call::<M>(c, "fmi2GetString", allowed::GET, |inst| {
         let (vrs, out) = (slice(vr, n, "vr")?, slice_mut(out, n, "value")?);
         let decl = inst.decl.clone();
@@ -403,7 +466,12 @@ pub unsafe fn get_string<M: Model>(c: *mut c_void, vr: *const c_uint, n: usize, 
     })
 }
 
-pub unsafe fn set_real<M: Model>(c: *mut c_void, vr: *const c_uint, n: usize, val: *const f64) -> c_int {
+pub unsafe fn set_real<M: Model>(
+    c: *mut c_void,
+    vr: *const c_uint,
+    n: usize,
+    val: *const f64,
+) -> c_int {
     call::<M>(c, "fmi2SetReal", allowed::SET, |inst| {
         let (vrs, vals) = (slice(vr, n, "vr")?, slice(val, n, "value")?);
         let decl = inst.decl.clone();
@@ -420,7 +488,12 @@ pub unsafe fn set_real<M: Model>(c: *mut c_void, vr: *const c_uint, n: usize, va
     })
 }
 
-pub unsafe fn set_integer<M: Model>(c: *mut c_void, vr: *const c_uint, n: usize, val: *const c_int) -> c_int {
+pub unsafe fn set_integer<M: Model>(
+    c: *mut c_void,
+    vr: *const c_uint,
+    n: usize,
+    val: *const c_int,
+) -> c_int {
     call::<M>(c, "fmi2SetInteger", allowed::SET, |inst| {
         let (vrs, vals) = (slice(vr, n, "vr")?, slice(val, n, "value")?);
         let decl = inst.decl.clone();
@@ -437,7 +510,12 @@ pub unsafe fn set_integer<M: Model>(c: *mut c_void, vr: *const c_uint, n: usize,
     })
 }
 
-pub unsafe fn set_boolean<M: Model>(c: *mut c_void, vr: *const c_uint, n: usize, val: *const c_int) -> c_int {
+pub unsafe fn set_boolean<M: Model>(
+    c: *mut c_void,
+    vr: *const c_uint,
+    n: usize,
+    val: *const c_int,
+) -> c_int {
     call::<M>(c, "fmi2SetBoolean", allowed::SET, |inst| {
         let (vrs, vals) = (slice(vr, n, "vr")?, slice(val, n, "value")?);
         let decl = inst.decl.clone();
@@ -451,7 +529,12 @@ pub unsafe fn set_boolean<M: Model>(c: *mut c_void, vr: *const c_uint, n: usize,
     })
 }
 
-pub unsafe fn set_string<M: Model>(c: *mut c_void, vr: *const c_uint, n: usize, val: *const *const c_char) -> c_int {
+pub unsafe fn set_string<M: Model>(
+    c: *mut c_void,
+    vr: *const c_uint,
+    n: usize,
+    val: *const *const c_char,
+) -> c_int {
     call::<M>(c, "fmi2SetString", allowed::SET, |inst| {
         let (vrs, ptrs) = (slice(vr, n, "vr")?, slice(val, n, "value")?);
         let decl = inst.decl.clone();
@@ -470,7 +553,10 @@ pub unsafe fn set_string<M: Model>(c: *mut c_void, vr: *const c_uint, n: usize, 
     })
 }
 
-unsafe fn snapshot<'a, M: Model>(inst: &Instance<M>, s: *mut c_void) -> Result<&'a mut Snapshot<M>, String> {
+unsafe fn snapshot<'a, M: Model>(
+    inst: &Instance<M>,
+    s: *mut c_void,
+) -> Result<&'a mut Snapshot<M>, String> {
     if s.is_null() {
         return Err("FMUstate is NULL".into());
     }
@@ -487,7 +573,8 @@ pub unsafe fn get_fmu_state<M: Model>(c: *mut c_void, s: *mut *mut c_void) -> c_
             return Err("FMUstate is NULL".into());
         }
         if (*s).is_null() {
-            *s = Box::into_raw(Box::new(Snapshot::new(inst.sim.clone(), &inst.guid))) as *mut c_void;
+            *s =
+                Box::into_raw(Box::new(Snapshot::new(inst.sim.clone(), &inst.guid))) as *mut c_void;
         } else {
             snapshot(inst, *s)?.sim = inst.sim.clone();
         }
@@ -516,28 +603,50 @@ pub unsafe fn free_fmu_state<M: Model>(c: *mut c_void, s: *mut *mut c_void) -> c
     })
 }
 
-pub unsafe fn serialized_fmu_state_size<M: Model>(c: *mut c_void, s: *mut c_void, size: *mut usize) -> c_int {
-    call::<M>(c, "fmi2SerializedFMUstateSize", allowed::FMU_STATE_HANDLING, |inst| {
-        if size.is_null() {
-            return Err("size is NULL".into());
-        }
-        let snap = snapshot(inst, s)?;
-        *size = state::serialize(&snap.sim, &inst.guid)?.len();
-        Ok(OK)
-    })
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: *mut c_void,
+    s: *mut c_void,
+    size: *mut usize,
+) -> c_int {
+    call::<M>(
+        c,
+        "fmi2SerializedFMUstateSize",
+        allowed::FMU_STATE_HANDLING,
+        |inst| {
+            if size.is_null() {
+                return Err("size is NULL".into());
+            }
+            let snap = snapshot(inst, s)?;
+            *size = state::serialize(&snap.sim, &inst.guid)?.len();
+            Ok(OK)
+        },
+    )
 }
 
-pub unsafe fn serialize_fmu_state<M: Model>(c: *mut c_void, s: *mut c_void, buf: *mut c_char, size: usize) -> c_int {
-    call::<M>(c, "fmi2SerializeFMUstate", allowed::FMU_STATE_HANDLING, |inst| {
-        let snap = snapshot(inst, s)?;
-        let bytes = state::serialize(&snap.sim, &inst.guid)?;
-        if size < bytes.len() {
-            return Err(format!("buffer of {size} bytes is too small for {} bytes", bytes.len()));
-        }
-        let out = slice_mut(buf as *mut u8, bytes.len(), "serializedState")?;
-        out.copy_from_slice(&bytes);
-        Ok(OK)
-    })
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: *mut c_void,
+    s: *mut c_void,
+    buf: *mut c_char,
+    size: usize,
+) -> c_int {
+    call::<M>(
+        c,
+        "fmi2SerializeFMUstate",
+        allowed::FMU_STATE_HANDLING,
+        |inst| {
+            let snap = snapshot(inst, s)?;
+            let bytes = state::serialize(&snap.sim, &inst.guid)?;
+            if size < bytes.len() {
+                return Err(format!(
+                    "buffer of {size} bytes is too small for {} bytes",
+                    bytes.len()
+                ));
+            }
+            let out = slice_mut(buf as *mut u8, bytes.len(), "serializedState")?;
+            out.copy_from_slice(&bytes);
+            Ok(OK)
+        },
+    )
 }
 
 pub unsafe fn deserialize_fmu_state<M: Model>(
@@ -546,22 +655,29 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     size: usize,
     s: *mut *mut c_void,
 ) -> c_int {
-    call::<M>(c, "fmi2DeSerializeFMUstate", allowed::FMU_STATE_HANDLING, |inst| {
-        if s.is_null() {
-            return Err("FMUstate is NULL".into());
-        }
-        let bytes = slice(buf as *const u8, size, "serializedState")?;
-        let sim: Sim<M> = state::deserialize(bytes, &inst.guid)?;
-        if !sim.values.matches(&inst.decl) {
-            return Err("the state's variables do not match this FMU".into());
-        }
-        *s = Box::into_raw(Box::new(Snapshot::new(sim, &inst.guid))) as *mut c_void;
-        Ok(OK)
-    })
+    call::<M>(
+        c,
+        "fmi2DeSerializeFMUstate",
+        allowed::FMU_STATE_HANDLING,
+        |inst| {
+            if s.is_null() {
+                return Err("FMUstate is NULL".into());
+            }
+            let bytes = slice(buf as *const u8, size, "serializedState")?;
+            let sim: Sim<M> = state::deserialize(bytes, &inst.guid)?;
+            if !sim.values.matches(&inst.decl) {
+                return Err("the state's variables do not match this FMU".into());
+            }
+            *s = Box::into_raw(Box::new(Snapshot::new(sim, &inst.guid))) as *mut c_void;
+            Ok(OK)
+        },
+    )
 }
 
 pub unsafe fn unsupported<M: Model>(c: *mut c_void, func: &str, why: &str) -> c_int {
-    call::<M>(c, func, allowed::UNSUPPORTED, |_| Err(format!("not supported ({why})")))
+    call::<M>(c, func, allowed::UNSUPPORTED, |_| {
+        Err(format!("not supported ({why})"))
+    })
 }
 
 pub unsafe fn do_step<M: Model>(c: *mut c_void, t: f64, h: f64, _no_prior: c_int) -> c_int {
@@ -644,7 +760,10 @@ pub unsafe fn get_real_status<M: Model>(c: *mut c_void, kind: c_int, v: *mut f64
 
 pub unsafe fn get_integer_status<M: Model>(c: *mut c_void, kind: c_int, _v: *mut c_int) -> c_int {
     call::<M>(c, "fmi2GetIntegerStatus", allowed::STATUS, |_| {
-        Err(format!("{} (FMI 2.0 defines no Integer status)", status_kind_error(kind, "fmi2GetIntegerStatus")))
+        Err(format!(
+            "{} (FMI 2.0 defines no Integer status)",
+            status_kind_error(kind, "fmi2GetIntegerStatus")
+        ))
     })
 }
 
@@ -661,7 +780,11 @@ pub unsafe fn get_boolean_status<M: Model>(c: *mut c_void, kind: c_int, v: *mut 
     })
 }
 
-pub unsafe fn get_string_status<M: Model>(c: *mut c_void, kind: c_int, v: *mut *const c_char) -> c_int {
+pub unsafe fn get_string_status<M: Model>(
+    c: *mut c_void,
+    kind: c_int,
+    v: *mut *const c_char,
+) -> c_int {
     call::<M>(c, "fmi2GetStringStatus", allowed::STATUS, |inst| {
         if v.is_null() {
             return Err("value is NULL".into());

@@ -62,27 +62,68 @@ use Phase::*;
 /// Rows of the FMI 2.0.4 Co-Simulation state table.
 pub mod allowed {
     use super::*;
-    pub const SET_DEBUG_LOGGING: Allowed =
-        Allowed::of(&[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error]);
+    pub const SET_DEBUG_LOGGING: Allowed = Allowed::of(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ]);
     pub const SETUP_EXPERIMENT: Allowed = Allowed::of(&[Instantiated]);
     pub const ENTER_INIT: Allowed = Allowed::of(&[Instantiated]);
     pub const EXIT_INIT: Allowed = Allowed::of(&[InitializationMode]);
     pub const TERMINATE: Allowed = Allowed::of(&[StepComplete, StepFailed]);
-    pub const RESET: Allowed =
-        Allowed::of(&[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error]);
-    pub const GET: Allowed = Allowed::of(&[InitializationMode, StepComplete, StepFailed, Terminated, Error]);
+    pub const RESET: Allowed = Allowed::of(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ]);
+    pub const GET: Allowed = Allowed::of(&[
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ]);
     pub const SET: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete]);
-    pub const GET_FMU_STATE: Allowed =
-        Allowed::of(&[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated]);
+    pub const GET_FMU_STATE: Allowed = Allowed::of(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+    ]);
     /// Restoring a state is the standard's way out of `error` (2.1.8).
-    pub const SET_FMU_STATE: Allowed =
-        Allowed::of(&[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error]);
-    pub const FMU_STATE_HANDLING: Allowed =
-        Allowed::of(&[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error]);
+    pub const SET_FMU_STATE: Allowed = Allowed::of(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ]);
+    pub const FMU_STATE_HANDLING: Allowed = Allowed::of(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ]);
     pub const DO_STEP: Allowed = Allowed::of(&[StepComplete]);
     pub const STATUS: Allowed = Allowed::of(&[StepComplete, StepFailed, Terminated]);
-    pub const UNSUPPORTED: Allowed =
-        Allowed::of(&[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error]);
+    pub const UNSUPPORTED: Allowed = Allowed::of(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ]);
 }
 
 /// Everything one instance owns.
@@ -132,6 +173,21 @@ impl<M: Model> Sim<M> {
 }
 
 impl<M: Model> Instance<M> {
+    pub(crate) fn new(logger: Logger, resources: Option<PathBuf>) -> Self {
+        let mut decl = Declarations::new();
+        let sim = Sim::fresh(&mut decl);
+        let guid = crate::xml::guid(&M::info(), &decl);
+        Instance {
+            decl: Arc::new(decl),
+            guid,
+            logger,
+            resources,
+            sim,
+            string_out: Vec::new(),
+            status_out: CString::default(),
+        }
+    }
+
     pub(crate) fn log(&self, cat: Category, msg: &str) {
         self.logger.log(cat, msg);
     }
@@ -139,7 +195,13 @@ impl<M: Model> Instance<M> {
     /// Run `f` with a model context. The borrow of the model is split from
     /// the values so the model can read and write both.
     pub(crate) fn with_model<R>(&mut self, f: impl FnOnce(&mut M, &mut Context) -> R) -> R {
-        let Sim { values, model, time, stop_time, .. } = &mut self.sim;
+        let Sim {
+            values,
+            model,
+            time,
+            stop_time,
+            ..
+        } = &mut self.sim;
         let mut ctx = Context {
             v: values,
             time: *time,

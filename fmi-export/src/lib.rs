@@ -18,6 +18,7 @@
 pub mod api;
 pub mod doc;
 mod instance;
+pub mod local;
 mod logging;
 mod state;
 pub mod units;
@@ -26,6 +27,7 @@ pub mod vars;
 pub mod xml;
 
 pub use logging::Category;
+pub use vars::Kind;
 pub use vars::{Bool, Declarations, Int, Real, Str, Values, VarRef};
 
 use serde::{de::DeserializeOwned, Serialize};
@@ -223,14 +225,22 @@ macro_rules! export_fmu {
             }
             #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2SetDebugLogging(
-                c: *mut c_void, on: c_int, n: usize, cats: *const *const c_char,
+                c: *mut c_void,
+                on: c_int,
+                n: usize,
+                cats: *const *const c_char,
             ) -> c_int {
                 a::set_debug_logging::<M>(c, on, n, cats)
             }
             #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2Instantiate(
-                name: *const c_char, kind: c_int, guid: *const c_char, res: *const c_char,
-                cb: *const a::CallbackFunctions, visible: c_int, logging_on: c_int,
+                name: *const c_char,
+                kind: c_int,
+                guid: *const c_char,
+                res: *const c_char,
+                cb: *const a::CallbackFunctions,
+                visible: c_int,
+                logging_on: c_int,
             ) -> *mut c_void {
                 a::instantiate::<M>(name, kind, guid, res, cb, visible, logging_on)
             }
@@ -240,7 +250,12 @@ macro_rules! export_fmu {
             }
             #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2SetupExperiment(
-                c: *mut c_void, tol_defined: c_int, tol: f64, start: f64, stop_defined: c_int, stop: f64,
+                c: *mut c_void,
+                tol_defined: c_int,
+                tol: f64,
+                start: f64,
+                stop_defined: c_int,
+                stop: f64,
             ) -> c_int {
                 a::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop)
             }
@@ -261,35 +276,75 @@ macro_rules! export_fmu {
                 a::reset::<M>(c)
             }
             #[cfg_attr(feature = "export", no_mangle)]
-            pub unsafe extern "C" fn fmi2GetReal(c: *mut c_void, vr: *const c_uint, n: usize, v: *mut f64) -> c_int {
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: *mut c_void,
+                vr: *const c_uint,
+                n: usize,
+                v: *mut f64,
+            ) -> c_int {
                 a::get_real::<M>(c, vr, n, v)
             }
             #[cfg_attr(feature = "export", no_mangle)]
-            pub unsafe extern "C" fn fmi2GetInteger(c: *mut c_void, vr: *const c_uint, n: usize, v: *mut c_int) -> c_int {
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: *mut c_void,
+                vr: *const c_uint,
+                n: usize,
+                v: *mut c_int,
+            ) -> c_int {
                 a::get_integer::<M>(c, vr, n, v)
             }
             #[cfg_attr(feature = "export", no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBoolean(c: *mut c_void, vr: *const c_uint, n: usize, v: *mut c_int) -> c_int {
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: *mut c_void,
+                vr: *const c_uint,
+                n: usize,
+                v: *mut c_int,
+            ) -> c_int {
                 a::get_boolean::<M>(c, vr, n, v)
             }
             #[cfg_attr(feature = "export", no_mangle)]
-            pub unsafe extern "C" fn fmi2GetString(c: *mut c_void, vr: *const c_uint, n: usize, v: *mut *const c_char) -> c_int {
+            pub unsafe extern "C" fn fmi2GetString(
+                c: *mut c_void,
+                vr: *const c_uint,
+                n: usize,
+                v: *mut *const c_char,
+            ) -> c_int {
                 a::get_string::<M>(c, vr, n, v)
             }
             #[cfg_attr(feature = "export", no_mangle)]
-            pub unsafe extern "C" fn fmi2SetReal(c: *mut c_void, vr: *const c_uint, n: usize, v: *const f64) -> c_int {
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: *mut c_void,
+                vr: *const c_uint,
+                n: usize,
+                v: *const f64,
+            ) -> c_int {
                 a::set_real::<M>(c, vr, n, v)
             }
             #[cfg_attr(feature = "export", no_mangle)]
-            pub unsafe extern "C" fn fmi2SetInteger(c: *mut c_void, vr: *const c_uint, n: usize, v: *const c_int) -> c_int {
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: *mut c_void,
+                vr: *const c_uint,
+                n: usize,
+                v: *const c_int,
+            ) -> c_int {
                 a::set_integer::<M>(c, vr, n, v)
             }
             #[cfg_attr(feature = "export", no_mangle)]
-            pub unsafe extern "C" fn fmi2SetBoolean(c: *mut c_void, vr: *const c_uint, n: usize, v: *const c_int) -> c_int {
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: *mut c_void,
+                vr: *const c_uint,
+                n: usize,
+                v: *const c_int,
+            ) -> c_int {
                 a::set_boolean::<M>(c, vr, n, v)
             }
             #[cfg_attr(feature = "export", no_mangle)]
-            pub unsafe extern "C" fn fmi2SetString(c: *mut c_void, vr: *const c_uint, n: usize, v: *const *const c_char) -> c_int {
+            pub unsafe extern "C" fn fmi2SetString(
+                c: *mut c_void,
+                vr: *const c_uint,
+                n: usize,
+                v: *const *const c_char,
+            ) -> c_int {
                 a::set_string::<M>(c, vr, n, v)
             }
             #[cfg_attr(feature = "export", no_mangle)]
@@ -301,65 +356,137 @@ macro_rules! export_fmu {
                 a::set_fmu_state::<M>(c, s)
             }
             #[cfg_attr(feature = "export", no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(c: *mut c_void, s: *mut *mut c_void) -> c_int {
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: *mut c_void,
+                s: *mut *mut c_void,
+            ) -> c_int {
                 a::free_fmu_state::<M>(c, s)
             }
             #[cfg_attr(feature = "export", no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: *mut c_void, s: *mut c_void, size: *mut usize) -> c_int {
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: *mut c_void,
+                s: *mut c_void,
+                size: *mut usize,
+            ) -> c_int {
                 a::serialized_fmu_state_size::<M>(c, s, size)
             }
             #[cfg_attr(feature = "export", no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: *mut c_void, s: *mut c_void, buf: *mut c_char, size: usize) -> c_int {
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: *mut c_void,
+                s: *mut c_void,
+                buf: *mut c_char,
+                size: usize,
+            ) -> c_int {
                 a::serialize_fmu_state::<M>(c, s, buf, size)
             }
             #[cfg_attr(feature = "export", no_mangle)]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: *mut c_void, buf: *const c_char, size: usize, s: *mut *mut c_void) -> c_int {
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: *mut c_void,
+                buf: *const c_char,
+                size: usize,
+                s: *mut *mut c_void,
+            ) -> c_int {
                 a::deserialize_fmu_state::<M>(c, buf, size, s)
             }
             #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: *mut c_void, _u: *const c_uint, _nu: usize, _z: *const c_uint, _nz: usize, _dv: *const f64, _dz: *mut f64,
+                c: *mut c_void,
+                _u: *const c_uint,
+                _nu: usize,
+                _z: *const c_uint,
+                _nz: usize,
+                _dv: *const f64,
+                _dz: *mut f64,
             ) -> c_int {
-                a::unsupported::<M>(c, "fmi2GetDirectionalDerivative", "providesDirectionalDerivative is false")
+                a::unsupported::<M>(
+                    c,
+                    "fmi2GetDirectionalDerivative",
+                    "providesDirectionalDerivative is false",
+                )
             }
             #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-                c: *mut c_void, _vr: *const c_uint, _n: usize, _order: *const c_int, _v: *const f64,
+                c: *mut c_void,
+                _vr: *const c_uint,
+                _n: usize,
+                _order: *const c_int,
+                _v: *const f64,
             ) -> c_int {
-                a::unsupported::<M>(c, "fmi2SetRealInputDerivatives", "canInterpolateInputs is false")
+                a::unsupported::<M>(
+                    c,
+                    "fmi2SetRealInputDerivatives",
+                    "canInterpolateInputs is false",
+                )
             }
             #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-                c: *mut c_void, _vr: *const c_uint, _n: usize, _order: *const c_int, _v: *mut f64,
+                c: *mut c_void,
+                _vr: *const c_uint,
+                _n: usize,
+                _order: *const c_int,
+                _v: *mut f64,
             ) -> c_int {
-                a::unsupported::<M>(c, "fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder is 0")
+                a::unsupported::<M>(
+                    c,
+                    "fmi2GetRealOutputDerivatives",
+                    "maxOutputDerivativeOrder is 0",
+                )
             }
             #[cfg_attr(feature = "export", no_mangle)]
-            pub unsafe extern "C" fn fmi2DoStep(c: *mut c_void, t: f64, h: f64, no_prior: c_int) -> c_int {
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: *mut c_void,
+                t: f64,
+                h: f64,
+                no_prior: c_int,
+            ) -> c_int {
                 a::do_step::<M>(c, t, h, no_prior)
             }
             #[cfg_attr(feature = "export", no_mangle)]
             pub unsafe extern "C" fn fmi2CancelStep(c: *mut c_void) -> c_int {
-                a::unsupported::<M>(c, "fmi2CancelStep", "canRunAsynchronuously is false: no step is ever pending")
+                a::unsupported::<M>(
+                    c,
+                    "fmi2CancelStep",
+                    "canRunAsynchronuously is false: no step is ever pending",
+                )
             }
             #[cfg_attr(feature = "export", no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStatus(c: *mut c_void, kind: c_int, v: *mut c_int) -> c_int {
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: *mut c_void,
+                kind: c_int,
+                v: *mut c_int,
+            ) -> c_int {
                 a::get_status::<M>(c, kind, v)
             }
             #[cfg_attr(feature = "export", no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealStatus(c: *mut c_void, kind: c_int, v: *mut f64) -> c_int {
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: *mut c_void,
+                kind: c_int,
+                v: *mut f64,
+            ) -> c_int {
                 a::get_real_status::<M>(c, kind, v)
             }
             #[cfg_attr(feature = "export", no_mangle)]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: *mut c_void, kind: c_int, v: *mut c_int) -> c_int {
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: *mut c_void,
+                kind: c_int,
+                v: *mut c_int,
+            ) -> c_int {
                 a::get_integer_status::<M>(c, kind, v)
             }
             #[cfg_attr(feature = "export", no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: *mut c_void, kind: c_int, v: *mut c_int) -> c_int {
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: *mut c_void,
+                kind: c_int,
+                v: *mut c_int,
+            ) -> c_int {
                 a::get_boolean_status::<M>(c, kind, v)
             }
             #[cfg_attr(feature = "export", no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStringStatus(c: *mut c_void, kind: c_int, v: *mut *const c_char) -> c_int {
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: *mut c_void,
+                kind: c_int,
+                v: *mut *const c_char,
+            ) -> c_int {
                 a::get_string_status::<M>(c, kind, v)
             }
         }

@@ -82,9 +82,13 @@ pub type LoggerFn = unsafe extern "C" fn(
     ...
 );
 
+/// Where an in-process harness ([`crate::local::Local`]) collects messages.
+pub type Sink = std::sync::Arc<std::sync::Mutex<Vec<(Category, String)>>>;
+
 /// The logging state of one instance.
 pub(crate) struct Logger {
     pub(crate) callback: Option<LoggerFn>,
+    pub(crate) sink: Option<Sink>,
     pub(crate) env: *mut c_void,
     pub(crate) instance_name: CString,
     pub(crate) logging_on: bool,
@@ -102,7 +106,14 @@ impl Logger {
             .iter()
             .filter(|c| **c != Category::Calls)
             .fold(0, |acc, c| acc | c.bit());
-        Logger { callback, env, instance_name, logging_on: on, enabled }
+        Logger {
+            callback,
+            sink: None,
+            env,
+            instance_name,
+            logging_on: on,
+            enabled,
+        }
     }
 
     pub(crate) fn enabled(&self, cat: Category) -> bool {
@@ -111,10 +122,15 @@ impl Logger {
     }
 
     pub(crate) fn log(&self, cat: Category, msg: &str) {
-        let Some(cb) = self.callback else { return };
         if !self.enabled(cat) {
             return;
         }
+        if let Some(sink) = &self.sink {
+            if let Ok(mut v) = sink.lock() {
+                v.push((cat, msg.to_string()));
+            }
+        }
+        let Some(cb) = self.callback else { return };
         let msg = CString::new(msg.replace('\0', " ")).unwrap_or_default();
         let cat_name = CString::new(cat.name()).unwrap_or_default();
         // The message goes in as an argument of "%s" so that a '%' in it is

@@ -21,7 +21,10 @@ pub(crate) struct Snapshot<M> {
 
 impl<M: Model> Snapshot<M> {
     pub(crate) fn new(sim: Sim<M>, guid: &str) -> Self {
-        Snapshot { tag: tag_of(guid), sim }
+        Snapshot {
+            tag: tag_of(guid),
+            sim,
+        }
     }
     pub(crate) fn is_of(&self, guid: &str) -> bool {
         self.tag == tag_of(guid)
@@ -29,11 +32,14 @@ impl<M: Model> Snapshot<M> {
 }
 
 fn tag_of(guid: &str) -> u64 {
-    guid.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ b as u64).wrapping_mul(0x100_0000_01b3))
+    guid.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+        (h ^ b as u64).wrapping_mul(0x100_0000_01b3)
+    })
 }
 
 pub(crate) fn serialize<M: Model>(sim: &Sim<M>, guid: &str) -> Result<Vec<u8>, String> {
-    let payload = postcard::to_allocvec(sim).map_err(|e| format!("cannot serialize the state: {e}"))?;
+    let payload =
+        postcard::to_allocvec(sim).map_err(|e| format!("cannot serialize the state: {e}"))?;
     let mut out = Vec::with_capacity(payload.len() + 64);
     out.extend_from_slice(MAGIC);
     out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
@@ -61,7 +67,10 @@ pub(crate) fn deserialize<M: Model>(bytes: &[u8], guid: &str) -> Result<Sim<M>, 
     let crc = u32::from_le_bytes(r.take(4)?.try_into().unwrap());
     let payload = r.take(plen)?;
     if r.pos != bytes.len() {
-        return Err(format!("{} trailing bytes after the state", bytes.len() - r.pos));
+        return Err(format!(
+            "{} trailing bytes after the state",
+            bytes.len() - r.pos
+        ));
     }
     if crc32fast::hash(payload) != crc {
         return Err("the state is corrupted (checksum mismatch)".into());
@@ -77,7 +86,8 @@ struct Reader<'a> {
 impl<'a> Reader<'a> {
     fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
         let end = self.pos.checked_add(n).filter(|e| *e <= self.bytes.len());
-        let end = end.ok_or_else(|| format!("the state is truncated ({} bytes)", self.bytes.len()))?;
+        let end =
+            end.ok_or_else(|| format!("the state is truncated ({} bytes)", self.bytes.len()))?;
         let s = &self.bytes[self.pos..end];
         self.pos = end;
         Ok(s)

@@ -3,8 +3,8 @@
 
 /// Unit names known to the layer.
 pub const KNOWN: &[&str] = &[
-    "1", "m", "s", "m/s", "m/s2", "rad", "rad/s", "rad/s2", "N", "N.m", "N/m", "N.s/m", "W",
-    "kg", "kg.m2", "kg/m3", "Pa", "Hz", "m2", "m3",
+    "1", "m", "s", "m/s", "m/s2", "rad", "rad/s", "rad/s2", "N", "N.m", "N/m", "N.s/m", "W", "kg",
+    "kg.m2", "kg/m3", "Pa", "Hz", "m2", "m3",
 ];
 
 /// Exponents of (kg, m, s, A, K, mol, cd, rad) of a known unit.

@@ -9,7 +9,8 @@ use std::path::PathBuf;
 
 /// Turn a resource location URI into the local folder it names.
 pub fn resource_dir(uri: &str) -> Result<PathBuf, String> {
-    let parsed = url::Url::parse(uri).map_err(|e| format!("resource location `{uri}` is not a URI: {e}"))?;
+    let parsed =
+        url::Url::parse(uri).map_err(|e| format!("resource location `{uri}` is not a URI: {e}"))?;
     if parsed.scheme() != "file" {
         return Err(format!(
             "resource location `{uri}`: only file: URIs are supported, not `{}:`",
@@ -18,7 +19,11 @@ pub fn resource_dir(uri: &str) -> Result<PathBuf, String> {
     }
     match parsed.host_str() {
         None | Some("") | Some("localhost") => {}
-        Some(host) => return Err(format!("resource location `{uri}` names remote host `{host}`")),
+        Some(host) => {
+            return Err(format!(
+                "resource location `{uri}` names remote host `{host}`"
+            ))
+        }
     }
     // `to_file_path` rejects hosts; the host was checked above, so rebuild
     // the URL without it and let the url crate do the percent-decoding.
@@ -41,7 +46,10 @@ mod tests {
             ("file:///tmp/fmu/resources/", "/tmp/fmu/resources/"),
             ("file:/tmp/fmu/resources", "/tmp/fmu/resources"),
             ("file://localhost/tmp/fmu/resources", "/tmp/fmu/resources"),
-            ("file:///tmp/my%20fmu/r%C3%A9sources", "/tmp/my fmu/résources"),
+            (
+                "file:///tmp/my%20fmu/r%C3%A9sources",
+                "/tmp/my fmu/résources",
+            ),
         ] {
             assert_eq!(resource_dir(uri).unwrap(), Path::new(path), "{uri}");
         }
@@ -49,7 +57,12 @@ mod tests {
 
     #[test]
     fn rejects_what_is_not_a_local_folder() {
-        for uri in ["http://example.com/r", "file://otherhost/r", "not a uri", ""] {
+        for uri in [
+            "http://example.com/r",
+            "file://otherhost/r",
+            "not a uri",
+            "",
+        ] {
             assert!(resource_dir(uri).is_err(), "{uri}");
         }
     }

@@ -183,19 +183,27 @@ impl Declarations {
 
     /// Start a Real variable.
     pub fn real(&mut self, name: &str) -> RealBuilder<'_> {
-        RealBuilder { b: self.begin(name, Kind::Real) }
+        RealBuilder {
+            b: self.begin(name, Kind::Real),
+        }
     }
     /// Start an Integer variable.
     pub fn integer(&mut self, name: &str) -> IntBuilder<'_> {
-        IntBuilder { b: self.begin(name, Kind::Integer) }
+        IntBuilder {
+            b: self.begin(name, Kind::Integer),
+        }
     }
     /// Start a Boolean variable.
     pub fn boolean(&mut self, name: &str) -> BoolBuilder<'_> {
-        BoolBuilder { b: self.begin(name, Kind::Boolean) }
+        BoolBuilder {
+            b: self.begin(name, Kind::Boolean),
+        }
     }
     /// Start a String variable.
     pub fn string(&mut self, name: &str) -> StrBuilder<'_> {
-        StrBuilder { b: self.begin(name, Kind::String) }
+        StrBuilder {
+            b: self.begin(name, Kind::String),
+        }
     }
 
     fn begin(&mut self, name: &str, kind: Kind) -> Builder<'_> {
@@ -213,7 +221,11 @@ impl Declarations {
                 kind,
                 slot,
                 causality: Causality::Local,
-                variability: if kind == Kind::Real { Variability::Continuous } else { Variability::Discrete },
+                variability: if kind == Kind::Real {
+                    Variability::Continuous
+                } else {
+                    Variability::Discrete
+                },
                 initial: Some(Initial::Calculated),
                 start: None,
                 unit: None,
@@ -275,7 +287,9 @@ fn check_consistency(v: &Variable) {
     let bad = |why: &str| panic!("variable `{}`: {why}", v.name);
     match v.causality {
         Causality::Parameter | Causality::Input if v.start.is_none() => bad("needs a start value"),
-        Causality::Output | Causality::CalculatedParameter if v.start.is_some() && v.initial == Some(Initial::Calculated) => {
+        Causality::Output | Causality::CalculatedParameter
+            if v.start.is_some() && v.initial == Some(Initial::Calculated) =>
+        {
             bad("a calculated variable has no start value")
         }
         _ => {}

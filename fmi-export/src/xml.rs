@@ -68,13 +68,30 @@ pub fn guid(info: &ModelInfo, decl: &Declarations) -> String {
     for v in decl.variables() {
         let line = format!(
             "|{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}",
-            v.vr, v.name, v.kind, v.causality, v.variability, v.initial, v.unit, v.start, v.min, v.max, v.dependencies
+            v.vr,
+            v.name,
+            v.kind,
+            v.causality,
+            v.variability,
+            v.initial,
+            v.unit,
+            v.start,
+            v.min,
+            v.max,
+            v.dependencies
         );
         h.update(line.as_bytes());
     }
     let d = h.finalize();
     let hex: String = d.iter().take(16).map(|b| format!("{b:02x}")).collect();
-    format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
+    )
 }
 
 fn type_element(v: &Variable) -> String {
@@ -85,7 +102,13 @@ fn type_element(v: &Variable) -> String {
     if let Some(s) = &v.start {
         write!(attrs, r#" start="{}""#, escape(&start_text(s))).unwrap();
     }
-    let num = |x: f64| if v.kind == crate::vars::Kind::Integer { (x as i64).to_string() } else { format!("{x:?}") };
+    let num = |x: f64| {
+        if v.kind == crate::vars::Kind::Integer {
+            (x as i64).to_string()
+        } else {
+            format!("{x:?}")
+        }
+    };
     if let Some(m) = v.min {
         write!(attrs, r#" min="{}""#, num(m)).unwrap();
     }
@@ -117,7 +140,11 @@ pub fn model_description(info: &ModelInfo, decl: &Declarations) -> String {
     )
     .unwrap();
 
-    let mut units: Vec<&str> = decl.variables().iter().filter_map(|v| v.unit.as_deref()).collect();
+    let mut units: Vec<&str> = decl
+        .variables()
+        .iter()
+        .filter_map(|v| v.unit.as_deref())
+        .collect();
     units.sort_unstable();
     units.dedup();
     if !units.is_empty() {
@@ -130,16 +157,31 @@ pub fn model_description(info: &ModelInfo, decl: &Declarations) -> String {
                     write!(base, r#" {name}="{e}""#).unwrap();
                 }
             }
-            writeln!(x, r#"    <Unit name="{}"><BaseUnit{base}/></Unit>"#, escape(u)).unwrap();
+            writeln!(
+                x,
+                r#"    <Unit name="{}"><BaseUnit{base}/></Unit>"#,
+                escape(u)
+            )
+            .unwrap();
         }
         x.push_str("  </UnitDefinitions>\n");
     }
 
     x.push_str("  <LogCategories>\n");
     for c in Category::ALL {
-        writeln!(x, r#"    <Category name="{}" description="{}"/>"#, c.name(), escape(c.description())).unwrap();
+        writeln!(
+            x,
+            r#"    <Category name="{}" description="{}"/>"#,
+            c.name(),
+            escape(c.description())
+        )
+        .unwrap();
     }
-    writeln!(x, r#"    <Category name="{LOG_ALL}" description="Every category above"/>"#).unwrap();
+    writeln!(
+        x,
+        r#"    <Category name="{LOG_ALL}" description="Every category above"/>"#
+    )
+    .unwrap();
     x.push_str("  </LogCategories>\n");
 
     writeln!(
@@ -151,11 +193,7 @@ pub fn model_description(info: &ModelInfo, decl: &Declarations) -> String {
 
     x.push_str("  <ModelVariables>\n");
     for v in decl.variables() {
-        let mut attrs = format!(
-            r#"name="{}" valueReference="{}""#,
-            escape(&v.name),
-            v.vr
-        );
+        let mut attrs = format!(r#"name="{}" valueReference="{}""#, escape(&v.name), v.vr);
         if !v.description.is_empty() {
             write!(attrs, r#" description="{}""#, escape(&v.description)).unwrap();
         }
@@ -177,8 +215,11 @@ pub fn model_description(info: &ModelInfo, decl: &Declarations) -> String {
     x.push_str("  </ModelVariables>\n");
 
     x.push_str("  <ModelStructure>\n");
-    let outputs: Vec<&Variable> =
-        decl.variables().iter().filter(|v| v.causality == Causality::Output).collect();
+    let outputs: Vec<&Variable> = decl
+        .variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .collect();
     if !outputs.is_empty() {
         x.push_str("    <Outputs>\n");
         for v in &outputs {
@@ -188,7 +229,13 @@ pub fn model_description(info: &ModelInfo, decl: &Declarations) -> String {
                     idx.sort_unstable();
                     idx.dedup();
                     let list: Vec<String> = idx.iter().map(u32::to_string).collect();
-                    writeln!(x, r#"      <Unknown index="{}" dependencies="{}"/>"#, v.vr + 1, list.join(" ")).unwrap();
+                    writeln!(
+                        x,
+                        r#"      <Unknown index="{}" dependencies="{}"/>"#,
+                        v.vr + 1,
+                        list.join(" ")
+                    )
+                    .unwrap();
                 }
                 None => writeln!(x, r#"      <Unknown index="{}"/>"#, v.vr + 1).unwrap(),
             }

@@ -7,7 +7,9 @@
 //! (`test.*_at`) so the layer's panic, discard and NaN handling can be
 //! exercised through the real C ABI. It is never part of the kite system.
 
-use fmi_export::{Bool, Context, DefaultExperiment, Declarations, Int, Model, ModelInfo, Real, StepFailure, Str};
+use fmi_export::{
+    Bool, Context, Declarations, DefaultExperiment, Int, Model, ModelInfo, Real, StepFailure, Str,
+};
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Serialize, Deserialize)]
@@ -37,7 +39,11 @@ pub struct MassSpringDamper {
 
 impl MassSpringDamper {
     fn accel(&self, ctx: &Context, s: [f64; 2]) -> f64 {
-        let c = if ctx.v[self.damping] { ctx.v[self.c] } else { 0.0 };
+        let c = if ctx.v[self.damping] {
+            ctx.v[self.c]
+        } else {
+            0.0
+        };
         (ctx.v[self.f] - ctx.v[self.k] * s[0] - c * s[1]) / ctx.v[self.m]
     }
 
@@ -70,7 +76,12 @@ impl Model for MassSpringDamper {
     }
 
     fn new(d: &mut Declarations) -> Self {
-        let f = d.real("F").input(0.0).unit("N").description("external force").build();
+        let f = d
+            .real("F")
+            .input(0.0)
+            .unit("N")
+            .description("external force")
+            .build();
         MassSpringDamper {
             m: d.real("m").parameter(1.0).unit("kg").min(1e-9).description("mass").build(),
             k: d.real("k").parameter(10.0).unit("N/m").min(0.0).description("spring stiffness").build(),
@@ -114,7 +125,10 @@ impl Model for MassSpringDamper {
             panic!("test.panic_at = {} reached", ctx.v[self.panic_at]);
         }
         if reaches(ctx.v[self.discard_at]) {
-            return Err(StepFailure::Discard(format!("test.discard_at = {} reached", ctx.v[self.discard_at])));
+            return Err(StepFailure::Discard(format!(
+                "test.discard_at = {} reached",
+                ctx.v[self.discard_at]
+            )));
         }
         let n = ctx.v[self.substeps];
         let dt = h / n as f64;

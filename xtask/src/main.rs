@@ -41,11 +41,16 @@ fn fmus() -> Vec<Fmu> {
 }
 
 fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
 }
 
 fn target_dir() -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root().join("target"))
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("target"))
 }
 
 fn cargo() -> Command {
@@ -55,7 +60,9 @@ fn cargo() -> Command {
 }
 
 fn run(mut cmd: Command) -> Result<(), String> {
-    let status = cmd.status().map_err(|e| format!("cannot start {cmd:?}: {e}"))?;
+    let status = cmd
+        .status()
+        .map_err(|e| format!("cannot start {cmd:?}: {e}"))?;
     if status.success() {
         Ok(())
     } else {
@@ -79,7 +86,17 @@ fn package() -> Result<(), String> {
         // A cdylib with the `export` feature: the only build in which the
         // fmi2* functions get their C names (see fmi_export::export_fmu!).
         let mut build = cargo();
-        build.args(["rustc", "--release", "--quiet", "--crate-type", "cdylib", "--features", "export", "-p", f.krate]);
+        build.args([
+            "rustc",
+            "--release",
+            "--quiet",
+            "--crate-type",
+            "cdylib",
+            "--features",
+            "export",
+            "-p",
+            f.krate,
+        ]);
         run(build)?;
     }
     let out_dir = target_dir().join("fmu");
@@ -87,14 +104,18 @@ fn package() -> Result<(), String> {
     for f in fmus() {
         let info = (f.info)();
         let xml = (f.xml)();
-        let committed = root().join("modelDescription").join(format!("{}.xml", info.model_identifier));
+        let committed = root()
+            .join("modelDescription")
+            .join(format!("{}.xml", info.model_identifier));
         if std::fs::read_to_string(&committed).ok().as_deref() != Some(xml.as_str()) {
             return Err(format!(
                 "{} is missing or differs from the Rust declarations: run `cargo xtask md` and commit it",
                 committed.display()
             ));
         }
-        let so = target_dir().join("release").join(format!("lib{}.so", f.krate.replace('-', "_")));
+        let so = target_dir()
+            .join("release")
+            .join(format!("lib{}.so", f.krate.replace('-', "_")));
         let fmu = out_dir.join(format!("{}.fmu", info.model_identifier));
         write_fmu(&fmu, &info, &xml, &(f.html)(), &so)?;
         println!("packaged {}", fmu.display());
@@ -110,13 +131,17 @@ fn write_fmu(fmu: &Path, info: &ModelInfo, xml: &str, html: &str, so: &Path) -> 
     let tmp = fmu.with_extension("fmu.partial");
     let file = std::fs::File::create(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
     let mut zip = zip::ZipWriter::new(file);
-    let opts = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
     let mut add = |name: &str, bytes: &[u8]| -> Result<(), String> {
         zip.start_file(name, opts).map_err(|e| e.to_string())?;
         zip.write_all(bytes).map_err(|e| e.to_string())
     };
     add("modelDescription.xml", xml.as_bytes())?;
-    add(&format!("binaries/linux64/{}.so", info.model_identifier), &read(so)?)?;
+    add(
+        &format!("binaries/linux64/{}.so", info.model_identifier),
+        &read(so)?,
+    )?;
     add("documentation/index.html", html.as_bytes())?;
     for res in info.resources {
         let src = root().join(res);
@@ -140,7 +165,15 @@ fn venv_python() -> Result<PathBuf, String> {
     }
     if std::fs::read_to_string(&stamp).ok().as_deref() != Some(wanted.as_str()) {
         let mut c = Command::new(&py);
-        c.args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check", "-r"]).arg(&req);
+        c.args([
+            "-m",
+            "pip",
+            "install",
+            "--quiet",
+            "--disable-pip-version-check",
+            "-r",
+        ])
+        .arg(&req);
         run(c)?;
         std::fs::write(&stamp, wanted).map_err(|e| e.to_string())?;
     }
