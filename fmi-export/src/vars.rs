@@ -131,7 +131,10 @@ impl Variable {
         if self.variability == Variability::Constant {
             return false;
         }
-        let has_start = matches!(self.initial, Some(Initial::Exact) | Some(Initial::Approx));
+        // Inputs carry no `initial` attribute but must have a start value, so
+        // like `exact` variables they may be set before initialization.
+        let has_start = matches!(self.initial, Some(Initial::Exact) | Some(Initial::Approx))
+            || self.causality == Causality::Input;
         match phase {
             SetPhase::Instantiated => has_start,
             SetPhase::Initialization => {
