@@ -1,0 +1,187 @@
+//! Hydrodynamic loads: each surface's lift and drag from its own apparent
+//! flow (crate doc), summed into a force and a moment about the CM, and
+//! their linearisation in the deflections (paper eq. 21).
+
+use crate::table::SurfaceTable;
+use crate::vehicle::{SurfaceId, Vehicle};
+use nalgebra::{Matrix3, Vector3};
+
+/// Apparent speeds below this (m/s) give no force: the flow angles are
+/// undefined and the force is below 1e-9 N anyway.
+const MIN_SPEED: f64 = 1e-6;
+
+/// Net hydrodynamic load on the kite, body frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Loads {
+    /// N.
+    pub force_body: Vector3<f64>,
+    /// About the CM, N m.
+    pub moment_body: Vector3<f64>,
+}
+
+/// Load on one surface, body frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SurfaceLoad {
+    /// Angle of attack in the surface's plane, rad, before clipping to the
+    /// table range.
+    pub alpha: f64,
+    /// Coefficients including the control increment.
+    pub cl: f64,
+    pub cd: f64,
+    /// Dynamic pressure `0.5 rho |v|^2`, Pa.
+    pub dynamic_pressure: f64,
+    /// Unit lift direction (normal to the flow and to the span axis) and
+    /// unit drag direction (along the flow); zero vectors without flow.
+    pub lift_dir: Vector3<f64>,
+    pub drag_dir: Vector3<f64>,
+    /// N, at the surface's aerodynamic centre.
+    pub force: Vector3<f64>,
+}
+
+/// `M_net = M_o + A delta` at the given apparent flows (paper eq. 21),
+/// linearised about zero deflection.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Linearization {
+    /// Loads at zero deflection.
+    pub loads0: Loads,
+    /// `d moment / d [aileron, elevator, rudder]`, N m per rad, columns in
+    /// that order.
+    pub moment_per_rad: Matrix3<f64>,
+    /// `d force / d deflection`, N per rad.
+    pub force_per_rad: Matrix3<f64>,
+}
+
+/// `(alpha, beta)` of an apparent flow in body axes (crate doc):
+/// `alpha = atan2(v_z, v_x)`, `beta = asin(v_y / |v|)`; `(0, 0)` without
+/// flow.
+pub fn flow_angles(v_app_body: &Vector3<f64>) -> (f64, f64) {
+    let speed = v_app_body.norm();
+    if !(speed > MIN_SPEED) {
+        return (0.0, 0.0);
+    }
+    (
+        v_app_body.z.atan2(v_app_body.x),
+        (v_app_body.y / speed).clamp(-1.0, 1.0).asin(),
+    )
+}
+
+/// Geometry of one surface's flow: angle of attack and unit directions.
+struct FlowGeometry {
+    alpha: f64,
+    q: f64,
+    lift_dir: Vector3<f64>,
+    drag_dir: Vector3<f64>,
+}
+
+fn flow_geometry(v: &Vehicle, id: SurfaceId, v_app: &Vector3<f64>) -> Option<FlowGeometry> {
+    let speed = v_app.norm();
+    if !(speed > MIN_SPEED) {
+        return None;
+    }
+    let s = &v.surfaces[id as usize];
+    let drag_dir = v_app / speed;
+    let lift = drag_dir.cross(&s.span_axis());
+    let lift_norm = lift.norm();
+    let lift_dir = if lift_norm > 1e-12 {
+        lift / lift_norm
+    } else {
+        Vector3::zeros()
+    };
+    Some(FlowGeometry {
+        alpha: v_app.dot(&s.normal()).atan2(v_app.x),
+        q: 0.5 * v.fluid_density * speed * speed,
+        lift_dir,
+        drag_dir,
+    })
+}
+
+/// Load of every surface. `v_app_body[i]`: apparent flow (flow velocity
+/// minus the point's velocity) at surface `i`'s aerodynamic centre, body
+/// frame, m/s; `deflections`: `[aileron, elevator, rudder]`, rad, clipped
+/// to the vehicle's limits here.
+pub fn surface_loads(
+    v: &Vehicle,
+    table: &SurfaceTable,
+    v_app_body: &[Vector3<f64>; 4],
+    deflections: [f64; 3],
+) -> [SurfaceLoad; 4] {
+    let d = v.clip_deflections(deflections);
+    SurfaceId::ALL.map(|id| {
+        let Some(g) = flow_geometry(v, id, &v_app_body[id as usize]) else {
+            return SurfaceLoad {
+                alpha: 0.0,
+                cl: 0.0,
+                cd: 0.0,
+                dynamic_pressure: 0.0,
+                lift_dir: Vector3::zeros(),
+                drag_dir: Vector3::zeros(),
+                force: Vector3::zeros(),
+            };
+        };
+        let c = table.lookup(id as usize, g.alpha);
+        let (ctrl, sign) = id.control();
+        let (dcl, dcd) = v.controls[ctrl].at(sign * d[ctrl].to_degrees());
+        let (cl, cd) = (c.cl + dcl, c.cd + dcd);
+        let qa = g.q * v.surfaces[id as usize].area;
+        SurfaceLoad {
+            alpha: g.alpha,
+            cl,
+            cd,
+            dynamic_pressure: g.q,
+            lift_dir: g.lift_dir,
+            drag_dir: g.drag_dir,
+            force: qa * (cl * g.lift_dir + cd * g.drag_dir),
+        }
+    })
+}
+
+/// Net hydrodynamic force and moment about the CM (body frame) from the
+/// apparent flow at each surface's AC and the deflections (see
+/// [`surface_loads`]).
+pub fn hydro_loads(
+    v: &Vehicle,
+    table: &SurfaceTable,
+    v_app_body: &[Vector3<f64>; 4],
+    deflections: [f64; 3],
+) -> Loads {
+    let per = surface_loads(v, table, v_app_body, deflections);
+    let mut loads = Loads {
+        force_body: Vector3::zeros(),
+        moment_body: Vector3::zeros(),
+    };
+    for (s, l) in v.surfaces.iter().zip(per.iter()) {
+        loads.force_body += l.force;
+        loads.moment_body += s.aero_centre.cross(&l.force);
+    }
+    loads
+}
+
+/// Linearisation of the loads in the deflections about zero deflection at
+/// the given apparent flows (paper eq. 21; the paper builds the flows
+/// without the angular-rate term, which is the caller's choice here).
+pub fn moment_linearization(
+    v: &Vehicle,
+    table: &SurfaceTable,
+    v_app_body: &[Vector3<f64>; 4],
+) -> Linearization {
+    let loads0 = hydro_loads(v, table, v_app_body, [0.0; 3]);
+    let per = surface_loads(v, table, v_app_body, [0.0; 3]);
+    let mut moment_per_rad = Matrix3::zeros();
+    let mut force_per_rad = Matrix3::zeros();
+    for id in SurfaceId::ALL {
+        let (ctrl, sign) = id.control();
+        let l = &per[id as usize];
+        let (dcl, dcd) = v.controls[ctrl].slope(0.0);
+        let qa = l.dynamic_pressure * v.surfaces[id as usize].area;
+        // d/d(delta rad) = sign * (180/pi) * d/d(delta deg)
+        let df = sign * 180.0 / std::f64::consts::PI * qa * (dcl * l.lift_dir + dcd * l.drag_dir);
+        let dm = v.surfaces[id as usize].aero_centre.cross(&df);
+        force_per_rad.set_column(ctrl, &(force_per_rad.column(ctrl) + df));
+        moment_per_rad.set_column(ctrl, &(moment_per_rad.column(ctrl) + dm));
+    }
+    Linearization {
+        loads0,
+        moment_per_rad,
+        force_per_rad,
+    }
+}

@@ -1,0 +1,223 @@
+//! The lift/drag table of the four surfaces against angle of attack
+//! (`data/kite/surfaces_avl.csv`: vortex-lattice results, all on the same
+//! 10 m^2 reference area, drag including induced drag and 0.01).
+
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// Header the table must start with (after `#` comment lines).
+const HEADER: [&str; 9] = [
+    "alpha_deg",
+    "portWing_CL",
+    "portWing_CD",
+    "stbdWing_CL",
+    "stbdWing_CD",
+    "hStab_CL",
+    "hStab_CD",
+    "vStab_CL",
+    "vStab_CD",
+];
+
+/// A table error, displayed as `file:line: message`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TableError {
+    pub file: String,
+    /// 1-based line; 0 when the error concerns the whole file.
+    pub line: usize,
+    pub message: String,
+}
+
+impl std::fmt::Display for TableError {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        write!(f, "{}:{}: {}", self.file, self.line, self.message)
+    }
+}
+impl std::error::Error for TableError {}
+
+/// Lift and drag coefficient of one surface.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Coefficients {
+    pub cl: f64,
+    pub cd: f64,
+}
+
+/// Coefficients of the four surfaces on a strictly increasing alpha grid,
+/// linearly interpolated, alpha clipped to the grid's range.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SurfaceTable {
+    /// Grid, rad, strictly increasing.
+    alpha: Vec<f64>,
+    /// `[CL, CD]` of each surface at each grid point.
+    rows: Vec<[[f64; 2]; 4]>,
+    /// Grid spacing when uniform (fast lookup), else 0.
+    uniform_step: f64,
+}
+
+impl SurfaceTable {
+    /// Read and parse a CSV file; errors name the file and line.
+    pub fn from_csv_path(path: impl AsRef<Path>) -> Result<Self, TableError> {
+        let path = path.as_ref();
+        let name = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| TableError {
+            file: name.clone(),
+            line: 0,
+            message: format!("cannot read: {e}"),
+        })?;
+        Self::from_csv_str(&text, &name)
+    }
+
+    /// Parse CSV text; `file` is the name used in error messages. Lines
+    /// starting with `#` and blank lines are skipped; the first other line
+    /// must be the header `alpha_deg,portWing_CL,...,vStab_CD`.
+    pub fn from_csv_str(text: &str, file: &str) -> Result<Self, TableError> {
+        let err = |line: usize, message: String| TableError {
+            file: file.to_string(),
+            line,
+            message,
+        };
+        let mut lines = text
+            .lines()
+            .enumerate()
+            .map(|(i, l)| (i + 1, l.trim()))
+            .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+        let (hline, header) = lines.next().ok_or_else(|| err(0, "empty file".into()))?;
+        let cols: Vec<&str> = header.split(',').map(str::trim).collect();
+        if cols != HEADER {
+            return Err(err(hline, format!("header must be `{}`", HEADER.join(","))));
+        }
+        let mut alpha = Vec::new();
+        let mut rows = Vec::new();
+        for (n, line) in lines {
+            let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+            if fields.len() != HEADER.len() {
+                return Err(err(
+                    n,
+                    format!("{} fields, expected {}", fields.len(), HEADER.len()),
+                ));
+            }
+            let mut v = [0.0; 9];
+            for (k, f) in fields.iter().enumerate() {
+                v[k] = f
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|x| x.is_finite())
+                    .ok_or_else(|| {
+                        err(n, format!("{} = `{f}` is not a finite number", HEADER[k]))
+                    })?;
+            }
+            let a = v[0].to_radians();
+            if alpha.last().is_some_and(|&last| a <= last) {
+                return Err(err(n, "alpha_deg must increase strictly".into()));
+            }
+            if !(-180.0..=180.0).contains(&v[0]) {
+                return Err(err(n, format!("alpha_deg = {} outside [-180, 180]", v[0])));
+            }
+            if (0..4).any(|s| v[2 + 2 * s] < 0.0) {
+                return Err(err(n, "a drag coefficient is negative".into()));
+            }
+            alpha.push(a);
+            rows.push([0, 1, 2, 3].map(|s| [v[1 + 2 * s], v[2 + 2 * s]]));
+        }
+        if alpha.len() < 2 {
+            return Err(err(0, "needs at least two data rows".into()));
+        }
+        let step = (alpha[alpha.len() - 1] - alpha[0]) / (alpha.len() - 1) as f64;
+        let uniform = alpha
+            .iter()
+            .enumerate()
+            .all(|(i, a)| (a - (alpha[0] + i as f64 * step)).abs() < 1e-9 * step);
+        Ok(SurfaceTable {
+            alpha,
+            rows,
+            uniform_step: if uniform { step } else { 0.0 },
+        })
+    }
+
+    /// Range of the grid, rad.
+    pub fn alpha_range(&self) -> (f64, f64) {
+        (self.alpha[0], self.alpha[self.alpha.len() - 1])
+    }
+
+    /// Coefficients of `surface` (index in `SurfaceId` order) at `alpha`
+    /// (rad), clipped to the grid range, linear in between.
+    pub fn lookup(&self, surface: usize, alpha: f64) -> Coefficients {
+        let (i, w) = self.locate(alpha);
+        let (a, b) = (self.rows[i][surface], self.rows[i + 1][surface]);
+        Coefficients {
+            cl: a[0] + w * (b[0] - a[0]),
+            cd: a[1] + w * (b[1] - a[1]),
+        }
+    }
+
+    /// Interval index and weight of `alpha`.
+    fn locate(&self, alpha: f64) -> (usize, f64) {
+        let n = self.alpha.len();
+        let (lo, hi) = self.alpha_range();
+        let a = alpha.clamp(lo, hi);
+        let i = if self.uniform_step > 0.0 {
+            (((a - lo) / self.uniform_step) as usize).min(n - 2)
+        } else {
+            self.alpha.partition_point(|&x| x <= a).clamp(1, n - 1) - 1
+        };
+        let w = (a - self.alpha[i]) / (self.alpha[i + 1] - self.alpha[i]);
+        (i, w.clamp(0.0, 1.0))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const H: &str = "alpha_deg,portWing_CL,portWing_CD,stbdWing_CL,stbdWing_CD,hStab_CL,hStab_CD,vStab_CL,vStab_CD";
+
+    #[test]
+    fn interpolates_and_clips() {
+        let t = SurfaceTable::from_csv_str(
+            &format!("# test\n{H}\n-10,0,0.1,0,0.1,0,0.1,0,0.1\n10,1,0.3,2,0.3,3,0.3,4,0.5\n"),
+            "t.csv",
+        )
+        .unwrap();
+        let c = t.lookup(3, 5f64.to_radians());
+        assert!((c.cl - 3.0).abs() < 1e-12 && (c.cd - 0.4).abs() < 1e-12);
+        assert_eq!(t.lookup(1, 1.0).cl, 2.0);
+        assert_eq!(t.lookup(1, -1.0).cl, 0.0);
+    }
+
+    #[test]
+    fn non_uniform_grid() {
+        let t = SurfaceTable::from_csv_str(
+            &format!("{H}\n0,0,0,0,0,0,0,0,0\n1,1,0,1,0,1,0,1,0\n3,3,0,3,0,3,0,3,0\n"),
+            "t.csv",
+        )
+        .unwrap();
+        for d in [0.0, 0.5, 1.0, 2.0, 2.9, 3.0] {
+            assert!(
+                (t.lookup(0, f64::to_radians(d)).cl - d).abs() < 1e-12,
+                "{d}"
+            );
+        }
+    }
+
+    #[test]
+    fn errors_name_file_and_line() {
+        let e = SurfaceTable::from_csv_str(
+            &format!("{H}\n0,0,0,0,0,0,0,0,0\n1,x,0,0,0,0,0,0,0\n"),
+            "s.csv",
+        )
+        .unwrap_err();
+        assert_eq!(e.line, 3);
+        assert!(e.to_string().starts_with("s.csv:3: portWing_CL"), "{e}");
+        let e = SurfaceTable::from_csv_str(
+            &format!("{H}\n1,0,0,0,0,0,0,0,0\n0,0,0,0,0,0,0,0,0\n"),
+            "s.csv",
+        )
+        .unwrap_err();
+        assert_eq!(e.line, 3);
+        let e = SurfaceTable::from_csv_str("a,b\n", "s.csv").unwrap_err();
+        assert_eq!(e.line, 1);
+        let e = SurfaceTable::from_csv_str(&format!("{H}\n1,0,0\n"), "s.csv").unwrap_err();
+        assert_eq!(e.line, 2);
+        let e = SurfaceTable::from_csv_path("/nonexistent/x.csv").unwrap_err();
+        assert!(e.to_string().contains("/nonexistent/x.csv"));
+    }
+}

@@ -1,0 +1,268 @@
+//! The vehicle: mass properties, surfaces and control limits (body frame of
+//! the crate doc), with the reference kite of `REFERENCE_KITE.md` as
+//! [`Vehicle::default`].
+
+use nalgebra::{Matrix3, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// Index of the aileron in a deflection array `[aileron, elevator, rudder]`.
+pub const AILERON: usize = 0;
+/// Index of the elevator in a deflection array.
+pub const ELEVATOR: usize = 1;
+/// Index of the rudder in a deflection array.
+pub const RUDDER: usize = 2;
+
+/// The four lifting surfaces, in the order used by every `[_; 4]` array of
+/// this crate (and by the plant's query points 2..5).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum SurfaceId {
+    PortWing = 0,
+    StarboardWing = 1,
+    HorizontalStabilizer = 2,
+    VerticalStabilizer = 3,
+}
+
+impl SurfaceId {
+    pub const ALL: [SurfaceId; 4] = [
+        SurfaceId::PortWing,
+        SurfaceId::StarboardWing,
+        SurfaceId::HorizontalStabilizer,
+        SurfaceId::VerticalStabilizer,
+    ];
+
+    /// Short name, as in the CSV column prefixes.
+    pub fn name(self) -> &'static str {
+        ["portWing", "stbdWing", "hStab", "vStab"][self as usize]
+    }
+
+    /// Which control acts on this surface and with which sign: the port
+    /// half-wing sees `-delta_a`, the starboard one `+delta_a`.
+    pub fn control(self) -> (usize, f64) {
+        match self {
+            SurfaceId::PortWing => (AILERON, -1.0),
+            SurfaceId::StarboardWing => (AILERON, 1.0),
+            SurfaceId::HorizontalStabilizer => (ELEVATOR, 1.0),
+            SurfaceId::VerticalStabilizer => (RUDDER, 1.0),
+        }
+    }
+}
+
+/// One lifting surface.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Surface {
+    /// Aerodynamic centre, body frame, m.
+    pub aero_centre: Vector3<f64>,
+    /// Rotation of the surface frame about body x, rad (see the crate doc):
+    /// its span axis is `(0, cos, sin)` and its normal `(0, -sin, cos)`.
+    pub roll: f64,
+    /// Reference area of its coefficients, m^2.
+    pub area: f64,
+}
+
+impl Surface {
+    /// Span axis (unit, body frame).
+    pub fn span_axis(&self) -> Vector3<f64> {
+        Vector3::new(0.0, self.roll.cos(), self.roll.sin())
+    }
+    /// Normal (unit, body frame): the direction of positive lift when the
+    /// flow comes along body +x.
+    pub fn normal(&self) -> Vector3<f64> {
+        Vector3::new(0.0, -self.roll.sin(), self.roll.cos())
+    }
+}
+
+/// Quadratic control-surface increment `dC = a2*d^2 + a1*d`, `d` in degrees.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ControlIncrement {
+    /// `[a2, a1]` of the lift coefficient increment.
+    pub dcl: [f64; 2],
+    /// `[a2, a1]` of the drag coefficient increment.
+    pub dcd: [f64; 2],
+}
+
+impl ControlIncrement {
+    /// `(dCL, dCD)` at deflection `d_deg` (degrees).
+    pub fn at(&self, d_deg: f64) -> (f64, f64) {
+        (
+            (self.dcl[0] * d_deg + self.dcl[1]) * d_deg,
+            (self.dcd[0] * d_deg + self.dcd[1]) * d_deg,
+        )
+    }
+    /// `(dCL/dd, dCD/dd)` per degree at `d_deg`.
+    pub fn slope(&self, d_deg: f64) -> (f64, f64) {
+        (
+            2.0 * self.dcl[0] * d_deg + self.dcl[1],
+            2.0 * self.dcd[0] * d_deg + self.dcd[1],
+        )
+    }
+}
+
+/// The kite as a rigid body with four lifting surfaces (body frame of the
+/// crate doc, origin at the CM).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Vehicle {
+    /// Mass, kg.
+    pub mass: f64,
+    /// Inertia tensor about the CM, body frame, kg m^2 (off-diagonal
+    /// entries are minus the products of inertia).
+    pub inertia: Matrix3<f64>,
+    /// Density of the surrounding water, kg/m^3.
+    pub fluid_density: f64,
+    /// Buoyancy / weight (1 = neutrally buoyant).
+    pub buoyancy_factor: f64,
+    /// Centre of buoyancy, body frame, m.
+    pub buoyancy_centre: Vector3<f64>,
+    /// Gravitational acceleration, m/s^2.
+    pub gravity: f64,
+    /// Tether attachment point (bridle), body frame, m.
+    pub tether_attachment: Vector3<f64>,
+    /// Surfaces in [`SurfaceId`] order.
+    pub surfaces: [Surface; 4],
+    /// Symmetric limit of each deflection `[aileron, elevator, rudder]`, rad.
+    pub deflection_limit: [f64; 3],
+    /// Increments of `[aileron, elevator, rudder]` (the aileron's applies to
+    /// each half-wing with the sign of [`SurfaceId::control`]).
+    pub controls: [ControlIncrement; 3],
+}
+
+/// Invalid vehicle data, naming the field.
+#[derive(Clone, Debug, PartialEq)]
+pub struct VehicleError(pub String);
+
+impl std::fmt::Display for VehicleError {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+impl std::error::Error for VehicleError {}
+
+impl Default for Vehicle {
+    /// The reference kite of `REFERENCE_KITE.md`.
+    fn default() -> Self {
+        let (ixx, iyy, izz, ixz) = (6303.080, 2080.666, 8320.370, 81.875);
+        let dihedral = 2f64.to_radians();
+        let surface = |x, y, z, roll| Surface {
+            aero_centre: Vector3::new(x, y, z),
+            roll,
+            area: 10.0,
+        };
+        Vehicle {
+            mass: 945.35,
+            inertia: Matrix3::new(ixx, 0.0, -ixz, 0.0, iyy, 0.0, -ixz, 0.0, izz),
+            fluid_density: 1000.0,
+            buoyancy_factor: 1.0,
+            buoyancy_centre: Vector3::zeros(),
+            gravity: 9.81,
+            tether_attachment: Vector3::zeros(),
+            surfaces: [
+                surface(0.44372, -2.5, 0.08730, -dihedral),
+                surface(0.44372, 2.5, 0.08730, dihedral),
+                surface(6.125, 0.0, 0.0, 0.0),
+                surface(6.40295, 0.0, 1.0, -std::f64::consts::FRAC_PI_2),
+            ],
+            deflection_limit: [30f64.to_radians(); 3],
+            controls: [
+                ControlIncrement {
+                    dcl: [-6.4e-8, 0.018974],
+                    dcd: [4.84e-5, 3.50e-4],
+                },
+                ControlIncrement {
+                    dcl: [6.6e-9, 0.0084464],
+                    dcd: [1.758e-5, -7.757e-4],
+                },
+                ControlIncrement {
+                    dcl: [0.0, 0.0038157],
+                    dcd: [1.178e-5, 0.0],
+                },
+            ],
+        }
+    }
+}
+
+impl Vehicle {
+    /// Weight `mass * gravity`, N.
+    pub fn weight(&self) -> f64 {
+        self.mass * self.gravity
+    }
+
+    /// Buoyancy force `buoyancy_factor * weight`, N (acts up at
+    /// `buoyancy_centre`).
+    pub fn buoyancy(&self) -> f64 {
+        self.buoyancy_factor * self.mass * self.gravity
+    }
+
+    /// Deflections clipped to the limits.
+    pub fn clip_deflections(&self, d: [f64; 3]) -> [f64; 3] {
+        let mut out = d;
+        for (o, lim) in out.iter_mut().zip(self.deflection_limit) {
+            *o = o.clamp(-lim, lim);
+        }
+        out
+    }
+
+    /// Check every number: positive mass, areas, densities and principal
+    /// inertias, a symmetric positive-definite inertia tensor, finite
+    /// positions, non-negative limits.
+    pub fn validate(&self) -> Result<(), VehicleError> {
+        let err = |s: String| Err(VehicleError(s));
+        let positive = [
+            ("mass", self.mass),
+            ("fluid_density", self.fluid_density),
+            ("gravity", self.gravity),
+        ];
+        for (name, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                return err(format!("vehicle.{name} = {v}: must be finite and > 0"));
+            }
+        }
+        if !(self.buoyancy_factor.is_finite() && self.buoyancy_factor >= 0.0) {
+            return err(format!(
+                "vehicle.buoyancy_factor = {}: must be finite and >= 0",
+                self.buoyancy_factor
+            ));
+        }
+        let i = &self.inertia;
+        if i.iter().any(|v| !v.is_finite()) || (i - i.transpose()).amax() > 1e-9 * i.amax() {
+            return err("vehicle.inertia: must be finite and symmetric".into());
+        }
+        if i.cholesky().is_none() {
+            return err("vehicle.inertia: must be positive definite".into());
+        }
+        for (s, id) in self.surfaces.iter().zip(SurfaceId::ALL) {
+            if !(s.area.is_finite() && s.area > 0.0) {
+                return err(format!(
+                    "vehicle.{}.area = {}: must be > 0",
+                    id.name(),
+                    s.area
+                ));
+            }
+            if s.aero_centre
+                .iter()
+                .chain([&s.roll])
+                .any(|v| !v.is_finite())
+            {
+                return err(format!(
+                    "vehicle.{}: non-finite position or roll",
+                    id.name()
+                ));
+            }
+        }
+        for (k, lim) in self.deflection_limit.iter().enumerate() {
+            if !(lim.is_finite() && *lim >= 0.0) {
+                return err(format!(
+                    "vehicle.deflection_limit[{k}] = {lim}: must be >= 0"
+                ));
+            }
+        }
+        let vecs = [self.buoyancy_centre, self.tether_attachment];
+        if vecs.iter().any(|v| v.iter().any(|x| !x.is_finite())) {
+            return err("vehicle.buoyancy_centre / tether_attachment: non-finite".into());
+        }
+        Ok(())
+    }
+}
+
+/// Aerodynamic centres of the four surfaces, body frame, [`SurfaceId`] order.
+pub fn surface_ac_positions(v: &Vehicle) -> [Vector3<f64>; 4] {
+    [0, 1, 2, 3].map(|i| v.surfaces[i].aero_centre)
+}
