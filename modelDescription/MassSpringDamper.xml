@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MassSpringDamper" guid="{2396d6e1-955c-5ad3-84f0-a2da949feea1}" description="Damped mass-spring oscillator that tests the FMI export layer" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MassSpringDamper" guid="{8eb9ce6d-ea9c-ac98-c286-a953a52a5542}" description="Damped mass-spring oscillator that tests the FMI export layer" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MassSpringDamper" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
@@ -10,6 +10,7 @@
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
     <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -95,6 +96,10 @@
     <ScalarVariable name="tag" valueReference="17" description="label#steps" causality="output" variability="discrete" initial="calculated">
       <String/>
     </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="omega0" valueReference="18" description="undamped natural angular frequency sqrt(k/m)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -112,6 +117,7 @@
       <Unknown index="16"/>
       <Unknown index="17"/>
       <Unknown index="18"/>
+      <Unknown index="19"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -313,7 +313,7 @@ fn lookup<'d>(
                 .ok_or_else(|| format!("value reference {vr} does not exist"))?;
             if var.kind != kind {
                 return Err(format!(
-                    "`{}` (value reference {vr}) is a {}, not a {}",
+                    "`{}` (value reference {vr}) is of type {}, not {}",
                     var.name,
                     var.kind.xml_name(),
                     kind.xml_name()
@@ -675,9 +675,15 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 }
 
 pub unsafe fn unsupported<M: Model>(c: *mut c_void, func: &str, why: &str) -> c_int {
-    call::<M>(c, func, allowed::UNSUPPORTED, |_| {
-        Err(format!("not supported ({why})"))
-    })
+    // A call in a state its row forbids is reported as such, like any other.
+    let row = match func {
+        "fmi2GetDirectionalDerivative" => allowed::GET_DIRECTIONAL_DERIVATIVE,
+        "fmi2SetRealInputDerivatives" => allowed::SET_REAL_INPUT_DERIVATIVES,
+        "fmi2GetRealOutputDerivatives" => allowed::GET_REAL_OUTPUT_DERIVATIVES,
+        "fmi2CancelStep" => allowed::CANCEL_STEP,
+        _ => allowed::UNSUPPORTED,
+    };
+    call::<M>(c, func, row, |_| Err(format!("not supported ({why})")))
 }
 
 pub unsafe fn do_step<M: Model>(c: *mut c_void, t: f64, h: f64, _no_prior: c_int) -> c_int {

@@ -90,12 +90,15 @@ pub mod allowed {
         Error,
     ]);
     pub const SET: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete]);
+    /// In `error` too (footnote 7 of the table: for diagnosis), as in the
+    /// Modelica Reference-FMUs.
     pub const GET_FMU_STATE: Allowed = Allowed::of(&[
         Instantiated,
         InitializationMode,
         StepComplete,
         StepFailed,
         Terminated,
+        Error,
     ]);
     /// Restoring a state is the standard's way out of `error` (2.1.8).
     pub const SET_FMU_STATE: Allowed = Allowed::of(&[
@@ -124,6 +127,21 @@ pub mod allowed {
         Terminated,
         Error,
     ]);
+    // The rows of the functions this layer does not support: in these
+    // states they fail with "not supported", elsewhere with the state.
+    pub const GET_DIRECTIONAL_DERIVATIVE: Allowed = Allowed::of(&[
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ]);
+    pub const SET_REAL_INPUT_DERIVATIVES: Allowed =
+        Allowed::of(&[Instantiated, InitializationMode, StepComplete]);
+    pub const GET_REAL_OUTPUT_DERIVATIVES: Allowed =
+        Allowed::of(&[StepComplete, StepFailed, Terminated, Error]);
+    /// Only in `stepInProgress`, which never occurs (steps are synchronous).
+    pub const CANCEL_STEP: Allowed = Allowed::of(&[]);
 }
 
 /// Everything one instance owns.

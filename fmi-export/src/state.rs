@@ -13,7 +13,10 @@ use crate::Model;
 const MAGIC: &[u8; 8] = b"KFMUST01";
 
 /// What an `fmi2FMUstate` pointer points to. `tag` guards against a pointer
-/// from another model type being passed in.
+/// from another model type being passed in; `repr(C)` keeps it the first
+/// field for every `M`, so it is read from the same place whatever model
+/// made the pointer (Rust may otherwise reorder fields per `M`).
+#[repr(C)]
 pub(crate) struct Snapshot<M> {
     tag: u64,
     pub(crate) sim: Sim<M>,

@@ -2,7 +2,9 @@
 //!
 //! m x'' = F - k x - c x', integrated with classic RK4 on `substeps` equal
 //! sub-steps per communication step, F held over the step. It uses every
-//! base type and every causality the layer supports, has one output with
+//! base type and every causality the layer supports (the calculated
+//! parameter `omega0` is logged as a `logEvents` message at
+//! initialization), has one output with
 //! direct feedthrough (`a` depends on `F`), and has fault hooks
 //! (`test.*_at`) so the layer's panic, discard and NaN handling can be
 //! exercised through the real C ABI. It is never part of the kite system.
@@ -32,6 +34,7 @@ pub struct MassSpringDamper {
     energy: Real,
     steps: Int,
     tag: Str,
+    omega0: Real,
     /// Integrated state (x, v).
     state: [f64; 2],
     n_steps: i32,
@@ -102,6 +105,7 @@ impl Model for MassSpringDamper {
             energy: d.real("energy").output().unit("N.m").description("kinetic + spring energy").depends_on(&[]).build(),
             steps: d.integer("steps").output().description("communication steps taken").depends_on(&[]).build(),
             tag: d.string("tag").output().description("label#steps").depends_on(&[]).build(),
+            omega0: d.real("omega0").calculated_parameter().unit("rad/s").description("undamped natural angular frequency sqrt(k/m)").build(),
             state: [0.0; 2],
             n_steps: 0,
         }
@@ -110,6 +114,11 @@ impl Model for MassSpringDamper {
     fn initialize(&mut self, ctx: &mut Context) -> Result<(), String> {
         self.state = [ctx.v[self.x0], ctx.v[self.v0]];
         self.n_steps = 0;
+        ctx.v[self.omega0] = (ctx.v[self.k] / ctx.v[self.m]).sqrt();
+        ctx.info(&format!(
+            "initialized: omega0 = {} rad/s",
+            ctx.v[self.omega0]
+        ));
         self.write_outputs(ctx);
         Ok(())
     }
