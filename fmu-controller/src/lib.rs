@@ -1,1 +1,156 @@
-//! Placeholder: being written.
+//! # KiteController: flight and spooling control of the ocean kite
+//!
+//! The controller of the paper's section 4 as an FMI 2.0 Co-Simulation FMU
+//! (modelIdentifier `KiteController`). Its inputs are plant outputs of the
+//! same names (INTERFACE.md); its outputs are `ctrl.aileron`,
+//! `ctrl.elevator`, `ctrl.rudder` (rad) and `ctrl.winch_speed` (m/s,
+//! + = out), plus diagnostics.
+//!
+//! Four levels of flight control, one module each, and the spooling
+//! controller:
+//! 1. [`path`]: s* (eq. 16), p_perp (eq. 14), p_par (eq. 15), v_des
+//!    (eq. 17), gamma (eq. 18);
+//! 2. [`roll`]: tangent roll xi (eq. 19) and xi_des (eq. 20);
+//! 3. [`moment`]: desired roll and yaw moments ([`pid`]);
+//! 4. [`allocation`]: deflections from the linearised surface moments
+//!    (eq. 21) of the shared [`kite_vehicle`] model;
+//!
+//! and [`spool`] (eq. 22-31) with [`lap`] detection. [`controller`] runs
+//! one sample of all of them.
+//!
+//! ## Sampling
+//! The commands at a communication point are a function of the inputs at
+//! that point and of the memory of the previous samples, so the command
+//! outputs declare a direct dependency on the inputs: a master that sets
+//! the inputs at `t_k` and reads the outputs gets the commands for `t_k`
+//! with no delay (`update_outputs`), however often it reads. `fmi2DoStep`
+//! commits that sample (integrators, filters, lap statistics, the last
+//! `s*`) and holds the commands over the step.
+
+pub mod allocation;
+pub mod controller;
+pub mod geometry;
+pub mod lap;
+pub mod moment;
+pub mod path;
+pub mod pid;
+pub mod roll;
+pub mod spool;
+
+mod doc;
+mod vars;
+
+use controller::{Core, Output};
+use fmi_export::{Context, Declarations, DefaultExperiment, Model, ModelInfo, StepFailure};
+use kite_vehicle::{SurfaceTable, Vehicle};
+use serde::{Deserialize, Serialize};
+use vars::Vars;
+
+/// Default communication step, s (see the step study in the documentation).
+pub const DEFAULT_STEP: f64 = 0.01;
+
+/// The KiteController FMU.
+#[derive(Clone, Serialize, Deserialize)]
+pub struct KiteController {
+    vars: Vars,
+    vehicle: Vehicle,
+    table: Option<SurfaceTable>,
+    core: Core,
+    /// Length of the last committed step (time to the next sample).
+    h_prev: Option<f64>,
+    /// Safe mode was announced in the log.
+    safe_logged: bool,
+}
+
+impl KiteController {
+    fn table(&self) -> Result<&SurfaceTable, String> {
+        self.table
+            .as_ref()
+            .ok_or_else(|| "surface table not loaded (instance not initialised)".to_string())
+    }
+
+    /// The outputs of a sample taken on a copy of the memory.
+    fn preview(&self, ctx: &Context, h: Option<f64>) -> Result<Output, String> {
+        let mut core = self.core.clone();
+        let p = self.vars.params(ctx)?;
+        core.sample(&p, &self.vehicle, self.table()?, &self.vars.inputs(ctx), h)
+    }
+
+    fn publish(&mut self, ctx: &mut Context, out: &Output) {
+        if out.safe_mode && !self.safe_logged {
+            ctx.warn(&format!(
+                "t = {} s: kite behind the winch (more than 90 deg from the centre of the figure-8): \
+                 safe command (neutral surfaces, winch held) until it is back",
+                ctx.time
+            ));
+        }
+        self.safe_logged = out.safe_mode;
+        self.vars.write_outputs(ctx, out);
+    }
+}
+
+impl Model for KiteController {
+    fn info() -> ModelInfo {
+        ModelInfo {
+            model_name: "KiteController",
+            model_identifier: "KiteController",
+            description: "Hierarchical flight controller (path following, tangent roll, desired moments, \
+                          control allocation) and intra-cycle spooling controller of the ocean kite \
+                          (Reed et al., section 4, eq. 14-31)",
+            author: "ocean-kite FMU developers",
+            version: env!("CARGO_PKG_VERSION"),
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 600.0,
+                tolerance: 1e-6,
+                step_size: DEFAULT_STEP,
+            },
+            documentation: doc::HTML,
+            resources: &["data/kite/surfaces_avl.csv"],
+        }
+    }
+
+    fn new(d: &mut Declarations) -> Self {
+        KiteController {
+            vars: Vars::declare(d),
+            vehicle: Vehicle::default(),
+            table: None,
+            core: Core::default(),
+            h_prev: None,
+            safe_logged: false,
+        }
+    }
+
+    fn initialize(&mut self, ctx: &mut Context) -> Result<(), String> {
+        self.vehicle = self.vars.vehicle(ctx)?;
+        self.table = Some(self.vars.load_table(ctx)?);
+        self.core = Core::default();
+        self.h_prev = None;
+        self.safe_logged = false;
+        let out = self.preview(ctx, None)?;
+        self.publish(ctx, &out);
+        Ok(())
+    }
+
+    fn update_outputs(&mut self, ctx: &mut Context) -> Result<(), String> {
+        let out = self.preview(ctx, self.h_prev)?;
+        self.publish(ctx, &out);
+        Ok(())
+    }
+
+    fn do_step(&mut self, ctx: &mut Context, _t: f64, h: f64) -> Result<(), StepFailure> {
+        let run = |m: &mut Self, ctx: &mut Context| -> Result<Output, String> {
+            let p = m.vars.params(ctx)?;
+            let table = m.table.as_ref().ok_or("surface table not loaded")?;
+            let inputs = m.vars.inputs(ctx);
+            m.core.sample(&p, &m.vehicle, table, &inputs, m.h_prev)?;
+            m.h_prev = Some(h);
+            m.preview(ctx, Some(h))
+        };
+        let out = run(self, ctx).map_err(StepFailure::Error)?;
+        self.publish(ctx, &out);
+        Ok(())
+    }
+}
+
+fmi_export::export_fmu!(KiteController);

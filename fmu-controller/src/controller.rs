@@ -1,0 +1,237 @@
+//! One sample of the whole controller: the four levels of the flight
+//! controller and the spooling controller, with their memory.
+//!
+//! [`Core::sample`] maps the kite's state at a communication point to the
+//! commands at that point (zero delay); the FMU commits the memory it
+//! returns only in `fmi2DoStep`, so that any number of reads before the
+//! step give the same answer (see `lib.rs`).
+
+use crate::allocation::allocate;
+use crate::geometry::{body_to_ground, SphereFrame, V3};
+use crate::lap::LapTracker;
+use crate::moment::{MomentInputs, MomentParams, MomentState};
+use crate::path::{follow, PathParams};
+use crate::roll::{desired_tangent_roll, tangent_roll, tangent_roll_rate, RollParams};
+use crate::spool::{SpoolParams, SpoolState};
+use kite_vehicle::{SurfaceTable, Vehicle};
+use serde::{Deserialize, Serialize};
+
+/// Everything the controller reads from the plant at one sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inputs {
+    /// Centre of mass, ground frame, m.
+    pub position: V3,
+    /// Velocity of the CM, ground frame, m/s.
+    pub velocity: V3,
+    /// Roll, pitch, yaw (z-y-x sequence, [`body_to_ground`]), rad.
+    pub euler: [f64; 3],
+    /// Body angular rates p, q, r, rad/s.
+    pub rates: V3,
+    /// Side-slip at the CM, rad.
+    pub beta: f64,
+    /// Flow velocity at the CM, ground frame, m/s.
+    pub flow: V3,
+    /// Unspooled tether length, m.
+    pub tether_length: f64,
+}
+
+/// All tuning.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    pub path: PathParams,
+    pub roll: RollParams,
+    pub moment: MomentParams,
+    pub spool: SpoolParams,
+    /// Largest change of `s*` between two samples still taken as flight
+    /// along the path (larger: the lap is not used for statistics).
+    pub max_s_jump: f64,
+    /// Apparent speed below which the surfaces are left neutral, m/s.
+    pub min_allocation_speed: f64,
+}
+
+/// Commands and diagnostics of one sample.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Output {
+    /// `[aileron, elevator, rudder]`, rad.
+    pub deflections: [f64; 3],
+    /// m/s, + = out.
+    pub winch_speed: f64,
+    pub s: f64,
+    pub laps: i32,
+    pub angle_error: f64,
+    pub gamma: f64,
+    pub gamma_des: f64,
+    pub xi: f64,
+    pub xi_des: f64,
+    /// Desired moment, body frame, N m.
+    pub moment_des: [f64; 3],
+    pub spool_width: f64,
+    pub spool_speed: f64,
+    pub length_setpoint: f64,
+    /// +1 out, -1 in, 0 spooling disabled or safe mode.
+    pub spool_mode: i32,
+    pub allocation_solved: bool,
+    pub saturated: [bool; 3],
+    /// The kite was behind the winch: neutral surfaces, winch held.
+    pub safe_mode: bool,
+}
+
+/// Memory carried from sample to sample.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Core {
+    last_s: Option<f64>,
+    laps: Option<LapTracker>,
+    spool: Option<SpoolState>,
+    moment: MomentState,
+    saturated: [bool; 3],
+    last_flow_speed: f64,
+}
+
+/// Input that cannot be controlled from (an FMI error, naming the input).
+fn check(i: &Inputs) -> Result<(), String> {
+    let finite = |name: &str, v: &[f64]| {
+        if v.iter().all(|x| x.is_finite()) {
+            Ok(())
+        } else {
+            Err(format!("{name} is not finite: {v:?}"))
+        }
+    };
+    finite("kite.x/y/z", i.position.as_slice())?;
+    finite("kite.vx/vy/vz", i.velocity.as_slice())?;
+    finite("kite.roll/pitch/yaw", &i.euler)?;
+    finite("kite.p/q/r", i.rates.as_slice())?;
+    finite("kite.beta", &[i.beta])?;
+    finite("kite.flow_u/v/w", i.flow.as_slice())?;
+    if !(i.tether_length > 0.0) || !i.tether_length.is_finite() {
+        return Err(format!(
+            "tether.length = {} m: must be > 0",
+            i.tether_length
+        ));
+    }
+    if !(i.position.norm() >= 1e-3) {
+        return Err(format!(
+            "kite.x/y/z = {:?} m: the kite is at the winch, its direction is undefined",
+            i.position.as_slice()
+        ));
+    }
+    Ok(())
+}
+
+impl Core {
+    /// Commands at one sample, `h` seconds after the previous one (`None`
+    /// at the first), advancing the memory in `self`.
+    pub fn sample(
+        &mut self,
+        p: &Params,
+        vehicle: &Vehicle,
+        table: &SurfaceTable,
+        i: &Inputs,
+        h: Option<f64>,
+    ) -> Result<Output, String> {
+        check(i)?;
+        let frame = SphereFrame::at(&i.position).expect("checked above");
+        let flow_speed = i.flow.norm();
+        let spool = *self
+            .spool
+            .get_or_insert_with(|| SpoolState::new(&p.spool, flow_speed));
+        if i.position.dot(&p.path.shape.centre()) <= 0.0 {
+            return Ok(self.safe_command(p, spool, i));
+        }
+
+        // Level 1 and lap bookkeeping.
+        let path = follow(&p.path, &i.position, &frame, self.last_s);
+        self.last_s = Some(path.s);
+        let laps = self.laps.get_or_insert_with(|| LapTracker::new(path.s));
+        let mut spool = spool;
+        if let Some(h) = h {
+            let step = laps.update(path.s, path.relocated, p.max_s_jump);
+            spool.record(&p.spool, step.s_prev, step.ds, h, self.last_flow_speed);
+            if let Some(valid) = step.completed {
+                spool.end_lap(&p.spool, valid);
+            }
+        }
+        let lap_count = laps.laps;
+        self.last_flow_speed = flow_speed;
+        self.spool = Some(spool);
+        let sc = spool.command(&p.spool, path.s, i.tether_length);
+
+        // Level 2.
+        let r = body_to_ground(i.euler[0], i.euler[1], i.euler[2]);
+        let y_k = r * V3::y();
+        let gamma = frame.velocity_angle(&i.velocity);
+        let xi = tangent_roll(&frame, &y_k);
+        let xi_rate = tangent_roll_rate(&frame, &y_k, &(r * i.rates), &i.velocity);
+        let xi_des = desired_tangent_roll(&p.roll, gamma, path.gamma_des);
+
+        // Level 3.
+        let m_des = self.moment.update(
+            &p.moment,
+            &MomentInputs {
+                xi,
+                xi_des,
+                xi_rate,
+                beta: i.beta,
+                h,
+                roll_saturated: self.saturated[0],
+                yaw_saturated: self.saturated[2],
+            },
+        );
+
+        // Level 4.
+        let v_app_body = r.transpose() * (i.flow - i.velocity);
+        let a = allocate(
+            vehicle,
+            table,
+            &v_app_body,
+            &m_des,
+            sc.elevator,
+            p.min_allocation_speed,
+        );
+        self.saturated = a.saturated;
+
+        Ok(Output {
+            deflections: a.deflections,
+            winch_speed: sc.winch_speed,
+            s: path.s,
+            laps: lap_count,
+            angle_error: path.angle_error,
+            gamma,
+            gamma_des: path.gamma_des,
+            xi,
+            xi_des,
+            moment_des: [m_des.x, m_des.y, m_des.z],
+            spool_width: spool.width,
+            spool_speed: spool.u_spool,
+            length_setpoint: sc.length_setpoint,
+            spool_mode: sc.mode,
+            allocation_solved: a.solved,
+            saturated: a.saturated,
+            safe_mode: false,
+        })
+    }
+
+    /// The kite is behind the winch (more than 90 deg from the centre of
+    /// the figure-8): no path to follow. Neutral surfaces with the
+    /// reel-out elevator, the winch held; the memory of the levels is reset
+    /// so that the path is searched globally once the kite is back, and the
+    /// lap in progress is not used for statistics.
+    fn safe_command(&mut self, p: &Params, spool: SpoolState, i: &Inputs) -> Output {
+        self.last_s = None;
+        self.moment = MomentState::default();
+        self.saturated = [false; 3];
+        if let Some(l) = self.laps.as_mut() {
+            l.invalidate();
+        }
+        Output {
+            deflections: [0.0, p.spool.elevator_out, 0.0],
+            winch_speed: 0.0,
+            laps: self.laps.map_or(0, |l| l.laps),
+            spool_width: spool.width,
+            spool_speed: spool.u_spool,
+            length_setpoint: i.tether_length,
+            angle_error: std::f64::consts::PI,
+            safe_mode: true,
+            ..Output::default()
+        }
+    }
+}

@@ -1,0 +1,73 @@
+//! The HTML fragment of the FMU's documentation/index.html.
+
+pub const HTML: &str = r#"
+<h2>KiteController</h2>
+<p>The hierarchical flight controller and the intra-cycle spooling controller of
+Reed et al., <i>Hierarchical Control Design and Performance Assessment of an Ocean Kite in a
+Turbulent Flow Environment</i>, section 4 (eq. 14-31). Inputs are plant outputs of the same
+names; outputs <code>ctrl.aileron</code>, <code>ctrl.elevator</code>, <code>ctrl.rudder</code> (rad)
+and <code>ctrl.winch_speed</code> (m/s, + = spool out) feed the plant.</p>
+
+<h3>Frames</h3>
+<p>Ground frame: origin at the winch, x downstream, z up. Body frame (that of the shared
+<code>kite-vehicle</code> model): x aft, y starboard, z up; attitude inputs are the z-y-x Euler
+angles, body to ground <code>R = Rz(yaw) Ry(pitch) Rx(roll)</code>. On the sphere of radius |x|:
+<code>u_lambda</code> (local east, increasing azimuth), <code>u_phi</code> (local north, increasing
+elevation), <code>u_r = u_lambda x u_phi</code> outward.</p>
+
+<h3>Flight controller</h3>
+<ol>
+<li><b>Path following.</b> Lemniscate of Booth on the sphere,
+<code>lambda = lambda0 + a sin(st)/(1 + (a/b)^2 cos^2 st)</code>,
+<code>phi = phi0 + (a/b)^2 sin(st) cos(st)/(1 + (a/b)^2 cos^2 st)</code>, <code>st = 2 pi s</code>
+for <code>path.mean_elevation &lt; 0</code>, else <code>2 pi (1 - s)</code>; <code>s</code> in [0, 1),
+one lap per unit, flown towards increasing <code>s</code>. <code>s*</code> (eq. 16) minimises the angle
+between the kite and <code>Gamma(s)</code>: sampled then golden-section search over
+<code>path.search_window</code> around the previous <code>s*</code> (so that the kite keeps its branch
+at the crossing), global search at the start and whenever that angle exceeds
+<code>path.relocate_angle</code>. <code>v_des = (1 - w) p_par + w p_perp</code>, <code>w =
+min(alpha, alpha0)/alpha0</code> (eq. 14, 15, 17); its velocity angle (eq. 18) is
+<code>path.gamma_des</code>.</li>
+<li><b>Tangent roll.</b> <code>xi</code> of eq. 19 (&gt; 0: starboard wing away from the winch);
+<code>xi_des = clamp(k_gamma wrap(gamma_des - gamma), xi_min, xi_max)</code>. With the lift pointing
+outward, <code>xi &gt; 0</code> turns the kite to port, i.e. increases <code>gamma</code>: this fixes
+the sign of eq. 20, which the paper writes for its own orientation of <code>xi</code>.</li>
+<li><b>Desired moments.</b> Roll: <code>M_x = -(kp e + ki &int;e + kd de/dt)</code>,
+<code>e = xi - xi_des</code>, the derivative taken on the measurement (<code>d xi/dt</code> from the
+body rates, no differencing delay) through a first-order filter (<code>tau</code>); yaw:
+<code>M_z = kp beta + ki &int;beta + kd d beta/dt</code> (backward difference, filtered). Integrals by
+conditional integration (frozen while the surface is saturated and the error would push it
+further) and clamped to <code>i_limit</code>. No pitch demand: the spooling mode sets the elevator.</li>
+<li><b>Control allocation</b> (eq. 21). <code>M = M_o + A delta</code> from the
+<code>kite-vehicle</code> surface model (the <code>vehicle.*</code> parameters and table, the same as
+the plant's by default) at the apparent flow <code>flow(CM) - v_kite</code> on every surface (angular
+rate neglected, as in the paper); <code>M_o</code> with the elevator at its commanded value; the roll
+and yaw rows are solved for aileron and rudder, each then clipped to its limit.</li>
+</ol>
+
+<h3>Spooling controller</h3>
+<p>Reel-in windows <code>[sc - s_w, sc + s_w]</code> and <code>[0.5 + sc - s_w, 0.5 + sc + s_w]</code>
+(eq. 29-30, <code>sc = spool.centre</code>), reel-out elsewhere, at <code>u_spool</code> =
+<code>spool.speed_fraction</code> times the last lap's mean flow speed at the kite (eq. 24). After every
+valid lap, <code>s_w</code> solves the net-zero constraint (eq. 28) with that lap's mean ds/dt in each
+of the five regions:
+<code>s_w = [sc/sd1 + 0.5/sd3 + (0.5 - sc)/sd5] / [1/sd1 + 2/sd2 + 2/sd3 + 2/sd4 + 1/sd5]</code>,
+clipped to [<code>spool.width_min</code>, <code>spool.width_max</code>]. The winch command is
+<code>&plusmn;u_spool + k_l (l_SP(s) - l_T)</code>, kept &ge; 0 while reeling out and &le; 0 while reeling in,
+with the set-point <code>l_SP</code> of eq. 31 around <code>spool.mean_length</code> (until the first valid
+lap: <code>spool.mean_length</code> itself). Elevator <code>spool.elevator_out</code> while reeling out
+(high angle of attack), <code>spool.elevator_in</code> while reeling in.</p>
+<p>Laps are counted at forward crossings of <code>s = 0</code> of the unwrapped <code>s*</code> (robust
+to the wrap and to a kite drifting back over it). A lap feeds the statistics only if flown in full
+with no relocation and no jump of <code>s*</code> above <code>path.max_jump</code>.</p>
+
+<h3>Sampling and bad input</h3>
+<p>The commands at a communication point depend directly on the inputs at that point (declared
+output dependencies): a master that sets the inputs and reads the outputs gets them with no delay;
+<code>fmi2DoStep</code> commits the sample and holds the commands over the step.
+Non-finite inputs are rejected by the FMI layer (<code>fmi2Error</code>); a tether length &le; 0 or a
+kite at the winch is <code>fmi2Error</code> naming the input. A kite more than 90 deg from the
+centre of the figure-8 (behind the winch) gets the documented safe command: aileron and rudder 0,
+the reel-out elevator, winch speed 0, <code>status.safe_mode</code> true, a warning in the log; the
+path is searched globally once it is back. Commands are never NaN.</p>
+"#;

@@ -1,0 +1,198 @@
+//! Geometry on the sphere of radius |x| around the winch (paper Fig. 1).
+//!
+//! Ground frame of INTERFACE.md: origin at the winch, x downstream, z up,
+//! y = z cross x. A kite position `x` has azimuth `lambda = atan2(y, x)` and
+//! elevation `phi = atan2(z, sqrt(x^2 + y^2))`. At `x` the sphere has the
+//! orthonormal frame
+//! - `u_r`: radially outward (the direction the lift of a kite flying
+//!   cross-current points to),
+//! - `u_lambda` ("local east"): direction of increasing azimuth,
+//! - `u_phi` ("local north"): direction of increasing elevation,
+//!
+//! with `u_lambda x u_phi = u_r`. The plane spanned by `u_lambda` and
+//! `u_phi` is the paper's *tangent plane*.
+
+use nalgebra::{Matrix3, Vector3};
+use std::f64::consts::PI;
+
+pub type V3 = Vector3<f64>;
+
+/// The local frame of the sphere at one position.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SphereFrame {
+    /// |x|, m.
+    pub radius: f64,
+    pub azimuth: f64,
+    pub elevation: f64,
+    pub u_r: V3,
+    pub u_lambda: V3,
+    pub u_phi: V3,
+}
+
+impl SphereFrame {
+    /// Frame at `x`; `None` at the origin, where it is undefined.
+    pub fn at(x: &V3) -> Option<SphereFrame> {
+        let radius = x.norm();
+        if !(radius > 0.0) || !radius.is_finite() {
+            return None;
+        }
+        let azimuth = x.y.atan2(x.x);
+        let elevation = x.z.atan2(x.x.hypot(x.y));
+        Some(Self::from_angles(radius, azimuth, elevation))
+    }
+
+    /// Frame at the point of spherical angles (`lambda`, `phi`).
+    pub fn from_angles(radius: f64, lambda: f64, phi: f64) -> SphereFrame {
+        let (sl, cl) = lambda.sin_cos();
+        let (sp, cp) = phi.sin_cos();
+        SphereFrame {
+            radius,
+            azimuth: lambda,
+            elevation: phi,
+            u_r: V3::new(cl * cp, sl * cp, sp),
+            u_lambda: V3::new(-sl, cl, 0.0),
+            u_phi: V3::new(-cl * sp, -sl * sp, cp),
+        }
+    }
+
+    /// Component of `v` in the tangent plane.
+    pub fn tangential(&self, v: &V3) -> V3 {
+        v - self.u_r * v.dot(&self.u_r)
+    }
+
+    /// Velocity angle gamma of `v` (paper eq. 18): the angle of its
+    /// tangent-plane component measured from local east towards local north.
+    /// The quadrant-correct form of `atan(v.u_phi / v.u_lambda)`.
+    pub fn velocity_angle(&self, v: &V3) -> f64 {
+        v.dot(&self.u_phi).atan2(v.dot(&self.u_lambda))
+    }
+}
+
+/// Angle between two vectors, robust near 0 and pi: `atan2(|a x b|, a.b)`.
+pub fn angle_between(a: &V3, b: &V3) -> f64 {
+    a.cross(b).norm().atan2(a.dot(b))
+}
+
+/// `x` wrapped into [-pi, pi).
+pub fn wrap_pi(x: f64) -> f64 {
+    (x + PI).rem_euclid(2.0 * PI) - PI
+}
+
+/// `x` wrapped into [0, 1).
+pub fn wrap_unit(x: f64) -> f64 {
+    let w = x.rem_euclid(1.0);
+    // rem_euclid can return exactly 1.0 for tiny negative x.
+    if w >= 1.0 {
+        0.0
+    } else {
+        w
+    }
+}
+
+/// `x` wrapped into [-0.5, 0.5): the shortest signed distance on a unit
+/// circle of path variable.
+pub fn wrap_half(x: f64) -> f64 {
+    (x + 0.5).rem_euclid(1.0) - 0.5
+}
+
+/// Rotation from the body frame to the ground frame for the plant's Euler
+/// angles (kite-vehicle body frame: x aft, y starboard, z up), the z-y-x
+/// sequence `R = Rz(yaw) * Ry(pitch) * Rx(roll)`: a body vector `b` is
+/// `R * b` in ground axes.
+pub fn body_to_ground(roll: f64, pitch: f64, yaw: f64) -> Matrix3<f64> {
+    let (sr, cr) = roll.sin_cos();
+    let (sp, cp) = pitch.sin_cos();
+    let (sy, cy) = yaw.sin_cos();
+    Matrix3::new(
+        cy * cp,
+        cy * sp * sr - sy * cr,
+        cy * sp * cr + sy * sr,
+        sy * cp,
+        sy * sp * sr + cy * cr,
+        sy * sp * cr - cy * sr,
+        -sp,
+        cp * sr,
+        cp * cr,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sphere_frame_is_orthonormal_and_right_handed() {
+        let x = V3::new(100.0, -30.0, 40.0);
+        let f = SphereFrame::at(&x).unwrap();
+        assert!((f.u_r - x / x.norm()).norm() < 1e-15);
+        assert!((f.u_lambda.cross(&f.u_phi) - f.u_r).norm() < 1e-15);
+        assert!(f.u_lambda.dot(&f.u_phi).abs() < 1e-15);
+        // u_lambda and u_phi are the derivatives of the position in lambda
+        // and phi (normalised).
+        let e = 1e-6;
+        let p = |l: f64, ph: f64| SphereFrame::from_angles(1.0, l, ph).u_r;
+        let dl = (p(f.azimuth + e, f.elevation) - p(f.azimuth - e, f.elevation)) / (2.0 * e);
+        let dp = (p(f.azimuth, f.elevation + e) - p(f.azimuth, f.elevation - e)) / (2.0 * e);
+        assert!((dl.normalize() - f.u_lambda).norm() < 1e-8);
+        assert!((dp.normalize() - f.u_phi).norm() < 1e-8);
+        assert!(SphereFrame::at(&V3::zeros()).is_none());
+    }
+
+    #[test]
+    fn velocity_angle_of_east_north_west() {
+        let f = SphereFrame::at(&V3::new(1.0, 0.0, 0.0)).unwrap();
+        assert!(f.velocity_angle(&V3::new(0.0, 1.0, 0.0)).abs() < 1e-15);
+        assert!((f.velocity_angle(&V3::new(0.0, 0.0, 1.0)) - PI / 2.0).abs() < 1e-15);
+        assert!((f.velocity_angle(&V3::new(0.0, -1.0, 0.0)).abs() - PI).abs() < 1e-15);
+    }
+
+    #[test]
+    fn wraps() {
+        assert!((wrap_pi(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-15);
+        assert_eq!(wrap_unit(-1e-18), 0.0);
+        assert!((wrap_unit(1.25) - 0.25).abs() < 1e-15);
+        assert!((wrap_half(0.01 - 0.98) - 0.03).abs() < 1e-12);
+        assert!((wrap_half(0.98 - 0.01) + 0.03).abs() < 1e-12);
+    }
+
+    #[test]
+    fn euler_rotation_is_orthonormal_and_follows_zyx() {
+        let r = body_to_ground(0.3, -0.2, 1.1);
+        assert!((r.transpose() * r - Matrix3::identity()).norm() < 1e-14);
+        assert!((r.determinant() - 1.0).abs() < 1e-14);
+        let rx = Matrix3::new(
+            1.0,
+            0.0,
+            0.0,
+            0.0,
+            0.3f64.cos(),
+            -0.3f64.sin(),
+            0.0,
+            0.3f64.sin(),
+            0.3f64.cos(),
+        );
+        let ry = Matrix3::new(
+            (-0.2f64).cos(),
+            0.0,
+            (-0.2f64).sin(),
+            0.0,
+            1.0,
+            0.0,
+            -(-0.2f64).sin(),
+            0.0,
+            (-0.2f64).cos(),
+        );
+        let rz = Matrix3::new(
+            1.1f64.cos(),
+            -1.1f64.sin(),
+            0.0,
+            1.1f64.sin(),
+            1.1f64.cos(),
+            0.0,
+            0.0,
+            0.0,
+            1.0,
+        );
+        assert!((r - rz * ry * rx).norm() < 1e-14);
+    }
+}

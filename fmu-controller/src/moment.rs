@@ -1,0 +1,112 @@
+//! Level 3, desired moments (the equation after paper eq. 20).
+//!
+//! - Roll: PID on the tangent-roll error `e_xi = xi - xi_des`, its
+//!   derivative taken on the measurement (`d xi / dt` from the body rates,
+//!   [`crate::roll::tangent_roll_rate`]), so that a step of `xi_des` gives
+//!   no derivative kick and the sampled loop has no differencing delay.
+//! - Pitch: no moment demand; the spooling mode sets the elevator
+//!   ([`crate::spool`]).
+//! - Yaw: PID on the side-slip angle `beta` with set-point 0.
+//!
+//! Moments are about the CM in the kite-vehicle body frame (x aft,
+//! y starboard, z up): `M_x > 0` lifts the starboard wing (raises `xi`),
+//! `M_z > 0` swings the nose to port, which turns the kite into a flow
+//! coming from port (`beta > 0`). Hence `M_x = -PID(e_xi)` and
+//! `M_z = +PID(beta)`; the paper's signs assume its own axes.
+
+use crate::geometry::V3;
+use crate::pid::{PidGains, PidState};
+use serde::{Deserialize, Serialize};
+
+/// Tuning of level 3 (parameters `moment.roll.*`, `moment.yaw.*`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MomentParams {
+    pub roll: PidGains,
+    pub yaw: PidGains,
+}
+
+/// Memory of level 3.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct MomentState {
+    pub roll: PidState,
+    pub yaw: PidState,
+}
+
+/// What level 3 reads at one sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MomentInputs {
+    pub xi: f64,
+    pub xi_des: f64,
+    pub xi_rate: f64,
+    pub beta: f64,
+    /// Time since the previous sample, s.
+    pub h: Option<f64>,
+    /// The aileron / rudder was saturated at the previous sample.
+    pub roll_saturated: bool,
+    pub yaw_saturated: bool,
+}
+
+impl MomentState {
+    /// Desired moment about the CM, body frame, N m (`y` component 0).
+    pub fn update(&mut self, p: &MomentParams, i: &MomentInputs) -> V3 {
+        let e_xi = i.xi - i.xi_des;
+        let roll = self
+            .roll
+            .update(&p.roll, e_xi, Some(i.xi_rate), i.h, i.roll_saturated);
+        let yaw = self.yaw.update(&p.yaw, i.beta, None, i.h, i.yaw_saturated);
+        V3::new(-roll, 0.0, yaw)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn params() -> MomentParams {
+        let g = |kp, kd| PidGains {
+            kp,
+            ki: 0.0,
+            kd,
+            tau: 0.0,
+            i_limit: 0.0,
+        };
+        MomentParams {
+            roll: g(630_254.0, 630_254.0),
+            yaw: g(5_729.6, 0.0),
+        }
+    }
+
+    #[test]
+    fn starboard_too_high_asks_for_a_starboard_down_moment() {
+        let mut s = MomentState::default();
+        let m = s.update(
+            &params(),
+            &MomentInputs {
+                xi: 0.1,
+                xi_des: 0.0,
+                xi_rate: 0.02,
+                beta: 0.0,
+                h: None,
+                roll_saturated: false,
+                yaw_saturated: false,
+            },
+        );
+        assert!((m.x + 630_254.0 * 0.12).abs() < 1e-6 && m.y == 0.0 && m.z == 0.0);
+    }
+
+    #[test]
+    fn side_slip_from_port_asks_for_nose_to_port() {
+        let mut s = MomentState::default();
+        let i = MomentInputs {
+            xi: 0.0,
+            xi_des: 0.0,
+            xi_rate: 0.0,
+            beta: 0.05,
+            h: None,
+            roll_saturated: false,
+            yaw_saturated: false,
+        };
+        let m = s.update(&params(), &i);
+        assert!((m.z - 5_729.6 * 0.05).abs() < 1e-9 && m.x == 0.0);
+    }
+}

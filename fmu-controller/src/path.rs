@@ -1,0 +1,378 @@
+//! Level 1, path following (paper eq. 14-17).
+//!
+//! The target path `Gamma(s)` is a Lemniscate of Booth drawn on the sphere
+//! of radius |x| (the kite's distance from the winch), parametrised by the
+//! path variable `s` in [0, 1) (one figure-8 lap per unit of `s`; the kite
+//! flies towards increasing `s`). With `st = 2 pi s` when the mean
+//! elevation `phi0` is negative (kite below a surface platform) and
+//! `st = 2 pi (1 - s)` otherwise (seabed deployment), and `k = (a/b)^2`:
+//!
+//! ```text
+//! lambda(st) = lambda0 + a sin(st) / (1 + k cos^2 st)
+//! phi(st)    = phi0 + k sin(st) cos(st) / (1 + k cos^2 st)
+//! Gamma(s)   = |x| [cos lambda cos phi, sin lambda cos phi, sin phi]
+//! ```
+//!
+//! so `s = 0` and `s = 0.5` are the crossing point at (`lambda0`, `phi0`)
+//! and `s = 0.25`, `0.75` the ends of the two lobes (azimuth `lambda0 +- a`).
+//!
+//! - `s*` (eq. 16) minimises the angle `alpha(s)` between `x` and
+//!   `Gamma(s)`: a bracketed golden-section search over a window centred on
+//!   the previous `s*` (so the kite stays on its branch where the two
+//!   branches of the figure-8 cross), and a global search over the whole
+//!   path at the start and whenever the kite is lost (`alpha` above the
+//!   relocation angle).
+//! - `p_perp` (eq. 14): unit vector in the tangent plane at `x` towards
+//!   `Gamma(s*)`; `p_par` (eq. 15): unit tangent `dGamma/ds` at `s*`.
+//! - `v_des` (eq. 17): `(1 - w) p_par + w p_perp` with
+//!   `w = min(alpha(s*), alpha_0) / alpha_0`; its velocity angle
+//!   `gamma(v_des)` (eq. 18) is the output of this level.
+
+use crate::geometry::{angle_between, wrap_unit, SphereFrame, V3};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// The figure-8 (parameters `path.a`, `path.b`, `path.mean_elevation`,
+/// `path.mean_azimuth`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Lemniscate {
+    pub a: f64,
+    pub b: f64,
+    /// phi0, rad.
+    pub mean_elevation: f64,
+    /// lambda0, rad.
+    pub mean_azimuth: f64,
+}
+
+/// Spherical angles of the path and their derivatives in `s`.
+struct Angles {
+    lambda: f64,
+    phi: f64,
+    dlambda: f64,
+    dphi: f64,
+}
+
+impl Lemniscate {
+    fn angles(&self, s: f64) -> Angles {
+        let (st, dst) = if self.mean_elevation < 0.0 {
+            (2.0 * PI * s, 2.0 * PI)
+        } else {
+            (2.0 * PI * (1.0 - s), -2.0 * PI)
+        };
+        let k = (self.a / self.b).powi(2);
+        let (sn, cs) = st.sin_cos();
+        let d = 1.0 + k * cs * cs;
+        let dd = -2.0 * k * sn * cs;
+        Angles {
+            lambda: self.mean_azimuth + self.a * sn / d,
+            phi: self.mean_elevation + k * sn * cs / d,
+            dlambda: dst * self.a * (cs * d - sn * dd) / (d * d),
+            dphi: dst * k * ((cs * cs - sn * sn) * d - sn * cs * dd) / (d * d),
+        }
+    }
+
+    /// Unit direction of `Gamma(s)` (the point on the unit sphere).
+    pub fn direction(&self, s: f64) -> V3 {
+        let a = self.angles(s);
+        SphereFrame::from_angles(1.0, a.lambda, a.phi).u_r
+    }
+
+    /// `Gamma(s)` on the sphere of radius `radius`.
+    pub fn point(&self, s: f64, radius: f64) -> V3 {
+        radius * self.direction(s)
+    }
+
+    /// `dGamma/ds` on the sphere of radius `radius`.
+    pub fn tangent(&self, s: f64, radius: f64) -> V3 {
+        let a = self.angles(s);
+        let f = SphereFrame::from_angles(radius, a.lambda, a.phi);
+        radius * (f.u_lambda * a.phi.cos() * a.dlambda + f.u_phi * a.dphi)
+    }
+
+    /// Centre of the figure-8 (unit vector).
+    pub fn centre(&self) -> V3 {
+        SphereFrame::from_angles(1.0, self.mean_azimuth, self.mean_elevation).u_r
+    }
+
+    /// alpha(s) of eq. 16: the angle between `x` and `Gamma(s)`.
+    pub fn angle_to(&self, x: &V3, s: f64) -> f64 {
+        angle_between(x, &self.direction(s))
+    }
+
+    /// Minimise alpha over the window `[centre - width/2, centre + width/2]`
+    /// (wrapped): `samples` evenly spaced evaluations pick the best sample,
+    /// then a golden-section search on the bracket of its two neighbours.
+    /// The sampling makes the search safe where alpha has several minima in
+    /// the window; the bracket is then unimodal for any sensible spacing.
+    /// Returns `(s*, alpha(s*))`.
+    pub fn closest(&self, x: &V3, centre: f64, width: f64, samples: usize) -> (f64, f64) {
+        let n = samples.max(3);
+        let lo = centre - 0.5 * width;
+        let step = width / (n - 1) as f64;
+        let f = |s: f64| self.angle_to(x, s);
+        let (mut best, mut best_f) = (0, f64::INFINITY);
+        for i in 0..n {
+            let fi = f(lo + i as f64 * step);
+            if fi < best_f {
+                (best, best_f) = (i, fi);
+            }
+        }
+        let a = lo + best.saturating_sub(1) as f64 * step;
+        let b = lo + (best + 1).min(n - 1) as f64 * step;
+        let (s, fs) = golden_section(f, a, b, 1e-10);
+        if fs < best_f {
+            (wrap_unit(s), fs)
+        } else {
+            (wrap_unit(lo + best as f64 * step), best_f)
+        }
+    }
+}
+
+/// Minimum of `f` on `[a, b]` by golden-section search to an interval of
+/// `tol`; returns `(x, f(x))`.
+fn golden_section(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, tol: f64) -> (f64, f64) {
+    let r = 0.5 * (5f64.sqrt() - 1.0);
+    let mut c = b - r * (b - a);
+    let mut d = a + r * (b - a);
+    let (mut fc, mut fd) = (f(c), f(d));
+    while (b - a).abs() > tol {
+        if fc < fd {
+            (b, d, fd) = (d, c, fc);
+            c = b - r * (b - a);
+            fc = f(c);
+        } else {
+            (a, c, fc) = (c, d, fd);
+            d = a + r * (b - a);
+            fd = f(d);
+        }
+    }
+    let x = 0.5 * (a + b);
+    (x, f(x))
+}
+
+/// Tuning of level 1 (parameters `path.*`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PathParams {
+    pub shape: Lemniscate,
+    /// alpha_0 of eq. 17, rad.
+    pub alpha0: f64,
+    /// Width in `s` of the local search window around the last `s*`.
+    pub search_window: f64,
+    /// alpha above which a global search relocates `s*`, rad.
+    pub relocate_angle: f64,
+}
+
+/// Samples of the local and of the global search (spacing 0.025 over the
+/// default window of 0.5 and 0.01 over the whole path: both far finer than
+/// the lobes of the figure-8, so each bracket holds one minimum).
+const LOCAL_SAMPLES: usize = 21;
+const GLOBAL_SAMPLES: usize = 101;
+
+/// Result of level 1 at one position.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PathCommand {
+    /// s*, in [0, 1).
+    pub s: f64,
+    /// alpha(s*), rad.
+    pub angle_error: f64,
+    /// Whether a global search set `s*`.
+    pub relocated: bool,
+    pub p_perp: V3,
+    pub p_par: V3,
+    /// Desired velocity direction of eq. 17 (not normalised).
+    pub v_des: V3,
+    /// gamma(v_des), rad.
+    pub gamma_des: f64,
+}
+
+/// `s*`: local search around `last` unless there is none or the kite is
+/// lost, then the global minimum (taken only if it is better).
+pub fn closest_point(p: &PathParams, x: &V3, last: Option<f64>) -> (f64, f64, bool) {
+    let global = || p.shape.closest(x, 0.5, 1.0, GLOBAL_SAMPLES);
+    match last {
+        None => {
+            let (s, a) = global();
+            (s, a, true)
+        }
+        Some(prev) => {
+            let (s, a) = p.shape.closest(x, prev, p.search_window, LOCAL_SAMPLES);
+            if a <= p.relocate_angle {
+                return (s, a, false);
+            }
+            let (sg, ag) = global();
+            if ag < a {
+                (sg, ag, true)
+            } else {
+                (s, a, false)
+            }
+        }
+    }
+}
+
+/// Level 1 at position `x` (ground frame) given the previous `s*`.
+pub fn follow(p: &PathParams, x: &V3, frame: &SphereFrame, last: Option<f64>) -> PathCommand {
+    let (s, angle_error, relocated) = closest_point(p, x, last);
+    let r = frame.radius;
+    let p_par = p.shape.tangent(s, r).normalize();
+    let towards = frame.tangential(&(p.shape.point(s, r) - x));
+    // On the path the perpendicular direction is undefined, and its weight
+    // in eq. 17 is zero anyway.
+    let p_perp = if towards.norm() > 1e-9 * r {
+        towards.normalize()
+    } else {
+        p_par
+    };
+    let w = angle_error.min(p.alpha0) / p.alpha0;
+    let v_des = (1.0 - w) * p_par + w * p_perp;
+    PathCommand {
+        s,
+        angle_error,
+        relocated,
+        p_perp,
+        p_par,
+        v_des,
+        gamma_des: frame.velocity_angle(&v_des),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn params(phi0: f64) -> PathParams {
+        PathParams {
+            shape: Lemniscate {
+                a: 0.8,
+                b: 1.6,
+                mean_elevation: phi0,
+                mean_azimuth: 0.1,
+            },
+            alpha0: 6f64.to_radians(),
+            search_window: 0.5,
+            relocate_angle: 10f64.to_radians(),
+        }
+    }
+
+    #[test]
+    fn shape_matches_the_reference_extents() {
+        let p = params(0.3).shape;
+        let f = |s: f64| SphereFrame::at(&p.direction(s)).unwrap();
+        // Crossing point at s = 0 and 0.5, lobe ends at 0.25 and 0.75.
+        for s in [0.0, 0.5] {
+            assert!((f(s).azimuth - 0.1).abs() < 1e-12 && (f(s).elevation - 0.3).abs() < 1e-12);
+        }
+        let ends = [f(0.25).azimuth - 0.1, f(0.75).azimuth - 0.1];
+        assert!((ends[0].abs() - 0.8).abs() < 1e-12 && (ends[0] + ends[1]).abs() < 1e-12);
+        // Elevation extent: k sin cos / (1 + k cos^2), max over st.
+        let max_phi = (0..10_000)
+            .map(|i| f(i as f64 / 10_000.0).elevation - 0.3)
+            .fold(0.0, f64::max);
+        assert!((max_phi - 0.1118).abs() < 1e-3, "{max_phi}");
+    }
+
+    #[test]
+    fn tangent_is_the_derivative_of_the_point() {
+        for phi0 in [0.3, -0.2] {
+            let p = params(phi0).shape;
+            for i in 0..40 {
+                let s = i as f64 / 40.0;
+                let e = 1e-6;
+                let fd = (p.point(s + e, 125.0) - p.point(s - e, 125.0)) / (2.0 * e);
+                assert!(
+                    (fd - p.tangent(s, 125.0)).norm() < 1e-5 * fd.norm(),
+                    "s = {s}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn direction_of_travel_follows_the_reference_convention() {
+        // Seabed (phi0 > 0): st = 2 pi (1 - s), so just after s = 0 the
+        // azimuth decreases; below a platform (phi0 < 0) it increases.
+        let up = params(0.3).shape;
+        let down = params(-0.3).shape;
+        assert!(up.tangent(0.0, 1.0).y < 0.0 && down.tangent(0.0, 1.0).y > 0.0);
+    }
+
+    #[test]
+    fn closest_point_finds_the_foot_of_an_offset_point() {
+        let p = params(0.3);
+        for i in 0..20 {
+            let s0 = (i as f64 + 0.3) / 20.0;
+            // Offset the path point along the path normal on the sphere.
+            let g = p.shape.direction(s0);
+            let t = p.shape.tangent(s0, 1.0).normalize();
+            let n = g.cross(&t);
+            let x = 125.0 * (g + 0.01 * n).normalize();
+            let (s, a, relocated) = closest_point(&p, &x, Some(wrap_unit(s0 + 0.1)));
+            assert!(!relocated);
+            let ds = crate::geometry::wrap_half(s - s0).abs();
+            assert!(ds < 1e-4, "s0 = {s0}: s* = {s}");
+            assert!((a - 0.01f64.atan()).abs() < 1e-4, "alpha = {a}");
+        }
+    }
+
+    #[test]
+    fn local_search_keeps_the_branch_at_the_crossing() {
+        let p = params(0.3);
+        // Exactly at the crossing, s = 0 and s = 0.5 are both exact: the
+        // previous s* decides.
+        let x = 125.0 * p.shape.centre();
+        let (s, _, _) = closest_point(&p, &x, Some(0.49));
+        assert!((s - 0.5).abs() < 1e-4, "{s}");
+        let (s, _, _) = closest_point(&p, &x, Some(0.98));
+        assert!(crate::geometry::wrap_half(s).abs() < 1e-4, "{s}");
+    }
+
+    #[test]
+    fn lost_kite_is_relocated_by_the_global_search() {
+        let p = params(0.3);
+        // Near the lobe end at s = 0.75, but the last s* is at 0.25.
+        let x = 125.0 * p.shape.direction(0.75);
+        let (s, a, relocated) = closest_point(&p, &x, Some(0.25));
+        assert!(relocated && (s - 0.75).abs() < 1e-4 && a < 1e-6, "{s} {a}");
+    }
+
+    #[test]
+    fn on_the_path_v_des_is_the_tangent() {
+        let p = params(0.3);
+        let s0 = 0.1;
+        let x = p.shape.point(s0, 125.0);
+        let f = SphereFrame::at(&x).unwrap();
+        let c = follow(&p, &x, &f, Some(s0));
+        assert!(c.angle_error < 1e-6);
+        let t = p.shape.tangent(s0, 125.0).normalize();
+        assert!((c.v_des.normalize() - t).norm() < 1e-4);
+        assert!((c.gamma_des - f.velocity_angle(&t)).abs() < 1e-4);
+    }
+
+    #[test]
+    fn far_off_the_path_v_des_points_at_the_closest_point() {
+        let p = params(0.3);
+        // 20 deg above the crossing point: farther than alpha_0 from
+        // everything, so v_des = p_perp: straight towards Gamma(s*).
+        let x = 125.0 * SphereFrame::from_angles(1.0, 0.1, 0.3 + 0.35).u_r;
+        let f = SphereFrame::at(&x).unwrap();
+        let c = follow(&p, &x, &f, None);
+        assert!(c.angle_error > p.alpha0);
+        assert!((c.v_des - c.p_perp).norm() < 1e-12);
+        let towards = f.tangential(&(p.shape.point(c.s, 125.0) - x)).normalize();
+        assert!((c.p_perp - towards).norm() < 1e-12);
+        // Gamma(s*) lies below: the desired course points south-ish.
+        assert!(c.gamma_des < 0.0);
+    }
+
+    #[test]
+    fn halfway_inside_alpha0_the_weights_are_equal() {
+        let p = params(0.3);
+        let s0 = 0.4;
+        let g = p.shape.direction(s0);
+        let n = g.cross(&p.shape.tangent(s0, 1.0).normalize());
+        let x = 125.0 * (g + (0.5 * p.alpha0).tan() * n).normalize();
+        let f = SphereFrame::at(&x).unwrap();
+        let c = follow(&p, &x, &f, Some(s0));
+        assert!((c.angle_error - 0.5 * p.alpha0).abs() < 1e-6);
+        assert!((c.v_des - 0.5 * (c.p_par + c.p_perp)).norm() < 1e-6);
+    }
+}

@@ -1,0 +1,195 @@
+//! The FMU through the FMI layer (`Local`: the C entry points' code path).
+
+use fmi_export::local::Local;
+use fmi_export::Status;
+use fmu_controller::path::Lemniscate;
+use fmu_controller::KiteController;
+use std::path::{Path, PathBuf};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
+}
+
+fn controller() -> Local<KiteController> {
+    Local::new("ctrl", Some(&root().join("data/kite")))
+}
+
+const OUTPUTS: [&str; 4] = [
+    "ctrl.aileron",
+    "ctrl.elevator",
+    "ctrl.rudder",
+    "ctrl.winch_speed",
+];
+
+fn commands(c: &mut Local<KiteController>) -> [f64; 4] {
+    OUTPUTS.map(|n| c.get_real(n).unwrap())
+}
+
+/// A kite on the default path at `s`, flying along it at 8 m/s in a
+/// 1.43 m/s flow, its lift outward, wings level in the tangent plane.
+fn set_on_path(c: &mut Local<KiteController>, s: f64) {
+    let shape = Lemniscate {
+        a: 0.8,
+        b: 1.6,
+        mean_elevation: 0.3,
+        mean_azimuth: 0.0,
+    };
+    let x = shape.point(s, 125.0);
+    let t = shape.tangent(s, 125.0).normalize();
+    let v = 8.0 * t;
+    // Body axes: x aft = -t, z up = outward, y = z x x; z-y-x Euler angles
+    // of R = [x y z].
+    let z = x.normalize();
+    let xa = -t;
+    let y = z.cross(&xa);
+    let (pitch, roll, yaw) = ((-xa.z).asin(), y.z.atan2(z.z), xa.y.atan2(xa.x));
+    let vals = [
+        ("kite.x", x.x),
+        ("kite.y", x.y),
+        ("kite.z", x.z),
+        ("kite.vx", v.x),
+        ("kite.vy", v.y),
+        ("kite.vz", v.z),
+        ("kite.roll", roll),
+        ("kite.pitch", pitch),
+        ("kite.yaw", yaw),
+        ("kite.flow_u", 1.43),
+        ("tether.length", 125.0),
+    ];
+    for (n, val) in vals {
+        c.set_real(n, val).unwrap();
+    }
+}
+
+#[test]
+fn committed_model_description_matches() {
+    fmi_export::check_committed_model_description::<KiteController>(&root()).unwrap();
+}
+
+#[test]
+fn defaults_initialise_to_finite_commands() {
+    let mut c = controller();
+    c.init(0.0).unwrap();
+    assert!(commands(&mut c).iter().all(|x| x.is_finite()));
+    // Start values: kite at rest at the figure-8's centre, no flow: no
+    // authority, neutral surfaces.
+    assert!(!c.get_boolean("alloc.solved").unwrap());
+    assert_eq!(c.get_real("ctrl.aileron").unwrap(), 0.0);
+}
+
+#[test]
+fn flying_on_the_path_gives_commands_without_delay_and_reads_are_repeatable() {
+    let mut c = controller();
+    c.init(0.0).unwrap();
+    set_on_path(&mut c, 0.1);
+    let first = commands(&mut c);
+    assert_eq!(
+        first,
+        commands(&mut c),
+        "reading twice must not advance the controller"
+    );
+    assert!(c.get_boolean("alloc.solved").unwrap());
+    assert!((c.get_real("path.s").unwrap() - 0.1).abs() < 1e-4);
+    assert!(c.get_real("path.angle_error").unwrap() < 1e-5);
+    // s = 0.1 is reel-out: positive winch speed, reel-out elevator 0.
+    assert_eq!(c.get_integer("spool.mode").unwrap(), 1);
+    assert_eq!(first[1], 0.0);
+    assert!(first[3] > 0.0);
+    // Move to the reel-in window: the commands follow at once.
+    c.step(0.0, 0.01).unwrap();
+    set_on_path(&mut c, 0.25);
+    assert_eq!(c.get_integer("spool.mode").unwrap(), -1);
+    assert!((c.get_real("ctrl.elevator").unwrap() - 23f64.to_radians()).abs() < 1e-12);
+    assert!(c.get_real("ctrl.winch_speed").unwrap() < 0.0);
+}
+
+#[test]
+fn fmu_state_round_trip_continues_identically() {
+    let mut c = controller();
+    c.init(0.0).unwrap();
+    set_on_path(&mut c, 0.1);
+    c.step(0.0, 0.01).unwrap();
+    let saved = c.serialize_state().unwrap();
+    let run = |c: &mut Local<KiteController>| {
+        for k in 1..50 {
+            set_on_path(c, 0.1 + 0.0002 * k as f64);
+            c.step(0.01 * k as f64, 0.01).unwrap();
+        }
+        commands(c)
+    };
+    let a = run(&mut c);
+    c.restore_state(&saved).unwrap();
+    assert_eq!(run(&mut c), a);
+}
+
+#[test]
+fn zero_tether_length_is_an_error_naming_it() {
+    let mut c = controller();
+    c.init(0.0).unwrap();
+    set_on_path(&mut c, 0.1);
+    c.set_real("tether.length", 0.0).unwrap();
+    let e = c.step(0.0, 0.01).unwrap_err();
+    assert_eq!(e.status, Status::Error);
+    assert!(e.message.contains("tether.length"), "{}", e.message);
+}
+
+#[test]
+fn nan_state_is_rejected_by_the_layer() {
+    let mut c = controller();
+    c.init(0.0).unwrap();
+    let e = c.set_real("kite.vx", f64::NAN).unwrap_err();
+    assert_eq!(e.status, Status::Error);
+    assert!(commands(&mut c).iter().all(|x| x.is_finite()));
+}
+
+#[test]
+fn kite_at_the_winch_is_an_error() {
+    let mut c = controller();
+    c.init(0.0).unwrap();
+    for n in ["kite.x", "kite.y", "kite.z"] {
+        c.set_real(n, 0.0).unwrap();
+    }
+    let e = c.step(0.0, 0.01).unwrap_err();
+    assert!(e.message.contains("kite.x/y/z"), "{}", e.message);
+}
+
+#[test]
+fn kite_behind_the_winch_gets_the_safe_command_then_recovers() {
+    let mut c = controller();
+    c.init(0.0).unwrap();
+    set_on_path(&mut c, 0.1);
+    c.step(0.0, 0.01).unwrap();
+    // Upstream of the winch: more than 90 deg from the figure-8's centre.
+    c.set_real("kite.x", -50.0).unwrap();
+    c.set_real("kite.z", 10.0).unwrap();
+    c.step(0.01, 0.01).unwrap();
+    assert!(c.get_boolean("status.safe_mode").unwrap());
+    assert_eq!(commands(&mut c), [0.0, 0.0, 0.0, 0.0]);
+    assert_eq!(c.get_integer("spool.mode").unwrap(), 0);
+    assert!(c.messages().iter().any(|m| m.contains("behind the winch")));
+    // Back on the path elsewhere: found by the global search.
+    set_on_path(&mut c, 0.6);
+    c.step(0.02, 0.01).unwrap();
+    assert!(!c.get_boolean("status.safe_mode").unwrap());
+    assert!((c.get_real("path.s").unwrap() - 0.6).abs() < 1e-4);
+}
+
+#[test]
+fn bad_parameters_are_errors_naming_them() {
+    let mut c = controller();
+    c.set_real("spool.centre", 0.6).unwrap();
+    let e = c.init(0.0).unwrap_err();
+    assert!(e.message.contains("spool.centre"), "{}", e.message);
+    let mut c = controller();
+    c.set_string("vehicle.surface_table", "/nonexistent/table.csv")
+        .unwrap();
+    let e = c.init(0.0).unwrap_err();
+    assert!(
+        e.message.contains("vehicle.surface_table") && e.message.contains("nonexistent"),
+        "{}",
+        e.message
+    );
+}
