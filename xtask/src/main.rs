@@ -37,6 +37,8 @@ fn fmus() -> Vec<Fmu> {
     let mut v = Vec::new();
     #[cfg(feature = "fmu-testmodel")]
     v.push(fmu!("fmu-testmodel", fmu_testmodel::MassSpringDamper));
+    #[cfg(feature = "fmu-flow")]
+    v.push(fmu!("fmu-flow", fmu_flow::OceanFlow));
     #[cfg(feature = "fmu-controller")]
     v.push(fmu!("fmu-controller", fmu_controller::KiteController));
     v
