@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KiteController" guid="{5d4eadb2-5163-59e1-3eb2-97157a08d833}" description="Hierarchical flight controller (path following, tangent roll, desired moments, control allocation) and intra-cycle spooling controller of the ocean kite (Reed et al., section 4, eq. 14-31)" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KiteController" guid="{300ee548-ef99-d011-9059-a73fb68a922f}" description="Hierarchical flight controller (path following, tangent roll, desired moments, control allocation) and intra-cycle spooling controller of the ocean kite (Reed et al., section 4, eq. 14-31)" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KiteController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -156,15 +156,15 @@
       <Real unit="kg/m3" start="1000.0"/>
     </ScalarVariable>
     <!-- 34 -->
-    <ScalarVariable name="vehicle.portWing.x" valueReference="33" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.portWing.ac_x" valueReference="33" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.44372"/>
     </ScalarVariable>
     <!-- 35 -->
-    <ScalarVariable name="vehicle.portWing.y" valueReference="34" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.portWing.ac_y" valueReference="34" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-2.5"/>
     </ScalarVariable>
     <!-- 36 -->
-    <ScalarVariable name="vehicle.portWing.z" valueReference="35" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.portWing.ac_z" valueReference="35" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0873"/>
     </ScalarVariable>
     <!-- 37 -->
@@ -176,15 +176,15 @@
       <Real unit="m2" start="10.0"/>
     </ScalarVariable>
     <!-- 39 -->
-    <ScalarVariable name="vehicle.stbdWing.x" valueReference="38" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.stbdWing.ac_x" valueReference="38" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.44372"/>
     </ScalarVariable>
     <!-- 40 -->
-    <ScalarVariable name="vehicle.stbdWing.y" valueReference="39" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.stbdWing.ac_y" valueReference="39" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="2.5"/>
     </ScalarVariable>
     <!-- 41 -->
-    <ScalarVariable name="vehicle.stbdWing.z" valueReference="40" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.stbdWing.ac_z" valueReference="40" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0873"/>
     </ScalarVariable>
     <!-- 42 -->
@@ -196,15 +196,15 @@
       <Real unit="m2" start="10.0"/>
     </ScalarVariable>
     <!-- 44 -->
-    <ScalarVariable name="vehicle.hStab.x" valueReference="43" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.hStab.ac_x" valueReference="43" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="6.125"/>
     </ScalarVariable>
     <!-- 45 -->
-    <ScalarVariable name="vehicle.hStab.y" valueReference="44" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.hStab.ac_y" valueReference="44" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 46 -->
-    <ScalarVariable name="vehicle.hStab.z" valueReference="45" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.hStab.ac_z" valueReference="45" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 47 -->
@@ -216,15 +216,15 @@
       <Real unit="m2" start="10.0"/>
     </ScalarVariable>
     <!-- 49 -->
-    <ScalarVariable name="vehicle.vStab.x" valueReference="48" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.vStab.ac_x" valueReference="48" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="6.40295"/>
     </ScalarVariable>
     <!-- 50 -->
-    <ScalarVariable name="vehicle.vStab.y" valueReference="49" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.vStab.ac_y" valueReference="49" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 51 -->
-    <ScalarVariable name="vehicle.vStab.z" valueReference="50" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.vStab.ac_z" valueReference="50" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.0"/>
     </ScalarVariable>
     <!-- 52 -->
@@ -236,19 +236,19 @@
       <Real unit="m2" start="10.0"/>
     </ScalarVariable>
     <!-- 54 -->
-    <ScalarVariable name="vehicle.aileron.dcl_a2" valueReference="53" description="dCL = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.aileron.dCL_a2" valueReference="53" description="dCL = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-6.4e-8"/>
     </ScalarVariable>
     <!-- 55 -->
-    <ScalarVariable name="vehicle.aileron.dcl_a1" valueReference="54" description="dCL = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.aileron.dCL_a1" valueReference="54" description="dCL = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.018974"/>
     </ScalarVariable>
     <!-- 56 -->
-    <ScalarVariable name="vehicle.aileron.dcd_a2" valueReference="55" description="dCD = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.aileron.dCD_a2" valueReference="55" description="dCD = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="4.84e-5"/>
     </ScalarVariable>
     <!-- 57 -->
-    <ScalarVariable name="vehicle.aileron.dcd_a1" valueReference="56" description="dCD = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.aileron.dCD_a1" valueReference="56" description="dCD = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.00035"/>
     </ScalarVariable>
     <!-- 58 -->
@@ -256,19 +256,19 @@
       <Real unit="rad" start="0.5235987755982988"/>
     </ScalarVariable>
     <!-- 59 -->
-    <ScalarVariable name="vehicle.elevator.dcl_a2" valueReference="58" description="dCL = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.elevator.dCL_a2" valueReference="58" description="dCL = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="6.6e-9"/>
     </ScalarVariable>
     <!-- 60 -->
-    <ScalarVariable name="vehicle.elevator.dcl_a1" valueReference="59" description="dCL = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.elevator.dCL_a1" valueReference="59" description="dCL = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0084464"/>
     </ScalarVariable>
     <!-- 61 -->
-    <ScalarVariable name="vehicle.elevator.dcd_a2" valueReference="60" description="dCD = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.elevator.dCD_a2" valueReference="60" description="dCD = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1.758e-5"/>
     </ScalarVariable>
     <!-- 62 -->
-    <ScalarVariable name="vehicle.elevator.dcd_a1" valueReference="61" description="dCD = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.elevator.dCD_a1" valueReference="61" description="dCD = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.0007757"/>
     </ScalarVariable>
     <!-- 63 -->
@@ -276,19 +276,19 @@
       <Real unit="rad" start="0.5235987755982988"/>
     </ScalarVariable>
     <!-- 64 -->
-    <ScalarVariable name="vehicle.rudder.dcl_a2" valueReference="63" description="dCL = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.rudder.dCL_a2" valueReference="63" description="dCL = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- 65 -->
-    <ScalarVariable name="vehicle.rudder.dcl_a1" valueReference="64" description="dCL = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.rudder.dCL_a1" valueReference="64" description="dCL = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0038157"/>
     </ScalarVariable>
     <!-- 66 -->
-    <ScalarVariable name="vehicle.rudder.dcd_a2" valueReference="65" description="dCD = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.rudder.dCD_a2" valueReference="65" description="dCD = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1.178e-5"/>
     </ScalarVariable>
     <!-- 67 -->
-    <ScalarVariable name="vehicle.rudder.dcd_a1" valueReference="66" description="dCD = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.rudder.dCD_a1" valueReference="66" description="dCD = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- 68 -->
@@ -296,8 +296,8 @@
       <Real unit="rad" start="0.5235987755982988"/>
     </ScalarVariable>
     <!-- 69 -->
-    <ScalarVariable name="vehicle.surface_table" valueReference="68" description="lift/drag table of the four surfaces (CSV, format of data/kite/surfaces_avl.csv); empty = the FMU&apos;s resources/surfaces_avl.csv" causality="parameter" variability="fixed" initial="exact">
-      <String start=""/>
+    <ScalarVariable name="vehicle.surface_file" valueReference="68" description="lift/drag table of the four surfaces (CSV, format of data/kite/surfaces_avl.csv): a file name in the FMU&apos;s resources, or a path (the plant&apos;s rule for its parameter of this name)" causality="parameter" variability="fixed" initial="exact">
+      <String start="surfaces_avl.csv"/>
     </ScalarVariable>
     <!-- 70 -->
     <ScalarVariable name="kite.x" valueReference="69" description="kite centre of mass, ground frame" causality="input" variability="continuous">

@@ -347,21 +347,21 @@ impl Vars {
             SurfaceVars {
                 x: fixed(
                     d,
-                    &n("x"),
+                    &n("ac_x"),
                     ac.x,
                     "m",
                     "aerodynamic centre, body frame (x aft)",
                 ),
                 y: fixed(
                     d,
-                    &n("y"),
+                    &n("ac_y"),
                     ac.y,
                     "m",
                     "aerodynamic centre, body frame (y starboard)",
                 ),
                 z: fixed(
                     d,
-                    &n("z"),
+                    &n("ac_z"),
                     ac.z,
                     "m",
                     "aerodynamic centre, body frame (z up)",
@@ -394,14 +394,14 @@ impl Vars {
                 dcl: [
                     fixed(
                         d,
-                        &n("dcl_a2"),
+                        &n("dCL_a2"),
                         ci.dcl[0],
                         "1",
                         "dCL = a2 d^2 + a1 d (d in degrees): a2",
                     ),
                     fixed(
                         d,
-                        &n("dcl_a1"),
+                        &n("dCL_a1"),
                         ci.dcl[1],
                         "1",
                         "dCL = a2 d^2 + a1 d (d in degrees): a1",
@@ -410,14 +410,14 @@ impl Vars {
                 dcd: [
                     fixed(
                         d,
-                        &n("dcd_a2"),
+                        &n("dCD_a2"),
                         ci.dcd[0],
                         "1",
                         "dCD = a2 d^2 + a1 d (d in degrees): a2",
                     ),
                     fixed(
                         d,
-                        &n("dcd_a1"),
+                        &n("dCD_a1"),
                         ci.dcd[1],
                         "1",
                         "dCD = a2 d^2 + a1 d (d in degrees): a1",
@@ -432,7 +432,7 @@ impl Vars {
                 ),
             }
         });
-        let table = d.string("vehicle.surface_table").parameter("").description("lift/drag table of the four surfaces (CSV, format of data/kite/surfaces_avl.csv); empty = the FMU's resources/surfaces_avl.csv").build();
+        let table = d.string("vehicle.surface_file").parameter(TABLE_RESOURCE).description("lift/drag table of the four surfaces (CSV, format of data/kite/surfaces_avl.csv): a file name in the FMU's resources, or a path (the plant's rule for its parameter of this name)").build();
 
         let xyz = |d: &mut Declarations, p: &str, s: [f64; 3], unit: &str, text: &str| {
             ["x", "y", "z"]
@@ -615,16 +615,17 @@ impl Vars {
         Ok(v)
     }
 
-    /// The surface table named by `vehicle.surface_table` (or the
-    /// resource).
+    /// The surface table named by `vehicle.surface_file`: a name without a
+    /// directory is a file of the FMU's resources, anything else a path.
     pub fn load_table(&self, ctx: &Context) -> Result<SurfaceTable, String> {
-        let name = ctx.v.string(self.table).trim().to_string();
-        let path = if name.is_empty() {
-            ctx.resource(TABLE_RESOURCE)?
+        let name = ctx.v.string(self.table).to_string();
+        let path = if name.contains('/') || name.contains('\\') {
+            std::path::PathBuf::from(&name)
         } else {
-            std::path::PathBuf::from(name)
+            ctx.resource(&name)
+                .map_err(|e| format!("vehicle.surface_file = `{name}`: {e}"))?
         };
-        SurfaceTable::from_csv_path(&path).map_err(|e| format!("vehicle.surface_table: {e}"))
+        SurfaceTable::from_csv_path(&path).map_err(|e| format!("vehicle.surface_file: {e}"))
     }
 
     pub fn write_outputs(&self, ctx: &mut Context, o: &Output) {

@@ -184,11 +184,11 @@ fn bad_parameters_are_errors_naming_them() {
     let e = c.init(0.0).unwrap_err();
     assert!(e.message.contains("spool.centre"), "{}", e.message);
     let mut c = controller();
-    c.set_string("vehicle.surface_table", "/nonexistent/table.csv")
+    c.set_string("vehicle.surface_file", "/nonexistent/table.csv")
         .unwrap();
     let e = c.init(0.0).unwrap_err();
     assert!(
-        e.message.contains("vehicle.surface_table") && e.message.contains("nonexistent"),
+        e.message.contains("vehicle.surface_file") && e.message.contains("nonexistent"),
         "{}",
         e.message
     );
