@@ -1,0 +1,439 @@
+//! Loading an FMI 2.0 Co-Simulation FMU: unpack the zip into a temporary
+//! directory, read its modelDescription, load its binary with libloading, and
+//! drive instances through the C ABI.
+
+use crate::md::{self, ModelDescription};
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+pub const OK: c_int = 0;
+pub const WARNING: c_int = 1;
+pub const DISCARD: c_int = 2;
+pub const ERROR: c_int = 3;
+pub const FATAL: c_int = 4;
+pub const PENDING: c_int = 5;
+
+pub fn status_name(s: c_int) -> &'static str {
+    match s {
+        OK => "fmi2OK",
+        WARNING => "fmi2Warning",
+        DISCARD => "fmi2Discard",
+        ERROR => "fmi2Error",
+        FATAL => "fmi2Fatal",
+        PENDING => "fmi2Pending",
+        _ => "unknown status",
+    }
+}
+
+type Component = *mut c_void;
+type LoggerFn =
+    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, ...);
+
+#[repr(C)]
+struct CallbackFunctions {
+    logger: LoggerFn,
+    allocate_memory: unsafe extern "C" fn(usize, usize) -> *mut c_void,
+    free_memory: unsafe extern "C" fn(*mut c_void),
+    step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
+    component_environment: *mut c_void,
+}
+
+extern "C" {
+    fn kitesim_logger(
+        env: *mut c_void,
+        instance: *const c_char,
+        status: c_int,
+        category: *const c_char,
+        fmt: *const c_char,
+        ...
+    );
+    fn kitesim_calloc(n: usize, size: usize) -> *mut c_void;
+    fn kitesim_free(p: *mut c_void);
+}
+
+type Sink = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
+
+/// The component environment: its first field is the sink the C logger calls
+/// (layout shared with c/logger.c).
+#[repr(C)]
+struct LogEnv {
+    sink: Sink,
+    messages: Mutex<Vec<LogMessage>>,
+}
+
+#[derive(Clone, Debug)]
+pub struct LogMessage {
+    pub status: c_int,
+    pub category: String,
+    pub text: String,
+}
+
+unsafe extern "C" fn sink(
+    env: *mut c_void,
+    _instance: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    msg: *const c_char,
+) {
+    let env = &*(env as *const LogEnv);
+    let text = |p: *const c_char| {
+        if p.is_null() {
+            String::new()
+        } else {
+            CStr::from_ptr(p).to_string_lossy().into_owned()
+        }
+    };
+    if let Ok(mut m) = env.messages.lock() {
+        m.push(LogMessage {
+            status,
+            category: text(category),
+            text: text(msg),
+        });
+    }
+}
+
+macro_rules! fmi_functions {
+    ($($field:ident : $sym:literal : $ty:ty;)*) => {
+        /// The fmi2 entry points a co-simulation master calls.
+        struct Functions { $($field: $ty,)* }
+
+        impl Functions {
+            unsafe fn load(lib: &libloading::Library) -> Result<Self, String> {
+                Ok(Functions { $($field: *lib.get::<$ty>($sym.as_bytes())
+                    .map_err(|e| format!("binary lacks {}: {e}", $sym))?,)* })
+            }
+        }
+    };
+}
+
+fmi_functions! {
+    instantiate: "fmi2Instantiate": unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const CallbackFunctions, c_int, c_int) -> Component;
+    free_instance: "fmi2FreeInstance": unsafe extern "C" fn(Component);
+    set_debug_logging: "fmi2SetDebugLogging": unsafe extern "C" fn(Component, c_int, usize, *const *const c_char) -> c_int;
+    setup_experiment: "fmi2SetupExperiment": unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> c_int;
+    enter_init: "fmi2EnterInitializationMode": unsafe extern "C" fn(Component) -> c_int;
+    exit_init: "fmi2ExitInitializationMode": unsafe extern "C" fn(Component) -> c_int;
+    terminate: "fmi2Terminate": unsafe extern "C" fn(Component) -> c_int;
+    get_real: "fmi2GetReal": unsafe extern "C" fn(Component, *const u32, usize, *mut f64) -> c_int;
+    get_integer: "fmi2GetInteger": unsafe extern "C" fn(Component, *const u32, usize, *mut c_int) -> c_int;
+    get_boolean: "fmi2GetBoolean": unsafe extern "C" fn(Component, *const u32, usize, *mut c_int) -> c_int;
+    get_string: "fmi2GetString": unsafe extern "C" fn(Component, *const u32, usize, *mut *const c_char) -> c_int;
+    set_real: "fmi2SetReal": unsafe extern "C" fn(Component, *const u32, usize, *const f64) -> c_int;
+    set_integer: "fmi2SetInteger": unsafe extern "C" fn(Component, *const u32, usize, *const c_int) -> c_int;
+    set_boolean: "fmi2SetBoolean": unsafe extern "C" fn(Component, *const u32, usize, *const c_int) -> c_int;
+    set_string: "fmi2SetString": unsafe extern "C" fn(Component, *const u32, usize, *const *const c_char) -> c_int;
+    do_step: "fmi2DoStep": unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int;
+}
+
+/// One unpacked and loaded FMU; any number of instances may be made of it,
+/// from any thread (FMI 2.0 allows several instances per process unless
+/// canBeInstantiatedOnlyOncePerProcess, which the caller is told via `md`).
+pub struct Fmu {
+    pub path: PathBuf,
+    pub md: ModelDescription,
+    /// Unpacked content; removed when the Fmu is dropped.
+    dir: tempfile::TempDir,
+    f: Functions,
+    // Dropped last: the function pointers above point into it.
+    _lib: libloading::Library,
+}
+
+// SAFETY: the function table is plain code pointers; FMI 2.0 instances are
+// independent, and each Instance is used by one thread at a time.
+unsafe impl Send for Fmu {}
+unsafe impl Sync for Fmu {}
+
+impl Fmu {
+    /// Unpack and load `path`; every error names the file.
+    pub fn load(path: &Path) -> Result<Fmu, String> {
+        let err = |m: String| format!("{}: {m}", path.display());
+        let file = std::fs::File::open(path).map_err(|e| err(e.to_string()))?;
+        let mut zip =
+            zip::ZipArchive::new(file).map_err(|e| err(format!("not a valid FMU zip: {e}")))?;
+        let dir = tempfile::Builder::new()
+            .prefix("kitesim-fmu-")
+            .tempdir()
+            .map_err(|e| err(format!("cannot create a temporary directory: {e}")))?;
+        zip.extract(dir.path())
+            .map_err(|e| err(format!("cannot unpack: {e}")))?;
+        let xml_path = dir.path().join("modelDescription.xml");
+        let xml = std::fs::read_to_string(&xml_path)
+            .map_err(|e| err(format!("modelDescription.xml: {e}")))?;
+        let md = md::parse(&xml).map_err(|e| err(format!("modelDescription.xml {e}")))?;
+        let so = dir
+            .path()
+            .join("binaries")
+            .join(platform_dir())
+            .join(format!(
+                "{}{}",
+                md.model_identifier,
+                std::env::consts::DLL_SUFFIX
+            ));
+        if !so.exists() {
+            return Err(err(format!(
+                "no binary for this platform: {} missing",
+                so.strip_prefix(dir.path()).unwrap_or(&so).display()
+            )));
+        }
+        // SAFETY: loading an FMU binary runs its initialisers; that is what
+        // every FMI master does.
+        let lib = unsafe { libloading::Library::new(&so) }
+            .map_err(|e| err(format!("cannot load binary: {e}")))?;
+        let f = unsafe { Functions::load(&lib) }.map_err(err)?;
+        Ok(Fmu {
+            path: path.to_path_buf(),
+            md,
+            dir,
+            f,
+            _lib: lib,
+        })
+    }
+
+    pub fn resources_uri(&self) -> String {
+        url::Url::from_directory_path(self.dir.path().join("resources"))
+            .map(|u| u.to_string())
+            .unwrap_or_default()
+    }
+
+    /// Instantiate a Co-Simulation slave (not yet initialised).
+    pub fn instantiate(&self, name: &str) -> Result<Instance<'_>, String> {
+        let env = Box::new(LogEnv {
+            sink,
+            messages: Mutex::new(Vec::new()),
+        });
+        let callbacks = Box::new(CallbackFunctions {
+            logger: kitesim_logger,
+            allocate_memory: kitesim_calloc,
+            free_memory: kitesim_free,
+            step_finished: None,
+            component_environment: &*env as *const LogEnv as *mut c_void,
+        });
+        let cname = cstring(name)?;
+        let guid = cstring(&self.md.guid)?;
+        let res = cstring(&self.resources_uri())?;
+        // SAFETY: every pointer stays valid for the call; `callbacks` and
+        // `env` live in the Instance, as long as the component.
+        // loggingOn = 1: warnings and discards carry the reason for a stop
+        // (an FMU's default categories; our FMUs leave the call trace off).
+        let c = unsafe {
+            (self.f.instantiate)(
+                cname.as_ptr(),
+                1,
+                guid.as_ptr(),
+                res.as_ptr(),
+                &*callbacks,
+                0,
+                1,
+            )
+        };
+        let mut inst = Instance {
+            fmu: self,
+            c,
+            name: name.to_string(),
+            env,
+            _callbacks: callbacks,
+        };
+        if c.is_null() {
+            inst.c = std::ptr::null_mut();
+            return Err(format!(
+                "{name}: fmi2Instantiate failed{}",
+                inst.last_message_suffix()
+            ));
+        }
+        Ok(inst)
+    }
+}
+
+fn platform_dir() -> &'static str {
+    match (std::env::consts::OS, std::env::consts::ARCH) {
+        ("linux", "x86") => "linux32",
+        ("linux", _) => "linux64",
+        ("windows", "x86") => "win32",
+        ("windows", _) => "win64",
+        ("macos", _) => "darwin64",
+        _ => "unknown",
+    }
+}
+
+fn cstring(s: &str) -> Result<CString, String> {
+    CString::new(s).map_err(|_| format!("{s:?} contains a NUL byte"))
+}
+
+/// A failed FMI call: which function, status, and what the FMU logged.
+#[derive(Debug, Clone)]
+pub struct CallError {
+    pub status: c_int,
+    pub message: String,
+}
+
+impl std::fmt::Display for CallError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+pub struct Instance<'a> {
+    pub fmu: &'a Fmu,
+    c: Component,
+    pub name: String,
+    env: Box<LogEnv>,
+    _callbacks: Box<CallbackFunctions>,
+}
+
+// SAFETY: an instance is used by one thread at a time (FMI 2.0 allows that).
+unsafe impl Send for Instance<'_> {}
+
+impl Instance<'_> {
+    /// Messages logged since the last call, drained.
+    pub fn take_log(&self) -> Vec<LogMessage> {
+        self.env
+            .messages
+            .lock()
+            .map(|mut m| std::mem::take(&mut *m))
+            .unwrap_or_default()
+    }
+
+    fn last_message_suffix(&self) -> String {
+        let log = self.take_log();
+        match log
+            .iter()
+            .rev()
+            .find(|m| m.status >= WARNING)
+            .or(log.last())
+        {
+            Some(m) => format!(": {}", m.text),
+            None => String::new(),
+        }
+    }
+
+    fn check(&self, func: &str, status: c_int) -> Result<c_int, CallError> {
+        if status == OK || status == WARNING {
+            return Ok(status);
+        }
+        Err(CallError {
+            status,
+            message: format!(
+                "{}: {func} returned {}{}",
+                self.name,
+                status_name(status),
+                self.last_message_suffix()
+            ),
+        })
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), CallError> {
+        let s = unsafe {
+            (self.fmu.f.setup_experiment)(
+                self.c,
+                0,
+                0.0,
+                start,
+                stop.is_some() as c_int,
+                stop.unwrap_or(0.0),
+            )
+        };
+        self.check("fmi2SetupExperiment", s).map(drop)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<(), CallError> {
+        let s = unsafe { (self.fmu.f.enter_init)(self.c) };
+        self.check("fmi2EnterInitializationMode", s).map(drop)
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Result<(), CallError> {
+        let s = unsafe { (self.fmu.f.exit_init)(self.c) };
+        self.check("fmi2ExitInitializationMode", s).map(drop)
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool) -> Result<(), CallError> {
+        let s = unsafe { (self.fmu.f.set_debug_logging)(self.c, on as c_int, 0, std::ptr::null()) };
+        self.check("fmi2SetDebugLogging", s).map(drop)
+    }
+
+    /// fmi2DoStep; Ok(status) for OK/Warning, Err with the logged message
+    /// for Discard, Error, Fatal and Pending.
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<c_int, CallError> {
+        let s = unsafe { (self.fmu.f.do_step)(self.c, t, h, 1) };
+        self.check("fmi2DoStep", s)
+    }
+
+    pub fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<(), CallError> {
+        debug_assert_eq!(vr.len(), out.len());
+        let s = unsafe { (self.fmu.f.get_real)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
+        self.check("fmi2GetReal", s).map(drop)
+    }
+
+    pub fn set_real(&mut self, vr: &[u32], v: &[f64]) -> Result<(), CallError> {
+        debug_assert_eq!(vr.len(), v.len());
+        let s = unsafe { (self.fmu.f.set_real)(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) };
+        self.check("fmi2SetReal", s).map(drop)
+    }
+
+    pub fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<(), CallError> {
+        let s =
+            unsafe { (self.fmu.f.get_integer)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
+        self.check("fmi2GetInteger", s).map(drop)
+    }
+
+    pub fn set_integer(&mut self, vr: &[u32], v: &[i32]) -> Result<(), CallError> {
+        let s = unsafe { (self.fmu.f.set_integer)(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) };
+        self.check("fmi2SetInteger", s).map(drop)
+    }
+
+    /// fmi2Boolean is a C int; values are 0 or 1.
+    pub fn get_boolean(&mut self, vr: &[u32], out: &mut [i32]) -> Result<(), CallError> {
+        let s =
+            unsafe { (self.fmu.f.get_boolean)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
+        self.check("fmi2GetBoolean", s).map(drop)
+    }
+
+    pub fn set_boolean(&mut self, vr: &[u32], v: &[i32]) -> Result<(), CallError> {
+        let s = unsafe { (self.fmu.f.set_boolean)(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) };
+        self.check("fmi2SetBoolean", s).map(drop)
+    }
+
+    pub fn get_string(&mut self, vr: &[u32], out: &mut [String]) -> Result<(), CallError> {
+        let mut ptrs = vec![std::ptr::null::<c_char>(); vr.len()];
+        let s =
+            unsafe { (self.fmu.f.get_string)(self.c, vr.as_ptr(), vr.len(), ptrs.as_mut_ptr()) };
+        self.check("fmi2GetString", s)?;
+        for (o, p) in out.iter_mut().zip(ptrs) {
+            // SAFETY: FMI 2.0: the strings stay valid until the next call.
+            *o = if p.is_null() {
+                String::new()
+            } else {
+                unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+            };
+        }
+        Ok(())
+    }
+
+    pub fn set_string(&mut self, vr: &[u32], v: &[String]) -> Result<(), CallError> {
+        let cs: Vec<CString> = v
+            .iter()
+            .map(|s| cstring(s))
+            .collect::<Result<_, _>>()
+            .map_err(|message| CallError {
+                status: ERROR,
+                message,
+            })?;
+        let ptrs: Vec<*const c_char> = cs.iter().map(|c| c.as_ptr()).collect();
+        let s = unsafe { (self.fmu.f.set_string)(self.c, vr.as_ptr(), vr.len(), ptrs.as_ptr()) };
+        self.check("fmi2SetString", s).map(drop)
+    }
+
+    pub fn terminate(&mut self) -> Result<(), CallError> {
+        let s = unsafe { (self.fmu.f.terminate)(self.c) };
+        self.check("fmi2Terminate", s).map(drop)
+    }
+}
+
+impl Drop for Instance<'_> {
+    fn drop(&mut self) {
+        if !self.c.is_null() {
+            // SAFETY: the component came from this FMU's fmi2Instantiate.
+            unsafe { (self.fmu.f.free_instance)(self.c) };
+        }
+    }
+}

@@ -1,0 +1,508 @@
+//! The fixed-step co-simulation loop.
+//!
+//! # Ordering: Jacobi stepping from a consistent communication point
+//! At each communication point t_k every FMU holds its state at t_k. The
+//! master first resolves the coupled outputs at t_k in the dependency order
+//! of [`crate::system::Schedule`]: state-only outputs are read, fed to the
+//! inputs they connect to, then outputs with direct feedthrough from those
+//! inputs are read, and so on (for the kite: plant query points -> flow at
+//! those points -> plant; plant state -> controller commands -> plant). Then
+//! every FMU steps from t_k to t_k + h with its inputs held (zero-order
+//! hold), in any order, since no FMU sees another's t_{k+1} values.
+//!
+//! Why Jacobi and not Gauss-Seidel: (1) the result does not depend on the
+//! order of the FMUs, so a user's replacement controller or flow field sees
+//! exactly what ours saw; (2) each input is the source's value at the same
+//! instant t_k, which is what a sampled controller on real hardware sees;
+//! (3) Gauss-Seidel would buy nothing for this system: the flow FMU is an
+//! algebraic function of (t, position), resolved exactly at t_k by the
+//! feedthrough pass, and the controller is a sampled system by design; the
+//! only coupling Gauss-Seidel would tighten (controller seeing the plant's
+//! t_{k+1} state) changes the loop delay by one step, which the step study
+//! bounds anyway. (4) The stepping is simple to reproduce bit for bit in
+//! another master (tests/python/fmpy_loop.py does).
+//!
+//! Time of step k is `t0 + k*h` (not an accumulated sum), so every master
+//! that does the same gets the same communication points to the last bit.
+
+use crate::fmu::{CallError, Fmu, Instance, DISCARD};
+use crate::md::VarType;
+use crate::scenario::Value;
+use crate::system::{Schedule, Stage, VarRef};
+use std::collections::HashMap;
+use std::time::{Duration, Instant};
+
+/// One FMU in a run: its role, the loaded FMU, and the parameter values to
+/// set before initialisation.
+pub struct Member<'a> {
+    pub role: String,
+    pub fmu: &'a Fmu,
+    pub parameters: Vec<(usize, Value)>,
+}
+
+/// Current values of every output, by type.
+#[derive(Default, Debug)]
+pub struct Store {
+    pub real: Vec<f64>,
+    pub int: Vec<i32>,
+    pub string: Vec<String>,
+    /// Output -> (family, index in its vector). Booleans live in `int`.
+    pub slot: HashMap<VarRef, (VarType, usize)>,
+    /// Columns in declaration order: (role.name-free output name, ref).
+    pub columns: Vec<(String, VarRef)>,
+}
+
+impl Store {
+    fn new(members: &[Member]) -> Store {
+        let mut s = Store::default();
+        for (m, mem) in members.iter().enumerate() {
+            for (var, v) in mem.fmu.md.outputs() {
+                let r = VarRef { member: m, var };
+                let fam = v.ty.family();
+                let idx = match fam {
+                    VarType::Real => push(&mut s.real, 0.0),
+                    VarType::String => push(&mut s.string, String::new()),
+                    _ => push(&mut s.int, 0),
+                };
+                s.slot.insert(r, (fam, idx));
+                s.columns.push((v.name.clone(), r));
+            }
+        }
+        s
+    }
+
+    /// The Real output called `name`, if any.
+    pub fn real_slot(&self, name: &str) -> Option<usize> {
+        self.columns
+            .iter()
+            .find(|(n, _)| n == name)
+            .and_then(|(_, r)| match self.slot[r] {
+                (VarType::Real, i) => Some(i),
+                _ => None,
+            })
+    }
+
+    /// Integer or Real output `name` as f64 reader.
+    pub fn numeric(&self, name: &str) -> Option<(VarType, usize)> {
+        self.columns
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, r)| self.slot[r])
+            .filter(|(t, _)| *t != VarType::String)
+    }
+
+    pub fn value_f64(&self, (t, i): (VarType, usize)) -> f64 {
+        match t {
+            VarType::Real => self.real[i],
+            _ => self.int[i] as f64,
+        }
+    }
+
+    /// Text of column `c` for results.csv.
+    pub fn text(&self, c: usize) -> String {
+        let r = self.columns[c].1;
+        match self.slot[&r] {
+            (VarType::Real, i) => format!("{}", self.real[i]),
+            (VarType::String, i) => self.string[i].clone(),
+            (_, i) => self.int[i].to_string(),
+        }
+    }
+}
+
+/// The output layout of a run of `members` (the same as the run's store).
+pub fn layout(members: &[Member]) -> Store {
+    Store::new(members)
+}
+
+fn push<T>(v: &mut Vec<T>, x: T) -> usize {
+    v.push(x);
+    v.len() - 1
+}
+
+/// Receives every communication point (after the feedthrough pass).
+pub trait Observer {
+    fn sample(&mut self, k: u64, t: f64, store: &Store);
+}
+
+#[derive(Clone, Debug)]
+pub struct Settings {
+    pub start: f64,
+    pub stop: f64,
+    pub step: f64,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Outcome {
+    Completed,
+    /// An FMU returned fmi2Discard (a physical stop, e.g. the kite hit the
+    /// seabed): the run ends there.
+    Discarded {
+        time: f64,
+        role: String,
+        message: String,
+    },
+    /// fmi2Error / fmi2Fatal (or a failed get/set).
+    Failed {
+        time: f64,
+        role: String,
+        message: String,
+    },
+}
+
+#[derive(Clone, Debug, Default)]
+pub struct Timing {
+    pub wall: Duration,
+    pub steps: u64,
+    /// Time inside each member's FMI functions (doStep, get, set), by role.
+    pub in_fmu: Vec<(String, Duration)>,
+    /// Time spent in the observer (recording, statistics).
+    pub observer: Duration,
+}
+
+impl Timing {
+    pub fn fmu_total(&self) -> Duration {
+        self.in_fmu.iter().map(|(_, d)| *d).sum()
+    }
+
+    /// Share of the wall time spent outside the FMUs.
+    pub fn master_share(&self) -> f64 {
+        let w = self.wall.as_secs_f64();
+        if w > 0.0 {
+            (w - self.fmu_total().as_secs_f64()).max(0.0) / w
+        } else {
+            0.0
+        }
+    }
+}
+
+pub struct Report {
+    pub outcome: Outcome,
+    pub end_time: f64,
+    pub timing: Timing,
+    /// Messages the FMUs logged (role, status, text), at most MAX_LOG.
+    pub log: Vec<(String, i32, String)>,
+}
+
+const MAX_LOG: usize = 10_000;
+
+/// The default communication step: the FMUs' DefaultExperiment stepSize.
+/// FMI 2.0 CS steps all FMUs over the same interval, so where they differ
+/// the smallest is taken: every FMU then steps at least as finely as its
+/// author found accurate.
+pub fn default_step(members: &[Member]) -> Result<f64, String> {
+    members
+        .iter()
+        .filter_map(|m| m.fmu.md.default_step)
+        .filter(|h| *h > 0.0)
+        .reduce(f64::min)
+        .ok_or_else(|| "no FMU declares a DefaultExperiment stepSize: give --step".to_string())
+}
+
+struct Runner<'f, 'm> {
+    members: &'m [Member<'f>],
+    inst: Vec<Instance<'f>>,
+    schedule: &'m Schedule,
+    store: Store,
+    in_fmu: Vec<Duration>,
+    log: Vec<(String, i32, String)>,
+    buf_vr: Vec<u32>,
+    buf_real: Vec<f64>,
+    buf_int: Vec<i32>,
+    buf_str: Vec<String>,
+}
+
+/// A failed call: which member, and the error.
+type Fail = (usize, CallError);
+
+impl<'f> Runner<'f, '_> {
+    fn drain_log(&mut self) {
+        for (m, inst) in self.inst.iter().enumerate() {
+            for msg in inst.take_log() {
+                if self.log.len() < MAX_LOG {
+                    self.log.push((
+                        self.members[m].role.clone(),
+                        msg.status,
+                        format!("[{}] {}", msg.category, msg.text),
+                    ));
+                }
+            }
+        }
+    }
+
+    fn set_parameters(&mut self, m: usize) -> Result<(), CallError> {
+        let md = &self.members[m].fmu.md;
+        for (var, v) in &self.members[m].parameters {
+            let vr = [md.variables[*var].vr];
+            let inst = &mut self.inst[m];
+            match v {
+                Value::Real(x) => inst.set_real(&vr, &[*x])?,
+                Value::Integer(i) => inst.set_integer(&vr, &[*i])?,
+                Value::Boolean(b) => inst.set_boolean(&vr, &[*b as i32])?,
+                Value::String(s) => inst.set_string(&vr, &[s.clone()])?,
+            }
+        }
+        Ok(())
+    }
+
+    /// Run the feedthrough pass at one communication point.
+    fn exchange(&mut self) -> Result<(), Fail> {
+        for st in &self.schedule.stages {
+            let t0 = Instant::now();
+            let m = match st {
+                Stage::Get { member, vars } => {
+                    self.get(*member, vars).map_err(|e| (*member, e))?;
+                    *member
+                }
+                Stage::Set {
+                    member,
+                    connections,
+                } => {
+                    self.set(*member, connections).map_err(|e| (*member, e))?;
+                    *member
+                }
+            };
+            self.in_fmu[m] += t0.elapsed();
+        }
+        Ok(())
+    }
+
+    fn get(&mut self, m: usize, vars: &[usize]) -> Result<(), CallError> {
+        let md = &self.members[m].fmu.md;
+        for fam in [
+            VarType::Real,
+            VarType::Integer,
+            VarType::Boolean,
+            VarType::String,
+        ] {
+            self.buf_vr.clear();
+            let sel: Vec<usize> = vars
+                .iter()
+                .copied()
+                .filter(|&v| md.variables[v].ty.family() == fam)
+                .collect();
+            if sel.is_empty() {
+                continue;
+            }
+            self.buf_vr.extend(sel.iter().map(|&v| md.variables[v].vr));
+            let n = sel.len();
+            let inst = &mut self.inst[m];
+            match fam {
+                VarType::Real => {
+                    self.buf_real.resize(n, 0.0);
+                    inst.get_real(&self.buf_vr, &mut self.buf_real)?;
+                    for (k, &v) in sel.iter().enumerate() {
+                        let i = self.store.slot[&VarRef { member: m, var: v }].1;
+                        self.store.real[i] = self.buf_real[k];
+                    }
+                }
+                VarType::String => {
+                    self.buf_str.resize(n, String::new());
+                    inst.get_string(&self.buf_vr, &mut self.buf_str)?;
+                    for (k, &v) in sel.iter().enumerate() {
+                        let i = self.store.slot[&VarRef { member: m, var: v }].1;
+                        self.store.string[i] = std::mem::take(&mut self.buf_str[k]);
+                    }
+                }
+                _ => {
+                    self.buf_int.resize(n, 0);
+                    if fam == VarType::Boolean {
+                        inst.get_boolean(&self.buf_vr, &mut self.buf_int)?;
+                    } else {
+                        inst.get_integer(&self.buf_vr, &mut self.buf_int)?;
+                    }
+                    for (k, &v) in sel.iter().enumerate() {
+                        let i = self.store.slot[&VarRef { member: m, var: v }].1;
+                        self.store.int[i] = self.buf_int[k];
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn set(&mut self, m: usize, conns: &[usize]) -> Result<(), CallError> {
+        let md = &self.members[m].fmu.md;
+        for fam in [
+            VarType::Real,
+            VarType::Integer,
+            VarType::Boolean,
+            VarType::String,
+        ] {
+            let sel: Vec<&crate::system::Connection> = conns
+                .iter()
+                .map(|&c| &self.schedule.connections[c])
+                .filter(|c| c.ty == fam)
+                .collect();
+            if sel.is_empty() {
+                continue;
+            }
+            self.buf_vr.clear();
+            self.buf_vr
+                .extend(sel.iter().map(|c| md.variables[c.to.var].vr));
+            let src = |c: &crate::system::Connection| self.store.slot[&c.from].1;
+            let inst = &mut self.inst[m];
+            match fam {
+                VarType::Real => {
+                    self.buf_real.clear();
+                    self.buf_real
+                        .extend(sel.iter().map(|c| self.store.real[src(c)]));
+                    inst.set_real(&self.buf_vr, &self.buf_real)?;
+                }
+                VarType::String => {
+                    self.buf_str.clear();
+                    self.buf_str
+                        .extend(sel.iter().map(|c| self.store.string[src(c)].clone()));
+                    inst.set_string(&self.buf_vr, &self.buf_str)?;
+                }
+                _ => {
+                    self.buf_int.clear();
+                    self.buf_int
+                        .extend(sel.iter().map(|c| self.store.int[src(c)]));
+                    if fam == VarType::Boolean {
+                        inst.set_boolean(&self.buf_vr, &self.buf_int)?;
+                    } else {
+                        inst.set_integer(&self.buf_vr, &self.buf_int)?;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Instantiate, initialise and run `members` wired by `schedule`. Errors
+/// before the first step (instantiation, parameters, initialisation) are
+/// returned as Err; a failure during stepping ends the run with an Outcome,
+/// after the observer has seen every communication point reached.
+pub fn run(
+    members: &[Member],
+    schedule: &Schedule,
+    settings: &Settings,
+    observer: &mut dyn Observer,
+    progress: &mut dyn FnMut(f64),
+) -> Result<Report, String> {
+    let mut inst = Vec::new();
+    for m in members {
+        inst.push(m.fmu.instantiate(&m.role)?);
+    }
+    let mut r = Runner {
+        members,
+        inst,
+        schedule,
+        store: Store::new(members),
+        in_fmu: vec![Duration::ZERO; members.len()],
+        log: Vec::new(),
+        buf_vr: Vec::new(),
+        buf_real: Vec::new(),
+        buf_int: Vec::new(),
+        buf_str: Vec::new(),
+    };
+    let init_err = |r: &mut Runner, m: usize, e: CallError| {
+        r.drain_log();
+        format!(
+            "initialisation of {} ({}): {}",
+            members[m].role,
+            members[m].fmu.path.display(),
+            e.message
+        )
+    };
+    for m in 0..members.len() {
+        let res = r.inst[m]
+            .setup_experiment(settings.start, Some(settings.stop))
+            .and_then(|_| r.set_parameters(m))
+            .and_then(|_| r.inst[m].enter_initialization_mode());
+        if let Err(e) = res {
+            return Err(init_err(&mut r, m, e));
+        }
+    }
+    for m in 0..members.len() {
+        if let Err(e) = r.inst[m].exit_initialization_mode() {
+            return Err(init_err(&mut r, m, e));
+        }
+    }
+    let wall = Instant::now();
+    let mut observer_time = Duration::ZERO;
+    let n = ((settings.stop - settings.start) / settings.step - 1e-9)
+        .ceil()
+        .max(0.0) as u64;
+    let mut outcome = Outcome::Completed;
+    let mut end_time = settings.start;
+    let mut k = 0u64;
+    let time_of = |k: u64| settings.start + k as f64 * settings.step;
+    loop {
+        let t = time_of(k);
+        if let Err((m, e)) = r.exchange() {
+            outcome = Outcome::Failed {
+                time: t,
+                role: members[m].role.clone(),
+                message: e.message,
+            };
+            break;
+        }
+        let t0 = Instant::now();
+        observer.sample(k, t, &r.store);
+        progress(t);
+        observer_time += t0.elapsed();
+        end_time = t;
+        if k == n {
+            break;
+        }
+        let h = (time_of(k + 1)).min(settings.stop) - t;
+        let mut failed = None;
+        for m in 0..members.len() {
+            let t0 = Instant::now();
+            let res = r.inst[m].do_step(t, h);
+            r.in_fmu[m] += t0.elapsed();
+            if let Err(e) = res {
+                failed = Some((m, e));
+                break;
+            }
+        }
+        if let Some((m, e)) = failed {
+            r.drain_log();
+            let (role, message) = (members[m].role.clone(), e.message);
+            outcome = if e.status == DISCARD {
+                Outcome::Discarded {
+                    time: t,
+                    role,
+                    message,
+                }
+            } else {
+                Outcome::Failed {
+                    time: t,
+                    role,
+                    message,
+                }
+            };
+            break;
+        }
+        if k % 1024 == 0 {
+            r.drain_log();
+        }
+        k += 1;
+    }
+    let timing = Timing {
+        wall: wall.elapsed(),
+        steps: k,
+        in_fmu: members
+            .iter()
+            .map(|m| m.role.clone())
+            .zip(r.in_fmu.iter().copied())
+            .collect(),
+        observer: observer_time,
+    };
+    if outcome == Outcome::Completed {
+        for i in r.inst.iter_mut() {
+            // A failed fmi2Terminate after a completed run is reported in
+            // the log only: the results are complete.
+            let _ = i.terminate();
+        }
+    }
+    r.drain_log();
+    Ok(Report {
+        outcome,
+        end_time,
+        timing,
+        log: r.log,
+    })
+}

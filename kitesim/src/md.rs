@@ -1,0 +1,324 @@
+//! The parts of an FMI 2.0 `modelDescription.xml` that a co-simulation
+//! master needs, read with quick-xml.
+
+use quick_xml::events::{BytesStart, Event};
+use quick_xml::Reader;
+
+/// FMI base type of a scalar variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+    /// Enumerations are handled as Integers (FMI 2.0 section 2.2.7).
+    Enumeration,
+}
+
+impl VarType {
+    pub fn name(self) -> &'static str {
+        match self {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+            VarType::String => "String",
+            VarType::Enumeration => "Enumeration",
+        }
+    }
+
+    /// The fmi2Get/Set function family the type goes through.
+    pub fn family(self) -> VarType {
+        match self {
+            VarType::Enumeration => VarType::Integer,
+            t => t,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+#[derive(Clone, Debug)]
+pub struct Variable {
+    pub name: String,
+    pub vr: u32,
+    pub causality: Causality,
+    pub variability: String,
+    pub ty: VarType,
+    /// Declared unit ("" when none); from the type's declaredType is not
+    /// followed: the project's FMUs declare units on the variable.
+    pub unit: String,
+    pub start: Option<String>,
+    pub description: String,
+    /// For outputs: indices (0-based, into `variables`) of the variables this
+    /// output depends on directly; `None` = not declared, which FMI 2.0
+    /// defines as "depends on every input".
+    pub dependencies: Option<Vec<usize>>,
+}
+
+#[derive(Clone, Debug)]
+pub struct ModelDescription {
+    pub fmi_version: String,
+    pub model_name: String,
+    pub guid: String,
+    pub model_identifier: String,
+    pub can_handle_variable_step: bool,
+    pub default_start: Option<f64>,
+    pub default_stop: Option<f64>,
+    pub default_step: Option<f64>,
+    pub variables: Vec<Variable>,
+}
+
+impl ModelDescription {
+    pub fn variable(&self, name: &str) -> Option<&Variable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    pub fn outputs(&self) -> impl Iterator<Item = (usize, &Variable)> {
+        self.variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == Causality::Output)
+    }
+
+    pub fn inputs(&self) -> impl Iterator<Item = (usize, &Variable)> {
+        self.variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == Causality::Input)
+    }
+
+    /// Does output `out` (index) depend directly on input `inp` (index)?
+    pub fn feeds_through(&self, out: usize, inp: usize) -> bool {
+        match &self.variables[out].dependencies {
+            None => true,
+            Some(d) => d.contains(&inp),
+        }
+    }
+}
+
+fn line_of(text: &str, pos: usize) -> usize {
+    text.as_bytes()[..pos.min(text.len())]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+        + 1
+}
+
+fn attr(e: &BytesStart, key: &str) -> Result<Option<String>, String> {
+    for a in e.attributes() {
+        let a = a.map_err(|e| e.to_string())?;
+        if a.key.as_ref() == key.as_bytes() {
+            return a
+                .unescape_value()
+                .map(|v| Some(v.into_owned()))
+                .map_err(|e| e.to_string());
+        }
+    }
+    Ok(None)
+}
+
+fn parse_f64(v: Option<String>, what: &str) -> Result<Option<f64>, String> {
+    v.map(|s| {
+        s.trim()
+            .parse::<f64>()
+            .map_err(|_| format!("{what} = {s:?} is not a number"))
+    })
+    .transpose()
+}
+
+/// Parse `modelDescription.xml` text; errors name the line.
+pub fn parse(text: &str) -> Result<ModelDescription, String> {
+    let mut reader = Reader::from_str(text);
+    let mut md = ModelDescription {
+        fmi_version: String::new(),
+        model_name: String::new(),
+        guid: String::new(),
+        model_identifier: String::new(),
+        can_handle_variable_step: false,
+        default_start: None,
+        default_stop: None,
+        default_step: None,
+        variables: Vec::new(),
+    };
+    let mut st = ParseState::default();
+    loop {
+        let pos = reader.buffer_position() as usize;
+        let ev = reader
+            .read_event()
+            .map_err(|e| format!("line {}: malformed XML: {e}", line_of(text, pos)))?;
+        let at = |msg: String| format!("line {}: {msg}", line_of(text, pos));
+        match ev {
+            Event::Eof => break,
+            Event::Start(e) | Event::Empty(e) => {
+                element(&e, &mut md, &mut st).map_err(at)?;
+            }
+            Event::End(e) if e.name().as_ref() == b"Outputs" => st.in_outputs = false,
+            _ => {}
+        }
+    }
+    if !st.root_seen {
+        return Err("no <fmiModelDescription> element".into());
+    }
+    if md.fmi_version != "2.0" {
+        return Err(format!(
+            "fmiVersion {:?}: only FMI 2.0 is supported",
+            md.fmi_version
+        ));
+    }
+    if md.model_identifier.is_empty() {
+        return Err("no <CoSimulation modelIdentifier=...>: not a Co-Simulation FMU".into());
+    }
+    Ok(md)
+}
+
+#[derive(Default)]
+struct ParseState {
+    root_seen: bool,
+    in_outputs: bool,
+    /// A ScalarVariable was opened and its type element not yet read.
+    type_pending: bool,
+}
+
+fn element(e: &BytesStart, md: &mut ModelDescription, st: &mut ParseState) -> Result<(), String> {
+    match e.name().as_ref() {
+        b"fmiModelDescription" => {
+            st.root_seen = true;
+            md.fmi_version = attr(e, "fmiVersion")?.unwrap_or_default();
+            md.model_name = attr(e, "modelName")?.unwrap_or_default();
+            md.guid = attr(e, "guid")?.ok_or("fmiModelDescription has no guid")?;
+        }
+        b"CoSimulation" => {
+            md.model_identifier =
+                attr(e, "modelIdentifier")?.ok_or("CoSimulation has no modelIdentifier")?;
+            md.can_handle_variable_step =
+                attr(e, "canHandleVariableCommunicationStepSize")?.as_deref() == Some("true");
+        }
+        b"DefaultExperiment" => {
+            md.default_start = parse_f64(attr(e, "startTime")?, "startTime")?;
+            md.default_stop = parse_f64(attr(e, "stopTime")?, "stopTime")?;
+            md.default_step = parse_f64(attr(e, "stepSize")?, "stepSize")?;
+        }
+        b"ScalarVariable" => {
+            md.variables.push(scalar_variable(e)?);
+            st.type_pending = true;
+        }
+        b"Real" | b"Integer" | b"Boolean" | b"String" | b"Enumeration" => {
+            // Only the first type element after a ScalarVariable is its
+            // type (others are in TypeDefinitions).
+            if let (true, Some(v)) = (st.type_pending, md.variables.last_mut()) {
+                st.type_pending = false;
+                v.ty = match e.name().as_ref() {
+                    b"Real" => VarType::Real,
+                    b"Integer" => VarType::Integer,
+                    b"Boolean" => VarType::Boolean,
+                    b"String" => VarType::String,
+                    _ => VarType::Enumeration,
+                };
+                v.unit = attr(e, "unit")?.unwrap_or_default();
+                v.start = attr(e, "start")?;
+            }
+        }
+        b"Outputs" => st.in_outputs = true,
+        b"Unknown" if st.in_outputs => {
+            let index: usize = attr(e, "index")?
+                .ok_or("Outputs/Unknown without index")?
+                .parse()
+                .map_err(|_| "Outputs/Unknown index is not an integer")?;
+            let n = md.variables.len();
+            if index == 0 || index > n {
+                return Err(format!("Outputs/Unknown index {index} out of 1..{n}"));
+            }
+            let deps = match attr(e, "dependencies")? {
+                None => None,
+                Some(s) => Some(
+                    s.split_whitespace()
+                        .map(|d| match d.parse::<usize>() {
+                            Ok(i) if i >= 1 && i <= n => Ok(i - 1),
+                            _ => Err(format!("dependency index {d:?} out of 1..{n}")),
+                        })
+                        .collect::<Result<Vec<_>, _>>()?,
+                ),
+            };
+            md.variables[index - 1].dependencies = deps;
+        }
+        _ => {}
+    }
+    Ok(())
+}
+
+fn scalar_variable(e: &BytesStart) -> Result<Variable, String> {
+    let name = attr(e, "name")?.ok_or("ScalarVariable without name")?;
+    let vr = attr(e, "valueReference")?
+        .ok_or_else(|| format!("{name}: no valueReference"))?
+        .parse::<u32>()
+        .map_err(|_| format!("{name}: valueReference is not an unsigned integer"))?;
+    let causality = match attr(e, "causality")?.as_deref().unwrap_or("local") {
+        "parameter" => Causality::Parameter,
+        "calculatedParameter" => Causality::CalculatedParameter,
+        "input" => Causality::Input,
+        "output" => Causality::Output,
+        "local" => Causality::Local,
+        "independent" => Causality::Independent,
+        c => return Err(format!("{name}: unknown causality {c:?}")),
+    };
+    Ok(Variable {
+        name,
+        vr,
+        causality,
+        variability: attr(e, "variability")?.unwrap_or_else(|| "continuous".into()),
+        // Until the type element arrives.
+        ty: VarType::Real,
+        unit: String::new(),
+        start: None,
+        description: attr(e, "description")?.unwrap_or_default(),
+        dependencies: None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const XML: &str = r#"<?xml version="1.0"?>
+<fmiModelDescription fmiVersion="2.0" modelName="M" guid="{g}">
+  <CoSimulation modelIdentifier="M" canHandleVariableCommunicationStepSize="true"/>
+  <DefaultExperiment startTime="0" stopTime="5" stepSize="0.1"/>
+  <ModelVariables>
+    <ScalarVariable name="u" valueReference="0" causality="input"><Real unit="m" start="1"/></ScalarVariable>
+    <ScalarVariable name="y" valueReference="1" causality="output"><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="n" valueReference="0" causality="output"><Integer/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Outputs><Unknown index="2" dependencies="1"/><Unknown index="3" dependencies=""/></Outputs></ModelStructure>
+</fmiModelDescription>"#;
+
+    #[test]
+    fn reads_variables_units_and_dependencies() {
+        let md = parse(XML).unwrap();
+        assert_eq!(md.model_identifier, "M");
+        assert_eq!(md.default_step, Some(0.1));
+        assert_eq!(md.variables.len(), 3);
+        assert_eq!(md.variables[0].unit, "m");
+        assert_eq!(md.variables[2].ty, VarType::Integer);
+        assert_eq!(md.variables[2].unit, "");
+        assert!(md.feeds_through(1, 0));
+        assert!(!md.feeds_through(2, 0));
+    }
+
+    #[test]
+    fn errors_name_the_line() {
+        let bad = XML.replace(r#"valueReference="1""#, r#"valueReference="x""#);
+        let e = parse(&bad).unwrap_err();
+        assert!(
+            e.starts_with("line 7:") && e.contains("y: valueReference"),
+            "{e}"
+        );
+    }
+}

@@ -1,0 +1,236 @@
+//! `kitesim table2`: the paper's eight cases, run in parallel threads (all
+//! instances in this one process, one loaded copy of each FMU), printed
+//! beside the paper's Table 2.
+//!
+//! The two constant-flow cases fly at the mean flow speed that their
+//! turbulent partner measured at the kite (the paper's method), so they run
+//! after it: `profile.constant_speed` is set from the partner's result.
+
+use crate::results::{self, Lap};
+use crate::run::{self, FmuCache, Options};
+use crate::scenario::Scenario;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// (case, tether setpoint m, scenario, paper's mean flow m/s, paper's mean
+/// power kW) of Table 2.
+pub const CASES: [(&str, u32, &str, f64, f64); 8] = [
+    ("msr", 50, "msr-50", 1.56, 29.6),
+    ("msr", 125, "msr-125", 1.43, 23.9),
+    ("const-msr", 125, "const-msr-125", 1.43, 26.4),
+    ("msr", 200, "msr-200", 1.27, 15.1),
+    ("adcp", 50, "adcp-50", 1.17, 14.4),
+    ("adcp", 125, "adcp-125", 1.26, 16.4),
+    ("const-adcp", 125, "const-adcp-125", 1.26, 18.8),
+    ("adcp", 200, "adcp-200", 1.27, 17.1),
+];
+
+pub struct Row {
+    pub case: &'static str,
+    pub tether: u32,
+    pub scenario: &'static str,
+    pub result: Result<(f64, f64, Vec<Lap>, String), String>,
+}
+
+pub struct Request<'a> {
+    pub scenarios: &'a Path,
+    pub fmu_dir: &'a Path,
+    pub out: &'a Path,
+    pub stop: Option<f64>,
+    pub step: Option<f64>,
+    pub fmu_overrides: &'a [String],
+    pub sets: &'a [String],
+}
+
+fn load(req: &Request, name: &str) -> Result<Scenario, String> {
+    let mut s = Scenario::load(&req.scenarios.join(format!("{name}.toml")), req.fmu_dir)?;
+    for f in req.fmu_overrides {
+        s.replace_fmu(f)?;
+    }
+    for a in req.sets {
+        s.add_set(a)?;
+    }
+    Ok(s)
+}
+
+fn run_case(
+    req: &Request,
+    cache: &FmuCache,
+    name: &str,
+    constant_speed: Option<f64>,
+) -> Result<(f64, f64, Vec<Lap>, String), String> {
+    let mut s = load(req, name)?;
+    if let Some(v) = constant_speed {
+        s.add_set(&format!("flow.profile.constant_speed={v}"))?;
+    }
+    let p = run::prepare(s, cache, req.stop, req.step)?;
+    let out = req.out.join(name);
+    let f = run::execute(
+        &p,
+        &Options {
+            out: out.clone(),
+            plots: true,
+            progress: false,
+            csv: true,
+        },
+    )?;
+    let line = run::describe(&f);
+    match f.outcome {
+        crate::master::Outcome::Completed => Ok((f.means.flow_mps, f.means.power_kw, f.laps, line)),
+        _ => Err(line),
+    }
+}
+
+/// Run the cases on `threads` worker threads; rows in Table 2's order.
+pub fn run_all(req: &Request, threads: usize) -> Vec<Row> {
+    let cache = FmuCache::default();
+    let results: Mutex<Vec<Option<Row>>> = Mutex::new((0..CASES.len()).map(|_| None).collect());
+    let run_phase = |jobs: Vec<usize>| {
+        let queue = Mutex::new(jobs);
+        std::thread::scope(|sc| {
+            for _ in 0..threads.max(1) {
+                sc.spawn(|| loop {
+                    let Some(i) = queue.lock().unwrap().pop() else {
+                        break;
+                    };
+                    let (case, tether, scenario, _, _) = CASES[i];
+                    let constant = partner(i).map(|j| match &results.lock().unwrap()[j] {
+                        Some(Row {
+                            result: Ok((flow, ..)),
+                            ..
+                        }) => Ok(*flow),
+                        _ => Err(format!(
+                            "{} did not complete, so its constant-flow twin has no speed",
+                            CASES[j].2
+                        )),
+                    });
+                    let result = match constant {
+                        Some(Err(e)) => Err(e),
+                        Some(Ok(v)) => run_case(req, &cache, scenario, Some(v)),
+                        None => run_case(req, &cache, scenario, None),
+                    };
+                    match &result {
+                        Ok((.., line)) => eprintln!("{scenario}: {line}"),
+                        Err(e) => eprintln!("{scenario}: {e}"),
+                    }
+                    results.lock().unwrap()[i] = Some(Row {
+                        case,
+                        tether,
+                        scenario,
+                        result,
+                    });
+                });
+            }
+        });
+    };
+    let (turbulent, constant): (Vec<usize>, Vec<usize>) =
+        (0..CASES.len()).rev().partition(|&i| partner(i).is_none());
+    run_phase(turbulent);
+    run_phase(constant);
+    results
+        .into_inner()
+        .unwrap()
+        .into_iter()
+        .map(|r| r.unwrap())
+        .collect()
+}
+
+/// The turbulent case whose mean flow a constant case flies at.
+fn partner(i: usize) -> Option<usize> {
+    let target = CASES[i].2.strip_prefix("const-")?;
+    CASES.iter().position(|c| c.2 == target)
+}
+
+fn cp(power_kw: f64, flow: f64) -> f64 {
+    results::power_coefficient(power_kw, flow)
+}
+
+/// table2.csv, table2.md and the per-lap comparison figures; returns the
+/// Markdown text.
+pub fn write(out: &Path, rows: &[Row]) -> Result<String, String> {
+    let mut csv = String::from("case,tether_m,mean_flow_mps,mean_power_kw\n");
+    let mut md = String::from(
+        "| case | tether (m) | flow ours (m/s) | flow paper | power ours (kW) | power paper | Cp ours | Cp paper |\n|---|---|---|---|---|---|---|---|\n",
+    );
+    for (r, c) in rows.iter().zip(CASES) {
+        let (pf, pp) = (c.3, c.4);
+        match &r.result {
+            Ok((f, p, ..)) => {
+                csv += &format!("{},{},{f},{p}\n", r.case, r.tether);
+                md += &format!(
+                    "| {} | {} | {f:.3} | {pf} | {p:.2} | {pp} | {:.3} | {:.3} |\n",
+                    r.case,
+                    r.tether,
+                    cp(*p, *f),
+                    cp(pp, pf)
+                );
+            }
+            Err(e) => {
+                csv += &format!("{},{},,\n", r.case, r.tether);
+                md += &format!(
+                    "| {} | {} | failed | {pf} | failed | {pp} | - | {:.3} |\n",
+                    r.case,
+                    r.tether,
+                    cp(pp, pf)
+                );
+                md += &format!("\n<!-- {}: {} -->\n", r.scenario, e.replace("--", "- -"));
+            }
+        }
+    }
+    md += "\nTurbulent / constant-flow mean power:\n\n";
+    for (turb, cons, paper) in [
+        ("msr-125", "const-msr-125", 90.5),
+        ("adcp-125", "const-adcp-125", 87.2),
+    ] {
+        let get = |s: &str| {
+            rows.iter()
+                .find(|r| r.scenario == s)
+                .and_then(|r| r.result.as_ref().ok())
+        };
+        match (get(turb), get(cons)) {
+            (Some(t), Some(c)) => {
+                md += &format!("- {turb}: {:.1} % (paper {paper} %)\n", 100.0 * t.1 / c.1)
+            }
+            _ => md += &format!("- {turb}: not available (paper {paper} %)\n"),
+        }
+    }
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    results::write_atomic(&out.join("table2.csv"), csv.as_bytes())?;
+    results::write_atomic(&out.join("table2.md"), md.as_bytes())?;
+    for (stem, turb, cons) in [
+        ("fig7_msr_lap_power", "msr-125", "const-msr-125"),
+        ("fig8_adcp_lap_power", "adcp-125", "const-adcp-125"),
+    ] {
+        let laps = |s: &str| -> Option<(String, Vec<(f64, f64)>)> {
+            let r = rows.iter().find(|r| r.scenario == s)?;
+            let laps = &r.result.as_ref().ok()?.2;
+            Some((
+                s.to_string(),
+                laps.iter()
+                    .map(|l| (l.index as f64, l.mean_power_kw))
+                    .collect(),
+            ))
+        };
+        let lines: Vec<_> = [laps(turb), laps(cons)].into_iter().flatten().collect();
+        if !lines.is_empty() {
+            let title = format!("Mean power per lap: {turb} against constant flow");
+            crate::plots::chart(
+                out,
+                stem,
+                &crate::plots::Chart {
+                    title: &title,
+                    x_label: "lap",
+                    y_label: "mean power (kW)",
+                    lines: &lines,
+                    markers: true,
+                    equal_axes: false,
+                },
+            )?;
+        }
+    }
+    Ok(md)
+}
+
+pub fn default_out() -> PathBuf {
+    PathBuf::from("out").join("table2")
+}
