@@ -200,13 +200,21 @@ fn test() -> Result<(), String> {
 
 fn run_main() -> Result<(), String> {
     package()?;
-    // Until the kitesim master lands, the main job simulates the layer's
-    // test model through fmpy.
-    let py = venv_python()?;
-    let fmu = target_dir().join("fmu").join("MassSpringDamper.fmu");
-    let mut c = Command::new(py);
-    c.args(["-m", "fmpy.command_line", "simulate"]).arg(fmu);
-    run(c)
+    // The master, built in release like the FMUs, runs the default system
+    // on the FMUs just packaged.
+    let mut build = cargo();
+    build.args(["build", "--release", "--quiet", "-p", "kitesim"]);
+    run(build)?;
+    let exe = target_dir().join("release").join("kitesim");
+    let out = root().join("out").join("defaults");
+    let mut sim = Command::new(exe);
+    sim.current_dir(root())
+        .env("KITE_FMU_DIR", target_dir().join("fmu"))
+        .args(["run", "defaults", "--out"])
+        .arg(&out);
+    run(sim)?;
+    println!("results in {}", out.display());
+    Ok(())
 }
 
 fn main() -> ExitCode {
