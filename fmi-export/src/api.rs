@@ -137,11 +137,13 @@ pub unsafe fn instantiate<M: Model>(
     }
     let result = catch_unwind(AssertUnwindSafe(|| {
         let cb = &*cb;
+        // Masters may pass names in a legacy 8-bit encoding: keep them.
         let name_str = if name.is_null() {
-            ""
+            String::new()
         } else {
-            CStr::from_ptr(name).to_str().unwrap_or("")
+            CStr::from_ptr(name).to_string_lossy().into_owned()
         };
+        let name_str = name_str.as_str();
         let logger = crate::logging::Logger::new(
             cb.logger,
             cb.component_environment,
@@ -187,7 +189,24 @@ pub unsafe fn instantiate<M: Model>(
         let inst = Instance { resources, ..inst };
         Box::into_raw(Box::new(inst)) as *mut c_void
     }));
-    result.unwrap_or(std::ptr::null_mut())
+    result.unwrap_or_else(|p| {
+        // No instance to log through: tell the master with its callbacks.
+        let msg = format!(
+            "fmi2Instantiate: internal error (panic): {}",
+            panic_text(&*p)
+        );
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            let name = if name.is_null() {
+                String::new()
+            } else {
+                CStr::from_ptr(name).to_string_lossy().into_owned()
+            };
+            let cb = &*cb;
+            crate::logging::Logger::new(cb.logger, cb.component_environment, &name, true)
+                .log(Category::Fatal, &msg);
+        }));
+        std::ptr::null_mut()
+    })
 }
 
 pub unsafe fn free_instance<M: Model>(c: *mut c_void) {
@@ -276,7 +295,7 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: *mut c_void) -> c_int {
         allowed::EXIT_INIT,
         |inst| {
             inst.refresh()?;
-            check_outputs(inst)?;
+            inst.check_outputs()?;
             inst.sim.phase = Phase::StepComplete;
             inst.sim.inputs_dirty = false;
             Ok(OK)
@@ -374,20 +393,6 @@ fn mark_set<M: Model>(inst: &mut Instance<M>, phase: SetPhase) {
         SetPhase::Stepping => inst.sim.inputs_dirty = true,
         _ => inst.sim.init_dirty = true,
     }
-}
-
-/// A Real output the model left NaN or infinite is a model error, reported
-/// instead of being handed to the master.
-fn check_outputs<M: Model>(inst: &Instance<M>) -> Result<(), String> {
-    for v in inst.decl.variables() {
-        if v.kind == Kind::Real && v.causality == Causality::Output {
-            let x = inst.sim.values.real_slot(v.slot);
-            if !x.is_finite() {
-                return Err(format!("the model computed `{}` = {x}", v.name));
-            }
-        }
-    }
-    Ok(())
 }
 
 pub unsafe fn get_real<M: Model>(
@@ -706,7 +711,7 @@ pub unsafe fn do_step<M: Model>(c: *mut c_void, t: f64, h: f64, _no_prior: c_int
         inst.sim.inputs_dirty = false;
         match inst.with_model(|m, ctx| m.do_step(ctx, t, h)) {
             Ok(()) => {
-                check_outputs(inst)?;
+                inst.check_outputs()?;
                 inst.sim.time = t + h;
                 inst.sim.last_step_status = OK;
                 Ok(OK)

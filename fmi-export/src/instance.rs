@@ -2,7 +2,7 @@
 //! Co-Simulation state machine (FMI 2.0.4, section 4.2.4).
 
 use crate::logging::{Category, Logger};
-use crate::vars::{Declarations, Values};
+use crate::vars::{Causality, Declarations, Kind, Values};
 use crate::{Context, Model};
 use serde::{Deserialize, Serialize};
 use std::ffi::CString;
@@ -235,13 +235,29 @@ impl<M: Model> Instance<M> {
         match self.sim.phase {
             InitializationMode if self.sim.init_dirty => {
                 self.with_model(|m, ctx| m.initialize(ctx))?;
+                self.check_outputs()?;
                 self.sim.init_dirty = false;
             }
             StepComplete if self.sim.inputs_dirty => {
                 self.with_model(|m, ctx| m.update_outputs(ctx))?;
+                self.check_outputs()?;
                 self.sim.inputs_dirty = false;
             }
             _ => {}
+        }
+        Ok(())
+    }
+
+    /// A Real output the model left NaN or infinite is a model error,
+    /// reported instead of being handed to the master.
+    pub(crate) fn check_outputs(&self) -> Result<(), String> {
+        for v in self.decl.variables() {
+            if v.kind == Kind::Real && v.causality == Causality::Output {
+                let x = self.sim.values.real_slot(v.slot);
+                if !x.is_finite() {
+                    return Err(format!("the model computed `{}` = {x}", v.name));
+                }
+            }
         }
         Ok(())
     }

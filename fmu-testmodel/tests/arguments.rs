@@ -16,7 +16,7 @@ fn in_step_complete(i: &mut Inst) {
     i.init(0.0);
     trajectory(i, 0, 5, 0.01);
 }
-const SETUPS: [(&str, fn(&mut Inst)); 3] = [
+const SETUPS: [(&str, Setup); 3] = [
     ("instantiated", in_instantiated),
     ("initializationMode", in_init),
     ("stepComplete", in_step_complete),
@@ -530,7 +530,7 @@ fn fmu_state_arguments() {
             unsafe { fmi::fmi2FreeFMUstate(i.c, &mut { s }) };
             st
         },
-        &["fmi2SerializeFMUstate", &"is too small".to_string()],
+        &["fmi2SerializeFMUstate", "is too small"],
     );
     refused(
         in_step_complete,

@@ -287,3 +287,19 @@ fn the_call_trace_names_each_call() {
         ]
     );
 }
+
+#[test]
+fn an_instance_name_in_a_legacy_encoding_is_kept() {
+    // "Düse" in Latin-1: not UTF-8, still a valid C string.
+    let name = CString::new(vec![b'D', 0xFC, b's', b'e']).unwrap();
+    let rec = fmi_test_logger::Recorder::new();
+    let cb = rec.callbacks();
+    let g = guid();
+    let c = unsafe {
+        fmi::fmi2Instantiate(name.as_ptr(), CO_SIMULATION, g.as_ptr(), null(), &cb, 0, 0)
+    };
+    assert!(!c.is_null());
+    assert_eq!(unsafe { fmi::fmi2DoStep(c, 0.0, 0.1, 1) }, ERROR);
+    assert_eq!(rec.records().pop().unwrap().instance, "D\u{fffd}se");
+    unsafe { fmi::fmi2FreeInstance(c) };
+}

@@ -86,7 +86,7 @@ fn lone_run(m: f64, n: usize) -> Vec<[u64; 4]> {
 fn reset_from_every_state_then_a_rerun_gives_the_same_result() {
     let expect = lone_run(2.0, 50);
     // (how to get into the state, the state's name)
-    let into: [(&str, fn(&mut Inst)); 6] = [
+    let into: [(&str, Setup); 6] = [
         ("instantiated", |_| {}),
         ("initializationMode", |i| {
             i.setup(0.0);
@@ -299,4 +299,145 @@ fn the_committed_model_description_matches_the_declarations() {
         .parent()
         .unwrap();
     fmi_export::check_committed_model_description::<MassSpringDamper>(root).unwrap();
+}
+
+/// Models that fail where MassSpringDamper cannot: while being created,
+/// and with a NaN output at initialization.
+mod broken {
+    use fmi_export::{
+        Context, Declarations, DefaultExperiment, Model, ModelInfo, Real, StepFailure,
+    };
+    use serde::{Deserialize, Serialize};
+
+    pub fn info(id: &'static str) -> ModelInfo {
+        ModelInfo {
+            model_name: id,
+            model_identifier: id,
+            description: "a broken model for the layer's tests",
+            author: "",
+            version: "1",
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 1.0,
+                tolerance: 1e-6,
+                step_size: 0.1,
+            },
+            documentation: "",
+            resources: &[],
+        }
+    }
+
+    pub mod panics_in_new {
+        use super::*;
+        #[derive(Clone, Serialize, Deserialize)]
+        pub struct PanicsInNew;
+        impl Model for PanicsInNew {
+            fn info() -> ModelInfo {
+                info("PanicsInNew")
+            }
+            fn new(_: &mut Declarations) -> Self {
+                panic!("cannot declare my variables")
+            }
+            fn initialize(&mut self, _: &mut Context) -> Result<(), String> {
+                Ok(())
+            }
+            fn do_step(&mut self, _: &mut Context, _: f64, _: f64) -> Result<(), StepFailure> {
+                Ok(())
+            }
+        }
+        fmi_export::export_fmu!(PanicsInNew);
+    }
+
+    pub mod nan_at_init {
+        use super::*;
+        #[derive(Clone, Serialize, Deserialize)]
+        pub struct NanAtInit {
+            pub y: Real,
+        }
+        impl Model for NanAtInit {
+            fn info() -> ModelInfo {
+                info("NanAtInit")
+            }
+            fn new(d: &mut Declarations) -> Self {
+                NanAtInit {
+                    y: d.real("y").output().depends_on(&[]).build(),
+                }
+            }
+            fn initialize(&mut self, ctx: &mut Context) -> Result<(), String> {
+                ctx.v[self.y] = f64::NAN;
+                Ok(())
+            }
+            fn do_step(&mut self, _: &mut Context, _: f64, _: f64) -> Result<(), StepFailure> {
+                Ok(())
+            }
+        }
+        fmi_export::export_fmu!(NanAtInit);
+    }
+}
+
+#[test]
+fn a_panic_while_instantiating_gives_null_and_a_fatal_message() {
+    use broken::panics_in_new::__fmi2_exports as p;
+    let rec = fmi_test_logger::Recorder::new();
+    let cb = rec.callbacks();
+    let c = unsafe {
+        p::fmi2Instantiate(
+            c"new".as_ptr(),
+            CO_SIMULATION,
+            c"{any}".as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        )
+    };
+    assert!(c.is_null());
+    let r = rec.records().pop().expect("a message");
+    assert_eq!(
+        (r.instance.as_str(), r.status, r.category.as_str()),
+        ("new", FATAL, "logStatusFatal")
+    );
+    assert_eq!(
+        r.message,
+        "fmi2Instantiate: internal error (panic): cannot declare my variables"
+    );
+}
+
+#[test]
+fn a_nan_output_at_initialization_is_never_handed_out() {
+    use broken::nan_at_init::{__fmi2_exports as n, NanAtInit};
+    let rec = fmi_test_logger::Recorder::new();
+    let cb = rec.callbacks();
+    let guid = std::ffi::CString::new(fmi_export::guid::<NanAtInit>()).unwrap();
+    unsafe {
+        for read_first in [true, false] {
+            let c = n::fmi2Instantiate(
+                c"nan".as_ptr(),
+                CO_SIMULATION,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &cb,
+                0,
+                0,
+            );
+            assert!(!c.is_null());
+            assert_eq!(n::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
+            assert_eq!(n::fmi2EnterInitializationMode(c), OK);
+            let mut y = 1.0;
+            if read_first {
+                assert_eq!(n::fmi2GetReal(c, &0, 1, &mut y), ERROR);
+                assert_eq!(
+                    rec.records().pop().unwrap().message,
+                    "fmi2GetReal: the model computed `y` = NaN"
+                );
+            } else {
+                assert_eq!(n::fmi2ExitInitializationMode(c), ERROR);
+                assert_eq!(
+                    rec.records().pop().unwrap().message,
+                    "fmi2ExitInitializationMode: the model computed `y` = NaN"
+                );
+            }
+            n::fmi2FreeInstance(c);
+        }
+    }
 }

@@ -77,6 +77,9 @@ pub fn instantiate(
     Attempt { c, log, cb }
 }
 
+/// Brings an instance into some state.
+pub type Setup = fn(&mut Inst);
+
 /// A live instance, freed on drop.
 pub struct Inst {
     pub c: *mut c_void,
