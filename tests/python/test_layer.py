@@ -13,7 +13,6 @@ import math
 import os
 import shutil
 import subprocess
-import tempfile
 import threading
 import zipfile
 
@@ -23,8 +22,6 @@ from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import (
     FMU2Slave,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
     fmi2CallbackFunctions,
     fmi2CallbackLoggerTYPE,
     fmi2Discard,
@@ -117,8 +114,7 @@ class Log:
         self.callbacks = fmi2CallbackFunctions()
         self._logger = fmi2CallbackLoggerTYPE(self._log)
         self.callbacks.logger = self._logger
-        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(ctypes.CDLL(None).calloc)
-        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(ctypes.CDLL(None).free)
+        # No memory callbacks: the FMUs declare canNotUseMemoryManagementFunctions.
         addLoggerProxy(ctypes.byref(self.callbacks))
 
     def _log(self, env, instance, status, category, message):
