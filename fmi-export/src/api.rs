@@ -700,12 +700,21 @@ pub unsafe fn do_step<M: Model>(c: *mut c_void, t: f64, h: f64, _no_prior: c_int
         }
         // Masters compute communication points by summing or multiplying
         // steps; allow their rounding, not a skipped or repeated step.
-        let tol = 1e-10 * inst.sim.time.abs().max(1.0) + 1e-6 * h;
-        if (t - inst.sim.time).abs() > tol {
+        let rounding = |at: f64| 1e-10 * at.abs().max(1.0) + 1e-6 * h;
+        if (t - inst.sim.time).abs() > rounding(inst.sim.time) {
             return Err(format!(
                 "currentCommunicationPoint = {t} but the instance is at time {} (steps must be contiguous)",
                 inst.sim.time
             ));
+        }
+        // FMI 2.0.4, 2.1.6: computing past a defined stopTime is an error.
+        if let Some(stop) = inst.sim.stop_time {
+            if t + h > stop + rounding(stop) {
+                return Err(format!(
+                    "the step from {t} to {} passes stopTime = {stop} given to fmi2SetupExperiment",
+                    t + h
+                ));
+            }
         }
         inst.sim.time = t;
         inst.sim.inputs_dirty = false;

@@ -443,6 +443,32 @@ fn steps_must_be_contiguous_finite_and_positive() {
 }
 
 #[test]
+fn no_step_past_a_defined_stop_time() {
+    fn until(i: &mut Inst) {
+        assert_eq!(
+            unsafe { fmi::fmi2SetupExperiment(i.c, 0, 0.0, 0.0, 1, 0.05) },
+            OK
+        );
+        assert_eq!(i.enter_init(), OK);
+        assert_eq!(i.exit_init(), OK);
+        trajectory(i, 0, 4, 0.01);
+    }
+    refused(
+        until,
+        |i| i.step(0.04, 0.02),
+        &[
+            "fmi2DoStep: the step from 0.04 to 0.06",
+            "passes stopTime = 0.05",
+        ],
+    );
+    // The last step may end on stopTime up to rounding.
+    accepted(until, |i| i.step(0.04, 0.01));
+    accepted(until, |i| i.step(0.04, 0.010_000_000_000_001));
+    // Without a stop time any step is fine.
+    accepted(in_step_complete, |i| i.step(0.05, 100.0));
+}
+
+#[test]
 fn variable_step_sizes_and_rounded_communication_points() {
     let mut i = Inst::new("v");
     i.init(0.0);
