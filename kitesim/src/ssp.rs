@@ -25,8 +25,17 @@ fn type_element(t: VarType) -> &'static str {
     }
 }
 
+/// `resources/<modelIdentifier>.fmu`, or `resources/<role>-<id>.fmu` when
+/// two different FMU files share a modelIdentifier.
 fn fmu_file(p: &Prepared, m: usize) -> String {
-    format!("resources/{}.fmu", p.fmus[m].1.md.model_identifier)
+    let f = &p.fmus[m].1;
+    let id = &f.md.model_identifier;
+    let shared = p.fmus.iter().any(|(_, g)| g.md.model_identifier == *id && g.path != f.path);
+    if shared {
+        format!("resources/{}-{id}.fmu", p.fmus[m].0)
+    } else {
+        format!("resources/{id}.fmu")
+    }
 }
 
 /// The SystemStructure.ssd text.
@@ -49,7 +58,11 @@ generationTool=\"kitesim {}\">\n",
     for (m, (role, f)) in p.fmus.iter().enumerate() {
         s += &format!("      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"{}\">\n", esc(role), fmu_file(p, m));
         s += "        <ssd:Connectors>\n";
-        for v in f.md.inputs().chain(f.md.outputs()).map(|(_, v)| v) {
+        // String outputs that feed nothing are left out: SSP tools need
+        // not record them, and fmpy's simulate_ssp cannot read Strings.
+        let connected: Vec<usize> = p.schedule.connections.iter().filter(|c| c.from.member == m).map(|c| c.from.var).collect();
+        let listed = f.md.inputs().chain(f.md.outputs()).filter(|(i, v)| v.ty != VarType::String || connected.contains(i));
+        for v in listed.map(|(_, v)| v) {
             let kind = if v.causality == crate::md::Causality::Input {
                 "input"
             } else {
