@@ -30,7 +30,10 @@ fn type_element(t: VarType) -> &'static str {
 fn fmu_file(p: &Prepared, m: usize) -> String {
     let f = &p.fmus[m].1;
     let id = &f.md.model_identifier;
-    let shared = p.fmus.iter().any(|(_, g)| g.md.model_identifier == *id && g.path != f.path);
+    let shared = p
+        .fmus
+        .iter()
+        .any(|(_, g)| g.md.model_identifier == *id && g.path != f.path);
     if shared {
         format!("resources/{}-{id}.fmu", p.fmus[m].0)
     } else {
@@ -60,8 +63,17 @@ generationTool=\"kitesim {}\">\n",
         s += "        <ssd:Connectors>\n";
         // String outputs that feed nothing are left out: SSP tools need
         // not record them, and fmpy's simulate_ssp cannot read Strings.
-        let connected: Vec<usize> = p.schedule.connections.iter().filter(|c| c.from.member == m).map(|c| c.from.var).collect();
-        let listed = f.md.inputs().chain(f.md.outputs()).filter(|(i, v)| v.ty != VarType::String || connected.contains(i));
+        let connected: Vec<usize> = p
+            .schedule
+            .connections
+            .iter()
+            .filter(|c| c.from.member == m)
+            .map(|c| c.from.var)
+            .collect();
+        let listed =
+            f.md.inputs()
+                .chain(f.md.outputs())
+                .filter(|(i, v)| v.ty != VarType::String || connected.contains(i));
         for v in listed.map(|(_, v)| v) {
             let kind = if v.causality == crate::md::Causality::Input {
                 "input"
