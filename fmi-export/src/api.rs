@@ -743,13 +743,22 @@ const PENDING_STATUS: c_int = 1;
 const LAST_SUCCESSFUL_TIME: c_int = 2;
 const TERMINATED: c_int = 3;
 
-fn status_kind_error(kind: c_int, func: &str) -> String {
-    match kind {
-        DO_STEP_STATUS | PENDING_STATUS | LAST_SUCCESSFUL_TIME | TERMINATED => {
-            format!("status kind {kind} is not answered by {func}")
-        }
-        _ => format!("unknown fmi2StatusKind {kind}"),
-    }
+/// A status kind that `func` cannot answer: fmi2Discard, "if a status is
+/// required which cannot be retrieved by the slave it returns fmi2Discard"
+/// (FMI 2.0.4, 4.2.3); a kind that does not exist is an illegal argument.
+fn unanswered<M: Model>(inst: &Instance<M>, kind: c_int, func: &str) -> Outcome {
+    let (name, by) = match kind {
+        DO_STEP_STATUS => ("fmi2DoStepStatus", "fmi2GetStatus"),
+        PENDING_STATUS => ("fmi2PendingStatus", "fmi2GetStringStatus"),
+        LAST_SUCCESSFUL_TIME => ("fmi2LastSuccessfulTime", "fmi2GetRealStatus"),
+        TERMINATED => ("fmi2Terminated", "fmi2GetBooleanStatus"),
+        _ => return Err(format!("unknown fmi2StatusKind {kind}")),
+    };
+    inst.log(
+        Category::Discard,
+        &format!("{func}: status kind {kind} ({name}) is answered by {by}, not by {func}"),
+    );
+    Ok(DISCARD)
 }
 
 pub unsafe fn get_status<M: Model>(c: *mut c_void, kind: c_int, v: *mut c_int) -> c_int {
@@ -758,7 +767,7 @@ pub unsafe fn get_status<M: Model>(c: *mut c_void, kind: c_int, v: *mut c_int) -
             return Err("value is NULL".into());
         }
         if kind != DO_STEP_STATUS {
-            return Err(status_kind_error(kind, "fmi2GetStatus"));
+            return unanswered(inst, kind, "fmi2GetStatus");
         }
         *v = inst.sim.last_step_status;
         Ok(OK)
@@ -771,19 +780,20 @@ pub unsafe fn get_real_status<M: Model>(c: *mut c_void, kind: c_int, v: *mut f64
             return Err("value is NULL".into());
         }
         if kind != LAST_SUCCESSFUL_TIME {
-            return Err(status_kind_error(kind, "fmi2GetRealStatus"));
+            return unanswered(inst, kind, "fmi2GetRealStatus");
         }
         *v = inst.sim.time;
         Ok(OK)
     })
 }
 
-pub unsafe fn get_integer_status<M: Model>(c: *mut c_void, kind: c_int, _v: *mut c_int) -> c_int {
-    call::<M>(c, "fmi2GetIntegerStatus", allowed::STATUS, |_| {
-        Err(format!(
-            "{} (FMI 2.0 defines no Integer status)",
-            status_kind_error(kind, "fmi2GetIntegerStatus")
-        ))
+/// FMI 2.0 defines no Integer status: every kind is unanswered.
+pub unsafe fn get_integer_status<M: Model>(c: *mut c_void, kind: c_int, v: *mut c_int) -> c_int {
+    call::<M>(c, "fmi2GetIntegerStatus", allowed::STATUS, |inst| {
+        if v.is_null() {
+            return Err("value is NULL".into());
+        }
+        unanswered(inst, kind, "fmi2GetIntegerStatus")
     })
 }
 
@@ -793,7 +803,7 @@ pub unsafe fn get_boolean_status<M: Model>(c: *mut c_void, kind: c_int, v: *mut 
             return Err("value is NULL".into());
         }
         if kind != TERMINATED {
-            return Err(status_kind_error(kind, "fmi2GetBooleanStatus"));
+            return unanswered(inst, kind, "fmi2GetBooleanStatus");
         }
         *v = inst.sim.terminated as c_int;
         Ok(OK)
@@ -810,7 +820,7 @@ pub unsafe fn get_string_status<M: Model>(
             return Err("value is NULL".into());
         }
         if kind != PENDING_STATUS {
-            return Err(status_kind_error(kind, "fmi2GetStringStatus"));
+            return unanswered(inst, kind, "fmi2GetStringStatus");
         }
         // fmi2DoStep never returns fmi2Pending, so no step is ever pending.
         inst.status_out = CString::new("no asynchronous step is pending").unwrap_or_default();

@@ -603,23 +603,62 @@ fn status_query_arguments() {
         |i| unsafe { fmi::fmi2GetStringStatus(i.c, PENDING_STATUS, null_mut()) },
         &["fmi2GetStringStatus", "value is NULL"],
     );
-    // Each kind is answered by its own function only.
-    for (kind, ok) in [
-        (DO_STEP_STATUS, "fmi2GetStatus"),
-        (PENDING_STATUS, "fmi2GetStringStatus"),
-        (LAST_SUCCESSFUL_TIME, "fmi2GetRealStatus"),
-        (TERMINATED, "fmi2GetBooleanStatus"),
-    ] {
-        let text = format!("status kind {kind} is not answered by");
-        if ok != "fmi2GetStatus" {
-            refused(in_step_complete, |i| i.status(kind).0, &[&text]);
+    // Each kind is answered by its own function only; asked of another, the
+    // status "cannot be retrieved": fmi2Discard, nothing written, state kept.
+    let kinds = [
+        (DO_STEP_STATUS, "fmi2DoStepStatus", "fmi2GetStatus"),
+        (PENDING_STATUS, "fmi2PendingStatus", "fmi2GetStringStatus"),
+        (
+            LAST_SUCCESSFUL_TIME,
+            "fmi2LastSuccessfulTime",
+            "fmi2GetRealStatus",
+        ),
+        (TERMINATED, "fmi2Terminated", "fmi2GetBooleanStatus"),
+    ];
+    for (kind, name, by) in kinds {
+        let mut i = Inst::new("s");
+        in_step_complete(&mut i);
+        let mut calls: Vec<(&str, c_int)> = Vec::new();
+        let (mut iv, mut rv, mut sv) = (-7, -7.0, null());
+        unsafe {
+            calls.push(("fmi2GetStatus", fmi::fmi2GetStatus(i.c, kind, &mut iv)));
+            calls.push((
+                "fmi2GetIntegerStatus",
+                fmi::fmi2GetIntegerStatus(i.c, kind, &mut iv),
+            ));
+            calls.push((
+                "fmi2GetRealStatus",
+                fmi::fmi2GetRealStatus(i.c, kind, &mut rv),
+            ));
+            calls.push((
+                "fmi2GetBooleanStatus",
+                fmi::fmi2GetBooleanStatus(i.c, kind, &mut iv),
+            ));
+            calls.push((
+                "fmi2GetStringStatus",
+                fmi::fmi2GetStringStatus(i.c, kind, &mut sv),
+            ));
         }
-        if ok != "fmi2GetRealStatus" {
-            refused(in_step_complete, |i| i.real_status(kind).0, &[&text]);
+        let discards: Vec<String> = i
+            .records()
+            .into_iter()
+            .filter(|r| r.category == "logStatusDiscard")
+            .map(|r| r.message)
+            .collect();
+        for (func, status) in &calls {
+            if *func == by {
+                assert_eq!(*status, OK, "{func}({name})");
+            } else {
+                assert_eq!(*status, DISCARD, "{func}({name})");
+                let text = format!(
+                    "{func}: status kind {kind} ({name}) is answered by {by}, not by {func}"
+                );
+                assert!(discards.contains(&text), "{discards:?} lacks {text}");
+            }
         }
-        if ok != "fmi2GetBooleanStatus" {
-            refused(in_step_complete, |i| i.bool_status(kind).0, &[&text]);
-        }
+        assert!(i.errors().is_empty());
+        // The state is kept: stepping goes on.
+        assert_eq!(i.step(0.05, 0.01), OK);
     }
     refused(
         in_step_complete,

@@ -127,6 +127,8 @@ enum After {
     Goes(S),
     /// The function is not supported: fmi2Error with this text, then `error`.
     Fails(&'static str),
+    /// The status cannot be given: fmi2Discard with this text, state kept.
+    Discards(&'static str),
 }
 
 struct Row {
@@ -337,11 +339,11 @@ fn table() -> Vec<Row> {
             after: Same,
             call: |c, _| unsafe { fmi::fmi2GetRealStatus(c, LAST_SUCCESSFUL_TIME, &mut 0.0) },
         },
-        // FMI 2.0 defines no Integer status kind: an error where allowed.
+        // FMI 2.0 defines no Integer status kind: a discard where allowed.
         Row {
             name: "fmi2GetIntegerStatus",
             allowed: "CFT",
-            after: Fails("FMI 2.0 defines no Integer status"),
+            after: Discards("status kind 0 (fmi2DoStepStatus) is answered by fmi2GetStatus"),
             call: |c, _| unsafe { fmi::fmi2GetIntegerStatus(c, DO_STEP_STATUS, &mut 0) },
         },
         Row {
@@ -382,6 +384,17 @@ fn every_call_in_every_state_follows_the_standard() {
             let here = format!("{} in state {}", row.name, s.name());
             if row.allowed.contains(s.letter()) {
                 match row.after {
+                    After::Discards(text) => {
+                        assert_eq!(status, DISCARD, "{here}");
+                        let last = i.records().pop().unwrap();
+                        assert_eq!(last.category, "logStatusDiscard", "{here}");
+                        assert!(
+                            last.message.starts_with(row.name) && last.message.contains(text),
+                            "{here}: {}",
+                            last.message
+                        );
+                        assert_eq!(probe(&mut i), s.name(), "{here}");
+                    }
                     After::Fails(text) => {
                         assert_eq!(status, ERROR, "{here}");
                         let msg = i.last_error();
