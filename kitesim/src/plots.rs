@@ -164,7 +164,7 @@ fn draw_heat<DB: DrawingBackend>(
 ) -> Result<(), String> {
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("plot {title:?}: {e:?}");
     root.fill(&WHITE).map_err(e)?;
-    let (main, bar) = root.split_horizontally(SIZE.0 - 110);
+    let (main, bar) = root.split_horizontally(SIZE.0 - 130);
     let (lo, hi) = range(v.iter().flatten().copied());
     let dy = if ys.len() > 1 { ys[1] - ys[0] } else { 1.0 };
     let dz = if zs.len() > 1 { zs[1] - zs[0] } else { 1.0 };
@@ -201,7 +201,7 @@ fn draw_heat<DB: DrawingBackend>(
         .margin_top(45)
         .margin_bottom(57)
         .margin_right(10)
-        .y_label_area_size(55)
+        .y_label_area_size(70)
         .build_cartesian_2d(0.0..1.0, lo..hi)
         .map_err(e)?;
     cb.configure_mesh()

@@ -112,3 +112,63 @@ def test_pair_simulate_ssp_agrees_within_the_coupling_error(pair):
     # Both are first-order in h = 1 ms with a 1 N/m coupling on |x| <= 1:
     # they differ by a one-step delay, an O(h) effect.
     assert np.max(np.abs(theirs[:n] - ours[1:n + 1])) < 5e-3
+
+
+# --- the kite's default system (KitePlant, OceanFlow, KiteController) ---
+
+STOP = 120.0  # s: two to three laps of the default flight
+
+
+@pytest.fixture(scope="module")
+def defaults(tmp_path_factory):
+    for m in ("KitePlant", "OceanFlow", "KiteController"):
+        fmu_path(m)
+    out = tmp_path_factory.mktemp("defaults") / "out"
+    kitesim("run", "defaults", "--stop", STOP, "--out", out, "--no-plots")
+    summary = json.loads((out / "summary.json").read_text())
+    h, rows = read_csv(out / "results.csv")
+    every = round(0.1 / summary["step"])
+    return out, summary, h, rows, every
+
+
+def sampled_power(h, rows):
+    col = h.index("power")
+    return np.array([float(r[col]) for r in rows])
+
+
+def test_defaults_bit_for_bit_with_the_fmpy_loop(defaults):
+    out, summary, h, rows, every = defaults
+    fmus = [(role, f["path"]) for role, f in summary["fmus"].items()]
+    times, rec, _ = System(fmus, summary["parameters"]).run(STOP, summary["step"], ["power", "kite.x"])
+    for name in ("power", "kite.x"):
+        ours = [float(r[h.index(name)]) for r in rows]
+        assert ours == rec[name][::every], f"{name} differs from the fmpy loop"
+
+
+def test_defaults_simulate_ssp_mean_power_within_half_a_percent(defaults):
+    from fmpy.ssp.simulation import simulate_ssp
+    out, summary, h, rows, every = defaults
+    res = simulate_ssp(str(out / "system.ssp"), stop_time=STOP, step_size=summary["step"])
+    ours = sampled_power(h, rows).mean()
+    # simulate_ssp's row at t holds the outputs after the step from t.
+    theirs = np.concatenate([[np.nan], res["plant.power"]])[::every]
+    theirs = np.nanmean(theirs[: len(rows)])
+    assert abs(theirs / ours - 1) < 0.005, (theirs, ours)
+
+
+def test_defaults_libcosimpy_mean_power_within_half_a_percent(defaults):
+    from fmpy import read_model_description
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+    out, summary, h, rows, every = defaults
+    ex = CosimExecution.from_ssp_file(str(out / "system.ssp"), step_size=summary["step"])
+    index = {s.name.decode(): s.index for s in ex.slave_infos()}
+    vr = {v.name: v.valueReference for v in read_model_description(summary["fmus"]["plant"]["path"]).modelVariables}
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    samples = [obs.last_real_values(index["plant"], [vr["power"]])[0]]
+    for _ in range(len(rows) - 1):
+        ex.step(every)
+        samples.append(obs.last_real_values(index["plant"], [vr["power"]])[0])
+    ours = sampled_power(h, rows).mean()
+    assert abs(np.mean(samples) / ours - 1) < 0.005, (np.mean(samples), ours)
