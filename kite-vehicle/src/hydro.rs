@@ -80,7 +80,10 @@ fn flow_geometry(v: &Vehicle, id: SurfaceId, v_app: &Vector3<f64>) -> Option<Flo
     }
     let s = &v.surfaces[id as usize];
     let drag_dir = v_app / speed;
-    let lift = drag_dir.cross(&s.span_axis());
+    let (sin, cos) = s.roll.sin_cos();
+    let span = Vector3::new(0.0, cos, sin);
+    let normal = Vector3::new(0.0, -sin, cos);
+    let lift = drag_dir.cross(&span);
     let lift_norm = lift.norm();
     let lift_dir = if lift_norm > 1e-12 {
         lift / lift_norm
@@ -88,7 +91,7 @@ fn flow_geometry(v: &Vehicle, id: SurfaceId, v_app: &Vector3<f64>) -> Option<Flo
         Vector3::zeros()
     };
     Some(FlowGeometry {
-        alpha: v_app.dot(&s.normal()).atan2(v_app.x),
+        alpha: v_app.dot(&normal).atan2(v_app.x),
         q: 0.5 * v.fluid_density * speed * speed,
         lift_dir,
         drag_dir,

@@ -70,7 +70,7 @@ pub use hydro::{
 pub use table::{Coefficients, SurfaceTable, TableError};
 pub use vehicle::{
     surface_ac_positions, ControlIncrement, Surface, SurfaceId, Vehicle, VehicleError, AILERON,
-    ELEVATOR, RUDDER,
+    CONTROL_NAMES, ELEVATOR, RUDDER,
 };
 
 /// Re-exported so that users name the same vector type.

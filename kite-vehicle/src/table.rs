@@ -49,8 +49,8 @@ pub struct SurfaceTable {
     alpha: Vec<f64>,
     /// `[CL, CD]` of each surface at each grid point.
     rows: Vec<[[f64; 2]; 4]>,
-    /// Grid spacing when uniform (fast lookup), else 0.
-    uniform_step: f64,
+    /// Mean grid spacing: first guess of the interval of an alpha.
+    mean_step: f64,
 }
 
 impl SurfaceTable {
@@ -121,15 +121,11 @@ impl SurfaceTable {
         if alpha.len() < 2 {
             return Err(err(0, "needs at least two data rows".into()));
         }
-        let step = (alpha[alpha.len() - 1] - alpha[0]) / (alpha.len() - 1) as f64;
-        let uniform = alpha
-            .iter()
-            .enumerate()
-            .all(|(i, a)| (a - (alpha[0] + i as f64 * step)).abs() < 1e-9 * step);
+        let mean_step = (alpha[alpha.len() - 1] - alpha[0]) / (alpha.len() - 1) as f64;
         Ok(SurfaceTable {
             alpha,
             rows,
-            uniform_step: if uniform { step } else { 0.0 },
+            mean_step,
         })
     }
 
@@ -149,16 +145,31 @@ impl SurfaceTable {
         }
     }
 
+    /// `dCL/dalpha` (per rad) of `surface` on the segment holding `alpha`;
+    /// 0 outside the grid range, where alpha is clipped.
+    pub fn lift_slope(&self, surface: usize, alpha: f64) -> f64 {
+        let (lo, hi) = self.alpha_range();
+        if alpha < lo || alpha > hi {
+            return 0.0;
+        }
+        let (i, _) = self.locate(alpha);
+        (self.rows[i + 1][surface][0] - self.rows[i][surface][0])
+            / (self.alpha[i + 1] - self.alpha[i])
+    }
+
     /// Interval index and weight of `alpha`.
     fn locate(&self, alpha: f64) -> (usize, f64) {
         let n = self.alpha.len();
         let (lo, hi) = self.alpha_range();
         let a = alpha.clamp(lo, hi);
-        let i = if self.uniform_step > 0.0 {
-            (((a - lo) / self.uniform_step) as usize).min(n - 2)
-        } else {
-            self.alpha.partition_point(|&x| x <= a).clamp(1, n - 1) - 1
-        };
+        // Exact on a uniform grid; walks to the right interval otherwise.
+        let mut i = (((a - lo) / self.mean_step) as usize).min(n - 2);
+        while i > 0 && a < self.alpha[i] {
+            i -= 1;
+        }
+        while i < n - 2 && a > self.alpha[i + 1] {
+            i += 1;
+        }
         let w = (a - self.alpha[i]) / (self.alpha[i + 1] - self.alpha[i]);
         (i, w.clamp(0.0, 1.0))
     }
@@ -181,6 +192,9 @@ mod tests {
         assert!((c.cl - 3.0).abs() < 1e-12 && (c.cd - 0.4).abs() < 1e-12);
         assert_eq!(t.lookup(1, 1.0).cl, 2.0);
         assert_eq!(t.lookup(1, -1.0).cl, 0.0);
+        let per_rad = 4.0 / 20f64.to_radians();
+        assert!((t.lift_slope(3, 0.1) - per_rad).abs() < 1e-9);
+        assert_eq!(t.lift_slope(3, 1.0), 0.0);
     }
 
     #[test]

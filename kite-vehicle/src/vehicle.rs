@@ -12,6 +12,9 @@ pub const ELEVATOR: usize = 1;
 /// Index of the rudder in a deflection array.
 pub const RUDDER: usize = 2;
 
+/// Names of the controls in deflection-array order.
+pub const CONTROL_NAMES: [&str; 3] = ["aileron", "elevator", "rudder"];
+
 /// The four lifting surfaces, in the order used by every `[_; 4]` array of
 /// this crate (and by the plant's query points 2..5).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -205,15 +208,17 @@ impl Vehicle {
     /// positions, non-negative limits.
     pub fn validate(&self) -> Result<(), VehicleError> {
         let err = |s: String| Err(VehicleError(s));
-        let positive = [
-            ("mass", self.mass),
-            ("fluid_density", self.fluid_density),
-            ("gravity", self.gravity),
-        ];
+        let positive = [("mass", self.mass), ("fluid_density", self.fluid_density)];
         for (name, v) in positive {
             if !(v.is_finite() && v > 0.0) {
                 return err(format!("vehicle.{name} = {v}: must be finite and > 0"));
             }
+        }
+        if !(self.gravity.is_finite() && self.gravity >= 0.0) {
+            return err(format!(
+                "vehicle.gravity = {}: must be finite and >= 0",
+                self.gravity
+            ));
         }
         if !(self.buoyancy_factor.is_finite() && self.buoyancy_factor >= 0.0) {
             return err(format!(
@@ -223,10 +228,10 @@ impl Vehicle {
         }
         let i = &self.inertia;
         if i.iter().any(|v| !v.is_finite()) || (i - i.transpose()).amax() > 1e-9 * i.amax() {
-            return err("vehicle.inertia: must be finite and symmetric".into());
+            return err("vehicle.Ixx/Iyy/Izz/Ixz (inertia): must be finite and symmetric".into());
         }
         if i.cholesky().is_none() {
-            return err("vehicle.inertia: must be positive definite".into());
+            return err("vehicle.Ixx/Iyy/Izz/Ixz (inertia): must be positive definite".into());
         }
         for (s, id) in self.surfaces.iter().zip(SurfaceId::ALL) {
             if !(s.area.is_finite() && s.area > 0.0) {

@@ -1,0 +1,691 @@
+//! The plant's equations of motion and their integration.
+//!
+//! State (flat vector, ground frame unless said otherwise), with N links:
+//! - translational bodies j = 1..=N: j < N the interior tether nodes, j = N
+//!   the kite's centre of mass; positions at `3(j-1)`, velocities at
+//!   `3N + 3(j-1)`;
+//! - the kite's attitude quaternion (w, x, y, z), body to ground, at `6N`;
+//! - the body angular rates (p, q, r) at `6N+4`;
+//! - the unspooled tether length at `6N+7` and the spool speed at `6N+8`.
+//!
+//! Kite: `m a = R F_hydro + (B - m g) z + F_tether`, Euler's equations
+//! `I w' = M - w x I w` with the full inertia tensor, `q' = q (0, w) / 2`.
+//! The translational mass of the kite body carries half of the last link.
+
+use crate::params::{Method, Params, N_QUERY};
+use crate::tether::{link_load, LinkConstants};
+use kite_vehicle::{surface_loads, SurfaceTable};
+use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// Inputs, held over a communication step.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Inputs {
+    /// Flow velocity at each query point (ground frame), m/s.
+    pub flow: [Vector3<f64>; N_QUERY],
+    /// `[aileron, elevator, rudder]`, rad.
+    pub deflections: [f64; 3],
+    /// Commanded spool speed, m/s, + = out.
+    pub winch_speed: f64,
+}
+
+impl Inputs {
+    /// Uniform flow, zero deflections and winch command.
+    pub fn uniform(flow: Vector3<f64>) -> Self {
+        Inputs {
+            flow: [flow; N_QUERY],
+            deflections: [0.0; 3],
+            winch_speed: 0.0,
+        }
+    }
+}
+
+/// Values computed along with the derivative.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Diagnostics {
+    /// Tension of the link at the winch, N.
+    pub tension_winch: f64,
+    /// Tension of the link at the kite, N.
+    pub tension_kite: f64,
+    /// Largest link strain (negative when all are slack).
+    pub max_strain: f64,
+}
+
+/// Stage vectors of the integrators (scratch, not part of the FMU state).
+#[derive(Clone, Debug, Default)]
+struct Stages {
+    k1: Vec<f64>,
+    k2: Vec<f64>,
+    k3: Vec<f64>,
+    k4: Vec<f64>,
+    tmp: Vec<f64>,
+    /// State at the start of the step.
+    y0: Vec<f64>,
+}
+
+/// Tether-link Jacobian blocks and the factorisation of W (scratch).
+#[derive(Clone, Debug, Default)]
+struct Work {
+    /// Link blocks S_i, D_i (i = 1..=N at index i-1).
+    stiff: Vec<Matrix3<f64>>,
+    damp: Vec<Matrix3<f64>>,
+    /// Drag damping of each link (see `LinkLoad::drag_damping`).
+    drag: Vec<f64>,
+    /// Hydrodynamic Jacobian of the kite (`kite_hydro_jacobian`) at the
+    /// attitude of the last refresh: `-dF/dv` (ground), `dF/dw`
+    /// (ground x body), `-dM/dv` (body x ground), `dM/dw` (body).
+    kite_fv: Matrix3<f64>,
+    kite_fw: Matrix3<f64>,
+    kite_mv: Matrix3<f64>,
+    kite_mw: Matrix3<f64>,
+    /// `(I_kite - gh dM/dw)^-1` of the rotational rows.
+    rot_z: Matrix3<f64>,
+    /// Block-tridiagonal factorisation: inverted pivots and off-diagonals.
+    pivot_inv: Vec<Matrix3<f64>>,
+    off: Vec<Matrix3<f64>>,
+    fwd: Vec<Vector3<f64>>,
+}
+
+/// ROS2's gamma = 1 + 1/sqrt(2) (L-stable).
+const ROS2_GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
+
+/// The plant: parameters, surface table and state.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Plant {
+    pub params: Params,
+    table: SurfaceTable,
+    inertia_inv: Matrix3<f64>,
+    y: Vec<f64>,
+    #[serde(skip)]
+    work: Work,
+    #[serde(skip)]
+    stages: Stages,
+}
+
+/// Index helpers of the state layout.
+#[derive(Clone, Copy)]
+struct Layout {
+    n: usize,
+}
+
+impl Layout {
+    fn pos(self, j: usize) -> usize {
+        3 * (j - 1)
+    }
+    fn vel(self, j: usize) -> usize {
+        3 * self.n + 3 * (j - 1)
+    }
+    fn quat(self) -> usize {
+        6 * self.n
+    }
+    fn omega(self) -> usize {
+        6 * self.n + 4
+    }
+    fn length(self) -> usize {
+        6 * self.n + 7
+    }
+    fn spool(self) -> usize {
+        6 * self.n + 8
+    }
+    fn size(self) -> usize {
+        6 * self.n + 9
+    }
+}
+
+fn v3(y: &[f64], i: usize) -> Vector3<f64> {
+    Vector3::new(y[i], y[i + 1], y[i + 2])
+}
+
+fn put3(y: &mut [f64], i: usize, v: &Vector3<f64>) {
+    y[i..i + 3].copy_from_slice(v.as_slice());
+}
+
+fn rotation(y: &[f64], i: usize) -> Matrix3<f64> {
+    let q = Quaternion::new(y[i], y[i + 1], y[i + 2], y[i + 3]);
+    UnitQuaternion::new_unchecked(q)
+        .to_rotation_matrix()
+        .into_inner()
+}
+
+impl Plant {
+    /// The plant at its initial state (INTERFACE.md): kite on the sphere of
+    /// radius `L` at (elevation, azimuth), velocity `init.speed` along
+    /// increasing azimuth, lift (body z) out along the tether, nose along
+    /// the velocity (body x = -velocity direction), no angular rate; tether
+    /// nodes evenly on the straight line from winch to bridle, moving with
+    /// it as a rigid rod; spool at rest.
+    pub fn new(params: Params, table: SurfaceTable) -> Result<Plant, String> {
+        params.validate()?;
+        let inertia_inv = params
+            .vehicle
+            .inertia
+            .try_inverse()
+            .ok_or("vehicle.Ixx/Iyy/Izz/Ixz: inertia not invertible")?;
+        let lay = Layout {
+            n: params.tether.links,
+        };
+        let mut y = vec![0.0; lay.size()];
+        let ini = &params.init;
+        let (se, ce) = ini.elevation.sin_cos();
+        let (sa, ca) = ini.azimuth.sin_cos();
+        let radial = Vector3::new(ce * ca, ce * sa, se);
+        let east = Vector3::new(-sa, ca, 0.0);
+        let x_aft = -east;
+        let y_stbd = radial.cross(&x_aft);
+        let r = Matrix3::from_columns(&[x_aft, y_stbd, radial]);
+        let q = UnitQuaternion::from_matrix(&r);
+        let attach = ini.tether_length * radial;
+        let v_kite = ini.speed * east;
+        let cm = attach - r * params.vehicle.tether_attachment;
+        for j in 1..=lay.n {
+            let f = j as f64 / lay.n as f64;
+            put3(&mut y, lay.pos(j), &(f * attach));
+            put3(&mut y, lay.vel(j), &(f * v_kite));
+        }
+        put3(&mut y, lay.pos(lay.n), &cm);
+        let qi = lay.quat();
+        y[qi..qi + 4].copy_from_slice(&[q.w, q.i, q.j, q.k]);
+        y[lay.length()] = ini.tether_length;
+        Ok(Plant {
+            params,
+            table,
+            inertia_inv,
+            y,
+            work: Work::default(),
+            stages: Stages::default(),
+        })
+    }
+
+    fn layout(&self) -> Layout {
+        Layout {
+            n: self.params.tether.links,
+        }
+    }
+
+    pub fn links(&self) -> usize {
+        self.params.tether.links
+    }
+    pub fn state(&self) -> &[f64] {
+        &self.y
+    }
+    /// Overwrite the state (tests); its length must match.
+    pub fn set_state(&mut self, y: &[f64]) {
+        self.y.copy_from_slice(y);
+    }
+    pub fn kite_position(&self) -> Vector3<f64> {
+        v3(&self.y, self.layout().pos(self.links()))
+    }
+    pub fn kite_velocity(&self) -> Vector3<f64> {
+        v3(&self.y, self.layout().vel(self.links()))
+    }
+    /// Body to ground rotation.
+    pub fn attitude(&self) -> Matrix3<f64> {
+        rotation(&self.y, self.layout().quat())
+    }
+    pub fn quaternion(&self) -> [f64; 4] {
+        let i = self.layout().quat();
+        [self.y[i], self.y[i + 1], self.y[i + 2], self.y[i + 3]]
+    }
+    /// Body rates (p, q, r), rad/s.
+    pub fn omega(&self) -> Vector3<f64> {
+        v3(&self.y, self.layout().omega())
+    }
+    pub fn tether_length(&self) -> f64 {
+        self.y[self.layout().length()]
+    }
+    pub fn spool_speed(&self) -> f64 {
+        self.y[self.layout().spool()]
+    }
+    /// Node `j` (0 = winch, N = bridle), ground frame.
+    pub fn node(&self, j: usize) -> Vector3<f64> {
+        let n = self.links();
+        if j == 0 {
+            Vector3::zeros()
+        } else if j == n {
+            self.kite_position() + self.attitude() * self.params.vehicle.tether_attachment
+        } else {
+            v3(&self.y, self.layout().pos(j))
+        }
+    }
+    pub fn surface_table(&self) -> &SurfaceTable {
+        &self.table
+    }
+
+    /// Total mass of the translational body `j` (interior node or kite).
+    fn body_mass(&self, j: usize, lc: &LinkConstants) -> f64 {
+        if j == self.links() {
+            self.params.vehicle.mass + 0.5 * lc.mass
+        } else {
+            lc.mass
+        }
+    }
+
+    fn link_constants(&self, length: f64) -> LinkConstants {
+        let v = &self.params.vehicle;
+        LinkConstants::new(
+            &self.params.tether,
+            length,
+            v.mass,
+            v.fluid_density,
+            v.gravity,
+        )
+    }
+
+    /// Right-hand side `dy = f(y)`; fills the link blocks when `jac`.
+    fn rhs(&mut self, y: &[f64], u: &Inputs, dy: &mut [f64], jac: bool) -> Diagnostics {
+        let lay = self.layout();
+        let n = lay.n;
+        let veh = &self.params.vehicle;
+        let r = rotation(y, lay.quat());
+        let w = v3(y, lay.omega());
+        let (xk, vk) = (v3(y, lay.pos(n)), v3(y, lay.vel(n)));
+        let lc = self.link_constants(y[lay.length()]);
+
+        // Hydrodynamics of the four surfaces, each in its own flow.
+        let (f_hydro, mut m_kite, _) = kite_hydro(veh, &self.table, u, &r, &vk, &w);
+        if jac {
+            let base = (&f_hydro, &m_kite);
+            let [fv, fw, mv, mw] = kite_hydro_jacobian(veh, &self.table, u, &r, &vk, &w, base);
+            let wk = &mut self.work;
+            (wk.kite_fv, wk.kite_fw, wk.kite_mv, wk.kite_mw) = (fv, fw, mv, mw);
+        }
+        let veh = &self.params.vehicle;
+        let up_body = r.row(2).transpose();
+        let buoy = veh.buoyancy();
+        let mut f_kite = f_hydro + Vector3::new(0.0, 0.0, buoy - veh.weight());
+        m_kite += veh.buoyancy_centre.cross(&(buoy * up_body));
+
+        // Tether: node forces accumulate in the velocity slots of dy.
+        let r_att = veh.tether_attachment;
+        let attach = (xk + r * r_att, vk + r * w.cross(&r_att));
+        let node = |j: usize| -> (Vector3<f64>, Vector3<f64>) {
+            if j == 0 {
+                (Vector3::zeros(), Vector3::zeros())
+            } else if j == n {
+                attach
+            } else {
+                (v3(y, lay.pos(j)), v3(y, lay.vel(j)))
+            }
+        };
+        for j in 1..=n {
+            put3(dy, lay.vel(j), &Vector3::zeros());
+        }
+        let mut diag = Diagnostics {
+            max_strain: f64::NEG_INFINITY,
+            ..Default::default()
+        };
+        let mut lower = node(0);
+        for i in 1..=n {
+            let upper = node(i);
+            let l = link_load(
+                &lc,
+                (&lower.0, &lower.1),
+                (&upper.0, &upper.1),
+                &u.flow[5 + i - 1],
+            );
+            if i > 1 {
+                let k = lay.vel(i - 1);
+                put3(dy, k, &(v3(dy, k) + l.on_lower));
+            }
+            if i < n {
+                let k = lay.vel(i);
+                put3(dy, k, &(v3(dy, k) + l.on_upper));
+            } else {
+                f_kite += l.on_upper;
+                m_kite += r_att.cross(&(r.transpose() * l.on_upper));
+                diag.tension_kite = l.tension;
+            }
+            if i == 1 {
+                diag.tension_winch = l.tension;
+            }
+            diag.max_strain = diag.max_strain.max(l.strain);
+            if jac {
+                self.work.stiff[i - 1] = l.stiffness;
+                self.work.damp[i - 1] = l.damping;
+                self.work.drag[i - 1] = l.drag_damping;
+            }
+            lower = upper;
+        }
+        let veh = &self.params.vehicle;
+        put3(dy, lay.vel(n), &f_kite);
+        for j in 1..=n {
+            let m = self.body_mass(j, &lc);
+            let k = lay.vel(j);
+            put3(dy, k, &(v3(dy, k) / m));
+            put3(dy, lay.pos(j), &v3(y, lay.vel(j)));
+        }
+
+        // Rigid-body rotation.
+        let qi = lay.quat();
+        let (qw, qx, qy, qz) = (y[qi], y[qi + 1], y[qi + 2], y[qi + 3]);
+        dy[qi] = 0.5 * (-qx * w.x - qy * w.y - qz * w.z);
+        dy[qi + 1] = 0.5 * (qw * w.x + qy * w.z - qz * w.y);
+        dy[qi + 2] = 0.5 * (qw * w.y + qz * w.x - qx * w.z);
+        dy[qi + 3] = 0.5 * (qw * w.z + qx * w.y - qy * w.x);
+        let iw = veh.inertia * w;
+        put3(
+            dy,
+            lay.omega(),
+            &(self.inertia_inv * (m_kite - w.cross(&iw))),
+        );
+
+        // Spool: L' = u, u' = (u_cmd - u)/tau with the optional limits.
+        let wp = &self.params.winch;
+        let mut cmd = u.winch_speed;
+        if wp.max_speed > 0.0 {
+            cmd = cmd.clamp(-wp.max_speed, wp.max_speed);
+        }
+        let spool = y[lay.spool()];
+        let mut acc = (cmd - spool) / wp.time_constant;
+        if wp.max_accel > 0.0 {
+            acc = acc.clamp(-wp.max_accel, wp.max_accel);
+        }
+        dy[lay.length()] = spool;
+        dy[lay.spool()] = acc;
+        diag
+    }
+
+    /// Diagnostics at the current state.
+    pub fn diagnostics(&self) -> Diagnostics {
+        let n = self.links();
+        let lc = self.link_constants(self.tether_length());
+        let lay = self.layout();
+        let r = self.attitude();
+        let r_att = self.params.vehicle.tether_attachment;
+        let vel = |j: usize| match j {
+            0 => Vector3::zeros(),
+            j if j == n => self.kite_velocity() + r * self.omega().cross(&r_att),
+            j => v3(&self.y, lay.vel(j)),
+        };
+        let mut d = Diagnostics {
+            max_strain: f64::NEG_INFINITY,
+            ..Default::default()
+        };
+        for i in 1..=n {
+            let (a, b) = ((self.node(i - 1), vel(i - 1)), (self.node(i), vel(i)));
+            let l = link_load(&lc, (&a.0, &a.1), (&b.0, &b.1), &Vector3::zeros());
+            if i == 1 {
+                d.tension_winch = l.tension;
+            }
+            d.tension_kite = l.tension;
+            d.max_strain = d.max_strain.max(l.strain);
+        }
+        d
+    }
+
+    /// Derivative at the current state (tests).
+    pub fn derivative(&mut self, u: &Inputs) -> Vec<f64> {
+        let y = self.y.clone();
+        let mut dy = vec![0.0; y.len()];
+        self.rhs(&y, u, &mut dy, false);
+        dy
+    }
+
+    fn ensure_work(&mut self) {
+        let (size, n) = (self.y.len(), self.links());
+        let s = &mut self.stages;
+        if s.k1.len() != size {
+            for v in [
+                &mut s.k1, &mut s.k2, &mut s.k3, &mut s.k4, &mut s.tmp, &mut s.y0,
+            ] {
+                *v = vec![0.0; size];
+            }
+        }
+        let w = &mut self.work;
+        if w.stiff.len() != n {
+            for m in [&mut w.stiff, &mut w.damp, &mut w.pivot_inv, &mut w.off] {
+                *m = vec![Matrix3::zeros(); n];
+            }
+            w.drag = vec![0.0; n];
+            w.fwd = vec![Vector3::zeros(); n];
+        }
+    }
+
+    /// Factor `A = M - gh C - gh^2 K` (block tridiagonal, symmetric; C, K
+    /// the velocity and position Jacobians of the forces: link springs,
+    /// dampers and drag, and the kite's hydrodynamic damping) from the
+    /// blocks of the last `rhs(.., jac = true)`, and the rotational rows.
+    fn factor(&mut self, gh: f64) -> Result<(), String> {
+        let n = self.links();
+        let lc = self.link_constants(self.y[self.layout().length()]);
+        let id = Matrix3::identity();
+        for j in 1..=n {
+            let mut a = id * self.body_mass(j, &lc);
+            for i in [j, j + 1] {
+                if i <= n {
+                    let w = &self.work;
+                    a += gh * (w.damp[i - 1] + id * w.drag[i - 1]) + gh * gh * w.stiff[i - 1];
+                }
+            }
+            if j == n {
+                // Rotation eliminated: its rows are
+                // (I - gh dM/dw) kw + gh (-dM/dv) kv = I rw.
+                let inertia = self.params.vehicle.inertia;
+                let w = &mut self.work;
+                w.rot_z = (inertia - gh * w.kite_mw)
+                    .try_inverse()
+                    .ok_or("singular rotational matrix")?;
+                a += gh * w.kite_fv + gh * gh * w.kite_fw * w.rot_z * w.kite_mv;
+            }
+            // off[j-1] couples bodies j and j+1 through link j+1.
+            if j < n {
+                let w = &self.work;
+                self.work.off[j - 1] = -(gh * (w.damp[j] - id * w.drag[j]) + gh * gh * w.stiff[j]);
+            }
+            if j > 1 {
+                let b = self.work.off[j - 2];
+                a -= b * self.work.pivot_inv[j - 2] * b;
+            }
+            self.work.pivot_inv[j - 1] = a
+                .try_inverse()
+                .ok_or_else(|| format!("singular tether matrix at node {j}"))?;
+        }
+        Ok(())
+    }
+
+    /// `k = W^-1 r` with `W = I - gh J`, J the approximate Jacobian of
+    /// `factor`: the translational rows couple along the tether, the body
+    /// rates through the rotational damping; the others are copied.
+    fn solve(&mut self, gh: f64, r: &[f64], k: &mut [f64]) {
+        let lay = self.layout();
+        let n = lay.n;
+        let lc = self.link_constants(self.y[lay.length()]);
+        k.copy_from_slice(r);
+        let iw = self.params.vehicle.inertia * v3(r, lay.omega());
+        let w = &mut self.work;
+        // rhs_j = m_j rv_j - gh (S_j (rx_j - rx_{j-1}) + S_{j+1} (rx_j - rx_{j+1}))
+        let rx = |j: usize| {
+            if j == 0 {
+                Vector3::zeros()
+            } else {
+                v3(r, lay.pos(j))
+            }
+        };
+        for j in 1..=n {
+            let m = if j == n {
+                self.params.vehicle.mass + 0.5 * lc.mass
+            } else {
+                lc.mass
+            };
+            let mut s = w.stiff[j - 1] * (rx(j) - rx(j - 1));
+            if j < n {
+                s += w.stiff[j] * (rx(j) - rx(j + 1));
+            }
+            let mut rhs = m * v3(r, lay.vel(j)) - gh * s;
+            if j == n {
+                rhs += gh * w.kite_fw * (w.rot_z * iw);
+            }
+            if j > 1 {
+                rhs -= w.off[j - 2] * (w.pivot_inv[j - 2] * w.fwd[j - 2]);
+            }
+            w.fwd[j - 1] = rhs;
+        }
+        let mut next = Vector3::zeros();
+        for j in (1..=n).rev() {
+            let mut y = w.fwd[j - 1];
+            if j < n {
+                y -= w.off[j - 1] * next;
+            }
+            next = w.pivot_inv[j - 1] * y;
+            put3(k, lay.vel(j), &next);
+            put3(k, lay.pos(j), &(rx(j) + gh * next));
+        }
+        // `next` is now the kite's kv.
+        put3(k, lay.omega(), &(w.rot_z * (iw - gh * w.kite_mv * next)));
+    }
+
+    /// One internal step of length `h` with the configured method; the
+    /// implicit methods rebuild their matrix W when `refresh` (else they
+    /// reuse the last one, built for the same `h`).
+    pub fn substep(&mut self, u: &Inputs, h: f64, refresh: bool) -> Result<(), String> {
+        self.ensure_work();
+        // The stage vectors are moved out so that rhs() can borrow self.
+        let mut w = std::mem::take(&mut self.stages);
+        let mut y = std::mem::take(&mut w.y0);
+        y.copy_from_slice(&self.y);
+        let size = y.len();
+        match self.params.solver.method {
+            Method::Ros2 => {
+                let gh = ROS2_GAMMA * h;
+                self.rhs(&y, u, &mut w.tmp, refresh);
+                if refresh {
+                    self.factor(gh)?;
+                }
+                self.solve(gh, &w.tmp, &mut w.k1);
+                for i in 0..size {
+                    w.k3[i] = y[i] + h * w.k1[i];
+                }
+                self.rhs(&w.k3, u, &mut w.tmp, false);
+                for i in 0..size {
+                    w.tmp[i] -= 2.0 * w.k1[i];
+                }
+                self.solve(gh, &w.tmp, &mut w.k2);
+                for i in 0..size {
+                    self.y[i] = y[i] + h * (1.5 * w.k1[i] + 0.5 * w.k2[i]);
+                }
+            }
+            Method::ImplicitEuler => {
+                self.rhs(&y, u, &mut w.tmp, refresh);
+                if refresh {
+                    self.factor(h)?;
+                }
+                self.solve(h, &w.tmp, &mut w.k1);
+                for i in 0..size {
+                    self.y[i] = y[i] + h * w.k1[i];
+                }
+            }
+            Method::Rk4 => {
+                self.rhs(&y, u, &mut w.k1, false);
+                for i in 0..size {
+                    w.tmp[i] = y[i] + 0.5 * h * w.k1[i];
+                }
+                let t = std::mem::take(&mut w.tmp);
+                self.rhs(&t, u, &mut w.k2, false);
+                w.tmp = t;
+                for i in 0..size {
+                    w.tmp[i] = y[i] + 0.5 * h * w.k2[i];
+                }
+                let t = std::mem::take(&mut w.tmp);
+                self.rhs(&t, u, &mut w.k3, false);
+                w.tmp = t;
+                for i in 0..size {
+                    w.tmp[i] = y[i] + h * w.k3[i];
+                }
+                let t = std::mem::take(&mut w.tmp);
+                self.rhs(&t, u, &mut w.k4, false);
+                w.tmp = t;
+                for i in 0..size {
+                    self.y[i] = y[i] + h / 6.0 * (w.k1[i] + 2.0 * (w.k2[i] + w.k3[i]) + w.k4[i]);
+                }
+            }
+        }
+        w.y0 = y;
+        self.stages = w;
+        self.normalize_quaternion();
+        // NaN and inf propagate into the sum.
+        if !self.y.iter().sum::<f64>().is_finite() {
+            return Err("the plant state became non-finite (internal step too large?)".into());
+        }
+        Ok(())
+    }
+
+    fn normalize_quaternion(&mut self) {
+        let i = self.layout().quat();
+        let norm = self.y[i..i + 4].iter().map(|v| v * v).sum::<f64>().sqrt();
+        for v in &mut self.y[i..i + 4] {
+            *v /= norm;
+        }
+    }
+
+    /// Advance by `h` with the inputs held, in equal sub-steps no longer
+    /// than `solver.max_step`. The implicit methods build W once per call
+    /// (a W-method keeps its order with an outdated matrix; within one
+    /// communication step the kite turns by less than 0.01 rad).
+    pub fn advance(&mut self, u: &Inputs, h: f64) -> Result<(), String> {
+        let n = (h / self.params.solver.max_step).ceil().max(1.0) as usize;
+        let dt = h / n as f64;
+        for k in 0..n {
+            self.substep(u, dt, k == 0)?;
+        }
+        Ok(())
+    }
+}
+
+/// Hydrodynamic force (ground) and moment (body) on the kite at attitude
+/// `r`, CM velocity `vk` (ground) and body rates `w`.
+fn kite_hydro(
+    veh: &kite_vehicle::Vehicle,
+    table: &SurfaceTable,
+    u: &Inputs,
+    r: &Matrix3<f64>,
+    vk: &Vector3<f64>,
+    w: &Vector3<f64>,
+) -> (Vector3<f64>, Vector3<f64>, [kite_vehicle::SurfaceLoad; 4]) {
+    let v_app = std::array::from_fn(|s| {
+        let rs = veh.surfaces[s].aero_centre;
+        r.transpose() * (u.flow[1 + s] - vk) - w.cross(&rs)
+    });
+    let per = surface_loads(veh, table, &v_app, u.deflections);
+    let (mut f, mut m) = (Vector3::zeros(), Vector3::zeros());
+    for (s, l) in veh.surfaces.iter().zip(&per) {
+        f += l.force;
+        m += s.aero_centre.cross(&l.force);
+    }
+    (r * f, m, per)
+}
+
+/// Jacobian of [`kite_hydro`] in (vk, w) by forward differences from the
+/// already computed `(f0, m0)` (6 evaluations, once per W refresh):
+/// `(-dF/dv, dF/dw, -dM/dv, dM/dw)`.
+#[allow(clippy::too_many_arguments)]
+fn kite_hydro_jacobian(
+    veh: &kite_vehicle::Vehicle,
+    table: &SurfaceTable,
+    u: &Inputs,
+    r: &Matrix3<f64>,
+    vk: &Vector3<f64>,
+    w: &Vector3<f64>,
+    (f0, m0): (&Vector3<f64>, &Vector3<f64>),
+) -> [Matrix3<f64>; 4] {
+    let mut out = [Matrix3::zeros(); 4];
+    // sqrt(machine epsilon) relative to the speeds involved.
+    let d = 1.5e-8 * (1.0 + vk.norm() + (u.flow[0] - vk).norm());
+    for k in 0..6 {
+        let mut e = Vector3::zeros();
+        e[k % 3] = d;
+        let (f, m, _) = if k < 3 {
+            kite_hydro(veh, table, u, r, &(vk + e), w)
+        } else {
+            kite_hydro(veh, table, u, r, vk, &(w + e))
+        };
+        let (df, dm) = ((f - f0) / d, (m - m0) / d);
+        if k < 3 {
+            out[0].set_column(k, &-df);
+            out[2].set_column(k, &-dm);
+        } else {
+            out[1].set_column(k - 3, &df);
+            out[3].set_column(k - 3, &dm);
+        }
+    }
+    out
+}

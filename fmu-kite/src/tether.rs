@@ -1,0 +1,152 @@
+//! Lumped-mass tether (paper section 2, after Vermillion et al. 2014):
+//! N non-compressive spring-damper links between N+1 nodes, node 0 at the
+//! winch (fixed at the ground-frame origin), node N at the kite's bridle.
+//!
+//! With unspooled length `L`, every link has rest length `L/N` (spooling
+//! changes all links evenly), stiffness `k = N * E*A/L` and damping
+//! `c = N * 2*zeta*sqrt(E*A/L * m_kite)` (REFERENCE_KITE.md). A link's
+//! tension `T = max(0, k*(l - L/N) + c*dl/dt)` when stretched, 0 when
+//! shorter than its rest length: the tether never pushes.
+//! Drag on a link: `0.5*rho*|v|^2*Cd*d*l*|e x v_hat|` along the apparent flow
+//! `v` (flow at the link's midpoint query point minus the mean of its two
+//! nodes' velocities), which is `0.5*rho*Cd*d*l*|e x v| * v`; half goes to
+//! each end node. Mass `rho_t*A*L/N` and net buoyancy
+//! `g*(rho_w - rho_t)*A*L/N` per link, half on each end node.
+
+use crate::params::TetherParams;
+use nalgebra::{Matrix3, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// Per-link constants at the current unspooled length.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LinkConstants {
+    /// Rest length, m.
+    pub rest: f64,
+    /// N/m.
+    pub k: f64,
+    /// N s/m.
+    pub c: f64,
+    /// kg.
+    pub mass: f64,
+    /// Upward net buoyancy (negative = sinks), N.
+    pub net_up: f64,
+    /// `0.5*rho_w*Cd*d`, kg/m^2.
+    pub drag_factor: f64,
+}
+
+impl LinkConstants {
+    pub fn new(t: &TetherParams, length: f64, m_kite: f64, rho_w: f64, g: f64) -> Self {
+        let n = t.links as f64;
+        let ea = t.youngs_modulus * t.area();
+        let k_whole = ea / length;
+        let volume = t.area() * length / n;
+        LinkConstants {
+            rest: length / n,
+            k: k_whole * n,
+            c: 2.0 * t.damping_ratio * (k_whole * m_kite).sqrt() * n,
+            mass: t.density * volume,
+            net_up: g * (rho_w - t.density) * volume,
+            drag_factor: 0.5 * rho_w * t.cd_normal * t.diameter,
+        }
+    }
+}
+
+/// Loads of one link on its two end nodes, and its linearisation.
+pub struct LinkLoad {
+    /// Tension, N (>= 0).
+    pub tension: f64,
+    /// (l - rest) / rest.
+    pub strain: f64,
+    /// Force on the node nearer the winch (the other node gets
+    /// `-spring + drag_half + buoyancy_half`).
+    pub on_lower: Vector3<f64>,
+    pub on_upper: Vector3<f64>,
+    /// d(tension force on the upper node)/d(x_upper - x_lower), negated:
+    /// `S = k e e^T + (T/l)(I - e e^T)`, the W-method's stiffness block.
+    pub stiffness: Matrix3<f64>,
+    /// `D = c e e^T`, the damping block.
+    pub damping: Matrix3<f64>,
+    /// Approximate drag damping `0.25*rho*Cd*d*l*|e x v|/2`: d(half drag
+    /// on either end node)/d(velocity of either end node) = `-drag_damping * I`.
+    pub drag_damping: f64,
+}
+
+/// Loads of one link between nodes at `xa` (winch side) and `xb`.
+pub fn link_load(
+    lc: &LinkConstants,
+    (xa, va): (&Vector3<f64>, &Vector3<f64>),
+    (xb, vb): (&Vector3<f64>, &Vector3<f64>),
+    flow: &Vector3<f64>,
+) -> LinkLoad {
+    let d = xb - xa;
+    let len = d.norm();
+    let e = if len > 1e-12 {
+        d / len
+    } else {
+        Vector3::zeros()
+    };
+    let stretch = len - lc.rest;
+    let tension = if stretch > 0.0 {
+        (lc.k * stretch + lc.c * e.dot(&(vb - va))).max(0.0)
+    } else {
+        0.0
+    };
+    let v_app = flow - 0.5 * (va + vb);
+    let drag_coef = lc.drag_factor * len * e.cross(&v_app).norm();
+    let drag = drag_coef * v_app;
+    let half = 0.5 * drag + Vector3::new(0.0, 0.0, 0.5 * lc.net_up);
+    let eet = e * e.transpose();
+    // The W-method keeps the taut-link stiffness even when slack, so that a
+    // link snapping taut inside a step stays stable; any W keeps order 2.
+    let mut stiffness = lc.k * eet;
+    if len > 1e-12 {
+        stiffness += tension / len * (Matrix3::identity() - eet);
+    }
+    LinkLoad {
+        tension,
+        strain: stretch / lc.rest,
+        on_lower: tension * e + half,
+        on_upper: -tension * e + half,
+        stiffness,
+        damping: lc.c * eet,
+        drag_damping: 0.25 * drag_coef,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lc() -> LinkConstants {
+        LinkConstants::new(&TetherParams::default(), 125.0, 945.35, 1000.0, 9.81)
+    }
+
+    #[test]
+    fn reference_whole_tether_constants() {
+        // REFERENCE_KITE.md: k = 65,144 N/m, c = 11,771 N s/m at L = 125 m.
+        let mut t = TetherParams::default();
+        t.links = 1;
+        let c = LinkConstants::new(&t, 125.0, 945.35, 1000.0, 9.81);
+        assert!((c.k - 65_144.0).abs() < 1.0, "{}", c.k);
+        assert!((c.c - 11_771.0).abs() < 1.0, "{}", c.c);
+    }
+
+    #[test]
+    fn never_pushes() {
+        let c = lc();
+        let z = Vector3::zeros();
+        let xb = Vector3::new(0.9 * c.rest, 0.0, 0.0);
+        let l = link_load(&c, (&z, &z), (&xb, &Vector3::new(-5.0, 0.0, 0.0)), &z);
+        assert_eq!(l.tension, 0.0);
+        // Stretched but closing fast: the damper cannot make it push.
+        let xb = Vector3::new(1.0001 * c.rest, 0.0, 0.0);
+        let l = link_load(&c, (&z, &z), (&xb, &Vector3::new(-50.0, 0.0, 0.0)), &z);
+        assert_eq!(l.tension, 0.0);
+        let l = link_load(&c, (&z, &z), (&xb, &z), &z);
+        assert!((l.tension - c.k * 0.0001 * c.rest).abs() < 1e-6 * l.tension);
+        assert!(
+            l.on_lower.x > 0.0 && l.on_upper.x < 0.0,
+            "pulls the ends together"
+        );
+    }
+}
