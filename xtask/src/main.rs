@@ -39,6 +39,8 @@ fn fmus() -> Vec<Fmu> {
     v.push(fmu!("fmu-testmodel", fmu_testmodel::MassSpringDamper));
     #[cfg(feature = "fmu-flow")]
     v.push(fmu!("fmu-flow", fmu_flow::OceanFlow));
+    #[cfg(feature = "fmu-kite")]
+    v.push(fmu!("fmu-kite", fmu_kite::KitePlant));
     #[cfg(feature = "fmu-controller")]
     v.push(fmu!("fmu-controller", fmu_controller::KiteController));
     v
