@@ -153,7 +153,7 @@ pub enum Outcome {
 pub struct Timing {
     pub wall: Duration,
     pub steps: u64,
-    /// Time inside each member's FMI functions (doStep, get, set), by role.
+    /// Time inside the FMUs: each member's doStep, then all get/set calls.
     pub in_fmu: Vec<(String, Duration)>,
     /// Time spent in the observer (recording, statistics).
     pub observer: Duration,
@@ -198,14 +198,85 @@ pub fn default_step(members: &[Member]) -> Result<f64, String> {
         .ok_or_else(|| "no FMU declares a DefaultExperiment stepSize: give --step".to_string())
 }
 
+/// One fmi2Get/fmi2Set batch of one base type, with the store slots of its
+/// values, compiled once from the schedule so the loop neither allocates
+/// nor looks anything up.
+struct Batch {
+    member: usize,
+    set: bool,
+    ty: VarType,
+    vrs: Vec<u32>,
+    /// Store slots: read into (get) or read from (set).
+    slots: Vec<usize>,
+}
+
+fn compile(schedule: &Schedule, members: &[Member], store: &Store) -> Vec<Batch> {
+    let mut out = Vec::new();
+    for st in &schedule.stages {
+        for ty in [
+            VarType::Real,
+            VarType::Integer,
+            VarType::Boolean,
+            VarType::String,
+        ] {
+            let (member, set, pairs): (usize, bool, Vec<(u32, usize)>) = match st {
+                Stage::Get { member, vars } => {
+                    let md = &members[*member].fmu.md;
+                    let pairs = vars
+                        .iter()
+                        .filter(|&&v| md.variables[v].ty.family() == ty)
+                        .map(|&v| {
+                            (
+                                md.variables[v].vr,
+                                store.slot[&VarRef {
+                                    member: *member,
+                                    var: v,
+                                }]
+                                    .1,
+                            )
+                        })
+                        .collect();
+                    (*member, false, pairs)
+                }
+                Stage::Set {
+                    member,
+                    connections,
+                } => {
+                    let md = &members[*member].fmu.md;
+                    let pairs = connections
+                        .iter()
+                        .map(|&c| &schedule.connections[c])
+                        .filter(|c| c.ty == ty)
+                        .map(|c| (md.variables[c.to.var].vr, store.slot[&c.from].1))
+                        .collect();
+                    (*member, true, pairs)
+                }
+            };
+            if !pairs.is_empty() {
+                let (vrs, slots) = pairs.into_iter().unzip();
+                out.push(Batch {
+                    member,
+                    set,
+                    ty,
+                    vrs,
+                    slots,
+                });
+            }
+        }
+    }
+    out
+}
+
 struct Runner<'f, 'm> {
     members: &'m [Member<'f>],
     inst: Vec<Instance<'f>>,
-    schedule: &'m Schedule,
+    batches: Vec<Batch>,
     store: Store,
+    /// Time in each member's fmi2DoStep.
     in_fmu: Vec<Duration>,
+    /// Time in the fmi2Get/fmi2Set calls of the feedthrough passes.
+    exchange_time: Duration,
     log: Vec<(String, i32, String)>,
-    buf_vr: Vec<u32>,
     buf_real: Vec<f64>,
     buf_int: Vec<i32>,
     buf_str: Vec<String>,
@@ -246,123 +317,68 @@ impl<'f> Runner<'f, '_> {
 
     /// Run the feedthrough pass at one communication point.
     fn exchange(&mut self) -> Result<(), Fail> {
-        for st in &self.schedule.stages {
-            let t0 = Instant::now();
-            let m = match st {
-                Stage::Get { member, vars } => {
-                    self.get(*member, vars).map_err(|e| (*member, e))?;
-                    *member
-                }
-                Stage::Set {
-                    member,
-                    connections,
-                } => {
-                    self.set(*member, connections).map_err(|e| (*member, e))?;
-                    *member
-                }
-            };
-            self.in_fmu[m] += t0.elapsed();
+        // Timed as a whole (a clock read per batch would cost as much as
+        // the master's own work on a light FMU).
+        let t0 = Instant::now();
+        for i in 0..self.batches.len() {
+            if let Err(e) = self.batch(i) {
+                self.exchange_time += t0.elapsed();
+                return Err((self.batches[i].member, e));
+            }
         }
+        self.exchange_time += t0.elapsed();
         Ok(())
     }
 
-    fn get(&mut self, m: usize, vars: &[usize]) -> Result<(), CallError> {
-        let md = &self.members[m].fmu.md;
-        for fam in [
-            VarType::Real,
-            VarType::Integer,
-            VarType::Boolean,
-            VarType::String,
-        ] {
-            self.buf_vr.clear();
-            let sel: Vec<usize> = vars
-                .iter()
-                .copied()
-                .filter(|&v| md.variables[v].ty.family() == fam)
-                .collect();
-            if sel.is_empty() {
-                continue;
-            }
-            self.buf_vr.extend(sel.iter().map(|&v| md.variables[v].vr));
-            let n = sel.len();
-            let inst = &mut self.inst[m];
-            match fam {
-                VarType::Real => {
-                    self.buf_real.resize(n, 0.0);
-                    inst.get_real(&self.buf_vr, &mut self.buf_real)?;
-                    for (k, &v) in sel.iter().enumerate() {
-                        let i = self.store.slot[&VarRef { member: m, var: v }].1;
-                        self.store.real[i] = self.buf_real[k];
-                    }
-                }
-                VarType::String => {
-                    self.buf_str.resize(n, String::new());
-                    inst.get_string(&self.buf_vr, &mut self.buf_str)?;
-                    for (k, &v) in sel.iter().enumerate() {
-                        let i = self.store.slot[&VarRef { member: m, var: v }].1;
-                        self.store.string[i] = std::mem::take(&mut self.buf_str[k]);
-                    }
-                }
-                _ => {
-                    self.buf_int.resize(n, 0);
-                    if fam == VarType::Boolean {
-                        inst.get_boolean(&self.buf_vr, &mut self.buf_int)?;
-                    } else {
-                        inst.get_integer(&self.buf_vr, &mut self.buf_int)?;
-                    }
-                    for (k, &v) in sel.iter().enumerate() {
-                        let i = self.store.slot[&VarRef { member: m, var: v }].1;
-                        self.store.int[i] = self.buf_int[k];
-                    }
+    fn batch(&mut self, i: usize) -> Result<(), CallError> {
+        let b = &self.batches[i];
+        let inst = &mut self.inst[b.member];
+        let st = &mut self.store;
+        let n = b.vrs.len();
+        match (b.ty, b.set) {
+            (VarType::Real, false) => {
+                self.buf_real.resize(n, 0.0);
+                inst.get_real(&b.vrs, &mut self.buf_real)?;
+                for (k, &s) in b.slots.iter().enumerate() {
+                    st.real[s] = self.buf_real[k];
                 }
             }
-        }
-        Ok(())
-    }
-
-    fn set(&mut self, m: usize, conns: &[usize]) -> Result<(), CallError> {
-        let md = &self.members[m].fmu.md;
-        for fam in [
-            VarType::Real,
-            VarType::Integer,
-            VarType::Boolean,
-            VarType::String,
-        ] {
-            let sel: Vec<&crate::system::Connection> = conns
-                .iter()
-                .map(|&c| &self.schedule.connections[c])
-                .filter(|c| c.ty == fam)
-                .collect();
-            if sel.is_empty() {
-                continue;
+            (VarType::Real, true) => {
+                self.buf_real.clear();
+                self.buf_real.extend(b.slots.iter().map(|&s| st.real[s]));
+                inst.set_real(&b.vrs, &self.buf_real)?;
             }
-            self.buf_vr.clear();
-            self.buf_vr
-                .extend(sel.iter().map(|c| md.variables[c.to.var].vr));
-            let src = |c: &crate::system::Connection| self.store.slot[&c.from].1;
-            let inst = &mut self.inst[m];
-            match fam {
-                VarType::Real => {
-                    self.buf_real.clear();
-                    self.buf_real
-                        .extend(sel.iter().map(|c| self.store.real[src(c)]));
-                    inst.set_real(&self.buf_vr, &self.buf_real)?;
+            (VarType::String, false) => {
+                self.buf_str.resize(n, String::new());
+                inst.get_string(&b.vrs, &mut self.buf_str)?;
+                for (k, &s) in b.slots.iter().enumerate() {
+                    st.string[s] = std::mem::take(&mut self.buf_str[k]);
                 }
-                VarType::String => {
-                    self.buf_str.clear();
-                    self.buf_str
-                        .extend(sel.iter().map(|c| self.store.string[src(c)].clone()));
-                    inst.set_string(&self.buf_vr, &self.buf_str)?;
+            }
+            (VarType::String, true) => {
+                self.buf_str.clear();
+                self.buf_str
+                    .extend(b.slots.iter().map(|&s| st.string[s].clone()));
+                inst.set_string(&b.vrs, &self.buf_str)?;
+            }
+            (ty, false) => {
+                self.buf_int.resize(n, 0);
+                if ty == VarType::Boolean {
+                    inst.get_boolean(&b.vrs, &mut self.buf_int)?;
+                } else {
+                    inst.get_integer(&b.vrs, &mut self.buf_int)?;
                 }
-                _ => {
-                    self.buf_int.clear();
-                    self.buf_int
-                        .extend(sel.iter().map(|c| self.store.int[src(c)]));
-                    if fam == VarType::Boolean {
-                        inst.set_boolean(&self.buf_vr, &self.buf_int)?;
-                    } else {
-                        inst.set_integer(&self.buf_vr, &self.buf_int)?;
-                    }
+                for (k, &s) in b.slots.iter().enumerate() {
+                    st.int[s] = self.buf_int[k];
+                }
+            }
+            (ty, true) => {
+                self.buf_int.clear();
+                self.buf_int.extend(b.slots.iter().map(|&s| st.int[s]));
+                if ty == VarType::Boolean {
+                    inst.set_boolean(&b.vrs, &self.buf_int)?;
+                } else {
+                    inst.set_integer(&b.vrs, &self.buf_int)?;
                 }
             }
         }
@@ -385,14 +401,15 @@ pub fn run(
     for m in members {
         inst.push(m.fmu.instantiate(&m.role)?);
     }
+    let store = Store::new(members);
     let mut r = Runner {
         members,
         inst,
-        schedule,
-        store: Store::new(members),
+        batches: compile(schedule, members, &store),
+        store,
         in_fmu: vec![Duration::ZERO; members.len()],
+        exchange_time: Duration::ZERO,
         log: Vec::new(),
-        buf_vr: Vec::new(),
         buf_real: Vec::new(),
         buf_int: Vec::new(),
         buf_str: Vec::new(),
@@ -486,8 +503,9 @@ pub fn run(
         steps: k,
         in_fmu: members
             .iter()
-            .map(|m| m.role.clone())
+            .map(|m| format!("{} doStep", m.role))
             .zip(r.in_fmu.iter().copied())
+            .chain([("get/set, all FMUs".to_string(), r.exchange_time)])
             .collect(),
         observer: observer_time,
     };
