@@ -238,9 +238,11 @@ impl ProfileTable {
                 optional(fields[3], "v_mps").map_err(at)?,
             );
             match t.times.last() {
-                Some(&prev) if time < prev => return Err(at(format!(
+                Some(&prev) if time < prev => {
+                    return Err(at(format!(
                     "time {time} s is before the previous time {prev} s: times must not decrease"
-                ))),
+                )))
+                }
                 Some(&prev) if time == prev => {
                     if depth <= last_depth {
                         return Err(at(format!(

@@ -233,9 +233,11 @@ impl Turbulence {
 
 /// The coherence matrix of eq. 9 line after line. With equally spaced
 /// lines, `C_ij(f_k + df) = C_ij(f_k) exp(-rate_ij df)`: one product per
-/// entry and line instead of one exponential (values below 1e-200, which
-/// cannot change a factor whose diagonal is 1, are set to 0 so that no
-/// subnormal numbers slow the products down).
+/// entry and line instead of one exponential. Entries below 1e-18 are set
+/// to 0: next to the unit diagonal they change the factor and the field by
+/// less than one rounding of the diagonal (1.1e-16), and kept they would
+/// cascade into subnormal numbers inside the factorisation, which made the
+/// default set-up six times slower.
 struct Coherence {
     n: usize,
     /// Packed lower triangle (column-major, diagonal included).
@@ -277,7 +279,7 @@ impl Coherence {
 }
 
 fn flush(x: f64) -> f64 {
-    if x < 1e-200 {
+    if x < 1e-18 {
         0.0
     } else {
         x
