@@ -98,14 +98,20 @@ impl Store {
         }
     }
 
-    /// Text of column `c` for results.csv.
-    pub fn text(&self, c: usize) -> String {
-        let r = self.columns[c].1;
-        match self.slot[&r] {
-            (VarType::Real, i) => format!("{}", self.real[i]),
-            (VarType::String, i) => self.string[i].clone(),
-            (_, i) => self.int[i].to_string(),
-        }
+    /// The (type, index) of every column, in column order.
+    pub fn column_slots(&self) -> Vec<(VarType, usize)> {
+        self.columns.iter().map(|(_, r)| self.slot[r]).collect()
+    }
+
+    /// Append the text of the value in `slot` (shortest round-trip form for
+    /// Reals, so results.csv holds the exact values).
+    pub fn write_text(&self, (t, i): (VarType, usize), out: &mut Vec<u8>) {
+        use std::io::Write;
+        let _ = match t {
+            VarType::Real => write!(out, "{}", self.real[i]),
+            VarType::String => out.write_all(self.string[i].as_bytes()),
+            _ => write!(out, "{}", self.int[i]),
+        };
     }
 }
 

@@ -70,6 +70,9 @@ pub struct Recorder {
     pub series_t: Vec<f64>,
     pub series: Vec<(String, (VarType, usize), Vec<f64>)>,
     header_written: bool,
+    column_slots: Vec<(VarType, usize)>,
+    /// Reused text buffer of one CSV field.
+    field: Vec<u8>,
 }
 
 impl Recorder {
@@ -110,6 +113,8 @@ impl Recorder {
             series_t: Vec::new(),
             series,
             header_written: false,
+            column_slots: Vec::new(),
+            field: Vec::new(),
         })
     }
 
@@ -137,10 +142,25 @@ impl Recorder {
             res = w.write_record(&h);
             self.header_written = true;
         }
-        let mut row = Vec::with_capacity(store.columns.len() + 1);
-        row.push(format!("{t}"));
-        row.extend((0..store.columns.len()).map(|c| store.text(c)));
-        if let Err(e) = res.and_then(|_| w.write_record(&row)) {
+        if self.column_slots.is_empty() {
+            self.column_slots = store.column_slots();
+        }
+        let buf = &mut self.field;
+        let mut write = |w: &mut csv::Writer<_>, f: &dyn Fn(&mut Vec<u8>)| {
+            buf.clear();
+            f(buf);
+            w.write_field(&buf[..])
+        };
+        res = res.and_then(|_| {
+            write(w, &|b| {
+                use std::io::Write;
+                let _ = write!(b, "{t}");
+            })
+        });
+        for &slot in &self.column_slots {
+            res = res.and_then(|_| write(w, &|b| store.write_text(slot, b)));
+        }
+        if let Err(e) = res.and_then(|_| w.write_record(None::<&[u8]>)) {
             self.csv_error.get_or_insert(e.to_string());
         }
     }
