@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KiteController" guid="{300ee548-ef99-d011-9059-a73fb68a922f}" description="Hierarchical flight controller (path following, tangent roll, desired moments, control allocation) and intra-cycle spooling controller of the ocean kite (Reed et al., section 4, eq. 14-31)" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KiteController" guid="{aba4cfcc-43c0-84f9-088e-53241980cb02}" description="Hierarchical flight controller (path following, tangent roll, desired moments, control allocation) and intra-cycle spooling controller of the ocean kite (Reed et al., section 4, eq. 14-31)" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KiteController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -89,7 +89,7 @@
     </ScalarVariable>
     <!-- 17 -->
     <ScalarVariable name="moment.yaw.kp" valueReference="16" description="proportional gain on the side-slip angle beta, N m per rad" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m" start="5729.6"/>
+      <Real unit="N.m" start="200000.0"/>
     </ScalarVariable>
     <!-- 18 -->
     <ScalarVariable name="moment.yaw.ki" valueReference="17" description="integral gain on the side-slip angle beta, N m per (rad s)" causality="parameter" variability="tunable" initial="exact">

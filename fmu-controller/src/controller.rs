@@ -139,7 +139,7 @@ impl Core {
         }
 
         // Level 1 and lap bookkeeping.
-        let path = follow(&p.path, &i.position, &frame, self.last_s);
+        let path = follow(&p.path, &i.position, &i.velocity, &frame, self.last_s);
         self.last_s = Some(path.s);
         let laps = self.laps.get_or_insert_with(|| LapTracker::new(path.s));
         let mut spool = spool;

@@ -126,6 +126,28 @@ impl Lemniscate {
             (wrap_unit(lo + best as f64 * step), best_f)
         }
     }
+
+    /// Every local minimum of alpha over the whole path: `samples` evenly
+    /// spaced evaluations around the circle, each sample not above its
+    /// neighbours refined by golden-section search on its bracket.
+    pub fn local_minima(&self, x: &V3, samples: usize) -> Vec<(f64, f64)> {
+        let n = samples.max(3);
+        let step = 1.0 / n as f64;
+        let f = |s: f64| self.angle_to(x, s);
+        let fs: Vec<f64> = (0..n).map(|i| f(i as f64 * step)).collect();
+        (0..n)
+            .filter(|&i| fs[i] <= fs[(i + n - 1) % n] && fs[i] <= fs[(i + 1) % n])
+            .map(|i| {
+                let c = i as f64 * step;
+                let (s, a) = golden_section(f, c - step, c + step, 1e-10);
+                if a < fs[i] {
+                    (wrap_unit(s), a)
+                } else {
+                    (c, fs[i])
+                }
+            })
+            .collect()
+    }
 }
 
 /// Minimum of `f` on `[a, b]` by golden-section search to an interval of
@@ -185,33 +207,56 @@ pub struct PathCommand {
     pub gamma_des: f64,
 }
 
-/// `s*`: local search around `last` unless there is none or the kite is
-/// lost, then the global minimum (taken only if it is better).
-pub fn closest_point(p: &PathParams, x: &V3, last: Option<f64>) -> (f64, f64, bool) {
-    let global = || p.shape.closest(x, 0.5, 1.0, GLOBAL_SAMPLES);
-    match last {
-        None => {
-            let (s, a) = global();
-            (s, a, true)
-        }
-        Some(prev) => {
-            let (s, a) = p.shape.closest(x, prev, p.search_window, LOCAL_SAMPLES);
-            if a <= p.relocate_angle {
-                return (s, a, false);
-            }
-            let (sg, ag) = global();
-            if ag < a {
-                (sg, ag, true)
-            } else {
-                (s, a, false)
-            }
-        }
+/// The global search: among the local minima of alpha within alpha_0 of
+/// the smallest, the one whose tangent best matches the kite's velocity.
+/// Near the crossing point both branches are that close, and the kite's
+/// direction of flight tells which one it is on (at rest: the smallest).
+fn global_closest(p: &PathParams, x: &V3, velocity: &V3) -> (f64, f64) {
+    let minima = p.shape.local_minima(x, GLOBAL_SAMPLES);
+    let best = minima.iter().map(|m| m.1).fold(f64::INFINITY, f64::min);
+    let v = velocity.try_normalize(1e-9).unwrap_or_else(V3::zeros);
+    let alignment = |s: f64| p.shape.tangent(s, 1.0).normalize().dot(&v);
+    minima
+        .into_iter()
+        .filter(|m| m.1 <= best + p.alpha0)
+        .max_by(|a, b| {
+            alignment(a.0)
+                .total_cmp(&alignment(b.0))
+                .then(b.1.total_cmp(&a.1))
+        })
+        .unwrap_or((0.0, std::f64::consts::PI))
+}
+
+/// `s*` of eq. 16 and whether the global search set it: the local search
+/// around `last`, unless there is none or the kite is lost (alpha above the
+/// relocation angle), then the global search if it finds a closer point.
+pub fn closest_point(p: &PathParams, x: &V3, velocity: &V3, last: Option<f64>) -> (f64, f64, bool) {
+    let Some(prev) = last else {
+        let (s, a) = global_closest(p, x, velocity);
+        return (s, a, true);
+    };
+    let (s, a) = p.shape.closest(x, prev, p.search_window, LOCAL_SAMPLES);
+    if a <= p.relocate_angle {
+        return (s, a, false);
+    }
+    let (sg, ag) = global_closest(p, x, velocity);
+    if ag < a {
+        (sg, ag, true)
+    } else {
+        (s, a, false)
     }
 }
 
-/// Level 1 at position `x` (ground frame) given the previous `s*`.
-pub fn follow(p: &PathParams, x: &V3, frame: &SphereFrame, last: Option<f64>) -> PathCommand {
-    let (s, angle_error, relocated) = closest_point(p, x, last);
+/// Level 1 at position `x` and velocity `velocity` (ground frame) given the
+/// previous `s*`.
+pub fn follow(
+    p: &PathParams,
+    x: &V3,
+    velocity: &V3,
+    frame: &SphereFrame,
+    last: Option<f64>,
+) -> PathCommand {
+    let (s, angle_error, relocated) = closest_point(p, x, velocity, last);
     let r = frame.radius;
     let p_par = p.shape.tangent(s, r).normalize();
     let towards = frame.tangential(&(p.shape.point(s, r) - x));
@@ -305,7 +350,7 @@ mod tests {
             let t = p.shape.tangent(s0, 1.0).normalize();
             let n = g.cross(&t);
             let x = 125.0 * (g + 0.01 * n).normalize();
-            let (s, a, relocated) = closest_point(&p, &x, Some(wrap_unit(s0 + 0.1)));
+            let (s, a, relocated) = closest_point(&p, &x, &V3::zeros(), Some(wrap_unit(s0 + 0.1)));
             assert!(!relocated);
             let ds = crate::geometry::wrap_half(s - s0).abs();
             assert!(ds < 1e-4, "s0 = {s0}: s* = {s}");
@@ -319,10 +364,26 @@ mod tests {
         // Exactly at the crossing, s = 0 and s = 0.5 are both exact: the
         // previous s* decides.
         let x = 125.0 * p.shape.centre();
-        let (s, _, _) = closest_point(&p, &x, Some(0.49));
+        let (s, _, _) = closest_point(&p, &x, &V3::zeros(), Some(0.49));
         assert!((s - 0.5).abs() < 1e-4, "{s}");
-        let (s, _, _) = closest_point(&p, &x, Some(0.98));
+        let (s, _, _) = closest_point(&p, &x, &V3::zeros(), Some(0.98));
         assert!(crate::geometry::wrap_half(s).abs() < 1e-4, "{s}");
+    }
+
+    #[test]
+    fn global_search_at_the_crossing_takes_the_branch_of_the_velocity() {
+        let p = params(0.3);
+        let x = 125.0 * p.shape.centre();
+        let f = SphereFrame::at(&x).unwrap();
+        // Seabed path: through the centre towards -azimuth at s = 0 and
+        // towards +azimuth at s = 0.5.
+        let (s, a, relocated) = closest_point(&p, &x, &(8.0 * f.u_lambda), None);
+        assert!(relocated && (s - 0.5).abs() < 1e-4 && a < 1e-6, "{s}");
+        let (s, _, _) = closest_point(&p, &x, &(-8.0 * f.u_lambda), None);
+        assert!(crate::geometry::wrap_half(s).abs() < 1e-4, "{s}");
+        // Every local minimum is found: the crossing twice.
+        let m = p.shape.local_minima(&x, 101);
+        assert!(m.iter().filter(|m| m.1 < 1e-6).count() == 2, "{m:?}");
     }
 
     #[test]
@@ -330,7 +391,7 @@ mod tests {
         let p = params(0.3);
         // Near the lobe end at s = 0.75, but the last s* is at 0.25.
         let x = 125.0 * p.shape.direction(0.75);
-        let (s, a, relocated) = closest_point(&p, &x, Some(0.25));
+        let (s, a, relocated) = closest_point(&p, &x, &V3::zeros(), Some(0.25));
         assert!(relocated && (s - 0.75).abs() < 1e-4 && a < 1e-6, "{s} {a}");
     }
 
@@ -340,7 +401,7 @@ mod tests {
         let s0 = 0.1;
         let x = p.shape.point(s0, 125.0);
         let f = SphereFrame::at(&x).unwrap();
-        let c = follow(&p, &x, &f, Some(s0));
+        let c = follow(&p, &x, &V3::zeros(), &f, Some(s0));
         assert!(c.angle_error < 1e-6);
         let t = p.shape.tangent(s0, 125.0).normalize();
         assert!((c.v_des.normalize() - t).norm() < 1e-4);
@@ -354,7 +415,7 @@ mod tests {
         // everything, so v_des = p_perp: straight towards Gamma(s*).
         let x = 125.0 * SphereFrame::from_angles(1.0, 0.1, 0.3 + 0.35).u_r;
         let f = SphereFrame::at(&x).unwrap();
-        let c = follow(&p, &x, &f, None);
+        let c = follow(&p, &x, &V3::zeros(), &f, None);
         assert!(c.angle_error > p.alpha0);
         assert!((c.v_des - c.p_perp).norm() < 1e-12);
         let towards = f.tangential(&(p.shape.point(c.s, 125.0) - x)).normalize();
@@ -371,7 +432,7 @@ mod tests {
         let n = g.cross(&p.shape.tangent(s0, 1.0).normalize());
         let x = 125.0 * (g + (0.5 * p.alpha0).tan() * n).normalize();
         let f = SphereFrame::at(&x).unwrap();
-        let c = follow(&p, &x, &f, Some(s0));
+        let c = follow(&p, &x, &V3::zeros(), &f, Some(s0));
         assert!((c.angle_error - 0.5 * p.alpha0).abs() < 1e-6);
         assert!((c.v_des - 0.5 * (c.p_par + c.p_perp)).norm() < 1e-6);
     }

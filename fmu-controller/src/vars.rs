@@ -15,6 +15,9 @@ use serde::{Deserialize, Serialize};
 /// Name of the surface table in the FMU's resources.
 pub const TABLE_RESOURCE: &str = "surfaces_avl.csv";
 
+/// Default yaw stiffness, N m per rad of side-slip (see `Vars::declare`).
+pub const YAW_KP: f64 = 2.0e5;
+
 fn deg(x: f64) -> f64 {
     x.to_radians()
 }
@@ -256,7 +259,13 @@ impl Vars {
             630_254.0,
             1.0e6,
         );
-        let yaw = declare_pid(d, "yaw", "the side-slip angle beta", 5_729.6, 0.0, 1.0e5);
+        // Yaw stiffness 2e5 N m/rad, not the reference code's 5,729.6: the
+        // allocation cancels the kite's own static yaw moment (M_o, eq. 21;
+        // about 8e5 N m/rad of side-slip at 8 m/s), so the PID gain is the
+        // whole stiffness. 5,729.6 lets beta drift (slower laps, twice the
+        // path error), 8e5 drives the rudder into its limits at 10 ms
+        // (study in the documentation).
+        let yaw = declare_pid(d, "yaw", "the side-slip angle beta", YAW_KP, 0.0, 1.0e5);
         let spool_enabled = d
             .boolean("spool.enabled")
             .parameter(true)
