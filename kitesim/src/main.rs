@@ -85,6 +85,14 @@ enum Command {
     },
 }
 
+/// `println!` that ignores a closed stdout (e.g. piped into `head`).
+macro_rules! say {
+    ($($t:tt)*) => {{
+        use std::io::Write;
+        let _ = writeln!(std::io::stdout(), $($t)*);
+    }};
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match dispatch(cli.command) {
@@ -142,13 +150,13 @@ fn dispatch(cmd: Command) -> Result<ExitCode, String> {
             )?;
             ssp::write(&p, &out.join("system.ssp"))?;
             let t = &f.summary["timing"];
-            println!("{}: {}", p.scenario.name, run::describe(&f));
-            println!(
+            say!("{}: {}", p.scenario.name, run::describe(&f));
+            say!(
                 "  {} steps of {} s in {:.3} s: {:.0}x real time, {:.2} us/step, master share {:.1} %",
                 t["steps"], p.settings.step, t["wall_s"].as_f64().unwrap_or(0.0), t["real_time_factor"].as_f64().unwrap_or(0.0),
                 t["us_per_step"].as_f64().unwrap_or(0.0), 100.0 * t["master_share"].as_f64().unwrap_or(0.0)
             );
-            println!("  results in {}", out.display());
+            say!("  results in {}", out.display());
             Ok(match f.outcome {
                 Outcome::Completed => ExitCode::SUCCESS,
                 _ => ExitCode::from(1),
@@ -178,8 +186,8 @@ fn dispatch(cmd: Command) -> Result<ExitCode, String> {
             });
             let rows = table2::run_all(&req, n);
             let md = table2::write(&out, &rows)?;
-            println!("{md}");
-            println!("results in {}", out.display());
+            say!("{md}");
+            say!("results in {}", out.display());
             Ok(if rows.iter().all(|r| r.result.is_ok()) {
                 ExitCode::SUCCESS
             } else {
@@ -199,7 +207,7 @@ fn dispatch(cmd: Command) -> Result<ExitCode, String> {
             let cache = FmuCache::default();
             let p = run::prepare(s, &cache, common.stop, common.step)?;
             ssp::write(&p, &out)?;
-            println!("wrote {}", out.display());
+            say!("wrote {}", out.display());
             Ok(ExitCode::SUCCESS)
         }
     }
@@ -215,8 +223,8 @@ fn list(dir: &std::path::Path) -> Result<ExitCode, String> {
     for p in names {
         // Listing needs no FMU: resolve FMU names against a dummy dir.
         match Scenario::load(&p, std::path::Path::new(".")) {
-            Ok(s) => println!("{:<16} {}", s.name, s.description),
-            Err(e) => println!(
+            Ok(s) => say!("{:<16} {}", s.name, s.description),
+            Err(e) => say!(
                 "{:<16} (invalid: {e})",
                 p.file_stem().unwrap_or_default().to_string_lossy()
             ),
