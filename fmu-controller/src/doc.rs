@@ -61,6 +61,36 @@ lap: <code>spool.mean_length</code> itself). Elevator <code>spool.elevator_out</
 to the wrap and to a kite drifting back over it). A lap feeds the statistics only if flown in full
 with no relocation and no jump of <code>s*</code> above <code>path.max_jump</code>.</p>
 
+<h3>Gains and communication step (study)</h3>
+<p>The reference gains were tuned for a continuous-time model. The loop was flown with the three
+FMUs at their defaults (constant 1.43 m/s, 125 m, seabed), 600 s, with
+<code>cargo run --release -p fmu-controller --example fly -- H 600 [ctrl:NAME=VALUE]</code>
+(numbers after the first lap):</p>
+<table>
+<tr><th>communication step h</th><th>result</th></tr>
+<tr><td>0.1 s, 0.05 s</td><td>fails: the roll loop is unstable (aileron at its limit within 2 s),
+the kite stops flying cross-current, no lap</td></tr>
+<tr><td>0.04 s</td><td>fails: no lap in 300 s</td></tr>
+<tr><td>0.03 s</td><td>fails: the plant state diverges at 492 s</td></tr>
+<tr><td>0.025 s</td><td>flies, but power 17.7 kW (-12 %), tether drift 5 m per lap</td></tr>
+<tr><td>0.02 s</td><td>20.13 kW, RMS path angle 1.79 deg</td></tr>
+<tr><td><b>0.01 s (default)</b></td><td>20.14 kW, 1.79 deg</td></tr>
+<tr><td>0.005, 0.002, 0.001 s</td><td>20.14, 20.15, 20.15 kW, 1.79 deg</td></tr>
+</table>
+<p>The limit is the roll derivative loop: with the reference <code>kd = 630,254 N m s/rad</code>
+and <code>Ixx = 6303 kg m^2</code>, <code>kd h / Ixx</code> is 1 at 10 ms and 2 at 20 ms, where a
+sampled rate loop loses stability (the kite's own roll damping widens the margin a little). At
+h = 10 ms, doubling <code>kd</code> still flies (19.1 kW), tripling it fails: a gain margin of
+2 to 3 on <code>kd</code> and of 2.5 on the step; results agree with 1 ms to 0.1 %. The default
+communication step is therefore 10 ms.</p>
+<p>Yaw: the allocation (eq. 21) cancels the kite's own static yaw moment (about 8e5 N m per rad of
+side-slip at 8 m/s), so <code>moment.yaw.kp</code> is the whole directional stiffness. The reference
+5,729.6 N m/rad lets the side-slip drift (laps of 104-110 s instead of 92 s, RMS path angle
+2.59 deg, 16.7 kW); 4e5 and 8e5 drive the rudder to its limits (13.7 and 9.1 kW). The default is
+2e5 N m/rad. <code>roll.k_gamma</code> = 0.4 or 0.6 tracks tighter (RMS 1.07 / 0.80 deg) for
+slightly less power (19.8 / 19.3 kW); the reference 0.2 is kept. A reel-in elevator of 0.2 rad
+instead of 23 deg gives negative net power; 0.5 rad makes the plant diverge.</p>
+
 <h3>Sampling and bad input</h3>
 <p>The commands at a communication point depend directly on the inputs at that point (declared
 output dependencies): a master that sets the inputs and reads the outputs gets them with no delay;
