@@ -14,8 +14,8 @@ fn run(links: usize, method: Method, step: f64) {
         Ok(m) => {
             let wall = t0.elapsed().as_secs_f64();
             println!(
-                "N={links:2} {method:?} h={step:.2e}: mean power {:.1} W, mean tension {:.1} N, lap {:.3} s, {:.0}x real time",
-                m.power, m.tension, m.lap_time, m.end_time / wall
+                "N={links:2} {method:?} h={step:.2e}: mean power {:.1} W, mean tension {:.1} N (min {:.0} N), lap {:.3} s, {:.0}x real time",
+                m.power, m.tension, m.min_tension, m.lap_time, m.end_time / wall
             );
         }
         Err(e) => println!("N={links:2} {method:?} h={step:.2e}: failed: {e}"),
@@ -43,9 +43,24 @@ fn main() {
             for h in [0.01, 0.005, 0.0025] {
                 run(n, Method::ImplicitEuler, h);
             }
-            for h in [4e-4, 2e-4, 1e-4] {
+            for h in [4e-4, 2e-4, 1e-4, 5e-5] {
                 run(n, Method::Rk4, h);
             }
+        }
+        "speed" => {
+            // 600 simulated seconds of the plant alone at the defaults (run
+            // it under `perf stat -e task-clock` for the CPU time).
+            let mut c = OpenLoop::default();
+            c.params.tether.links = n;
+            let mut plant = fmu_kite::Plant::new(c.params.clone(), fmu_kite::study::reference_table()).unwrap();
+            let mut u = fmu_kite::Inputs::uniform(nalgebra::Vector3::new(c.flow_speed, 0.0, 0.0));
+            u.deflections = c.deflections;
+            let t0 = Instant::now();
+            for _ in 0..60_000 {
+                plant.advance(&u, fmu_kite::DEFAULT_COMM_STEP).unwrap();
+            }
+            let wall = t0.elapsed().as_secs_f64();
+            println!("N={n}: 600 s simulated in {wall:.3} s wall: {:.0}x real time", 600.0 / wall);
         }
         "one" => {
             let arg = |i: usize| std::env::args().nth(i).expect("one N METHOD STEP");
@@ -53,7 +68,7 @@ fn main() {
             run(n, method, arg(4).parse().unwrap());
         }
         other => eprintln!(
-            "unknown study `{other}`: steps [N] | links | methods [N] | one N METHOD STEP"
+            "unknown study `{other}`: steps [N] | links | methods [N] | speed [N] | one N METHOD STEP"
         ),
     }
 }

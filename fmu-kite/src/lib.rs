@@ -23,6 +23,51 @@
 //! their own point; `kite.alpha`, `kite.beta`, `kite.flow_*` use point 1.
 //! Inputs are held over a communication step (the points move a few cm in a
 //! 10 ms step).
+//!
+//! The equations, parameters, initial state and faults are described in
+//! `src/doc.html` (the FMU's `documentation/index.html`).
+//!
+//! ## Studies (open-loop flight, [`study::OpenLoop`])
+//! Uniform 1.43 m/s flow, aileron 0.02 rad, reel-out U/3 = 0.477 m/s: the
+//! kite flies loops of about 12 s; means over laps 3..12, lap boundaries
+//! interpolated in the course angle. Reproduce with
+//! `cargo run --release -p fmu-kite --example study -- steps|links|methods`.
+//!
+//! Internal step (ROS2, N = 5): mean power 41302.6 / 41396.1 / 41436.4 /
+//! 41450.7 W at h = 10 / 5 / 2.5 / 1.25 ms: halving changes it by 0.23 %,
+//! 0.097 %, 0.034 %; at the default h = 10/3 ms, 41424.2 W against
+//! 41446.7 W at 5/3 ms: **0.054 %** (test
+//! `open_loop_flight_converges_in_the_internal_step`). With N = 1 the
+//! changes are 0.07 % and below already at 10 ms: the stiff part is the
+//! light, strongly damped tether nodes (damping rate ~2e4 1/s at N = 5).
+//!
+//! Integrators (N = 5): explicit RK4 diverges at 4e-4 s, is wrong at 2e-4 s
+//! (43786.5 W, the tension touching 0) and at 1e-4 s (38390.9 W, 7 % off,
+//! at the edge of stability of the node damping) and agrees at 5e-5 s
+//! (41456.3 W, 0.014 % from ROS2 at 1.25 ms), at ~80,000 right-hand-side
+//! evaluations per simulated second against ~640 for ROS2 at the default
+//! step (2 per step plus the W refresh every 50 ms). Linearly implicit
+//! Euler is first order: 40754.9 / 41066.6 / 41251.6 W at 10 / 5 / 2.5 ms.
+//!
+//! Number of links (ROS2, h = 2.5 ms), mean power / mean tension:
+//!
+//! | N | power (W) | tension (N) | power vs N = 27 |
+//! |---|---|---|---|
+//! | 1 | 55496.7 | 116426.6 | +35.1 % |
+//! | 2 | 43644.2 | 91561.2 | +6.3 % |
+//! | 3 | 42148.2 | 88422.9 | +2.6 % |
+//! | 4 | 41657.2 | 87392.7 | +1.4 % |
+//! | 5 | 41436.4 | 86929.6 | +0.90 % |
+//! | 6 | 41317.9 | 86681.0 | +0.61 % |
+//! | 8 | 41201.2 | 86436.1 | +0.33 % |
+//! | 12 | 41118.4 | 86262.5 | +0.13 % |
+//! | 20 | 41076.2 | 86173.9 | +0.03 % |
+//! | 27 | 41065.5 | 86151.4 | 0 |
+//!
+//! The error falls like 1/N^2 (one link, the authors' setting, lumps the
+//! tether drag at the midpoint with half the kite speed and under-counts
+//! it: +35 % power). Default N = 5: the smallest N within 1 % of the
+//! converged mean power and tension, at less than half the cost of N = 27.
 
 pub mod fmu;
 pub mod params;
@@ -37,7 +82,7 @@ pub use plant::{Diagnostics, Inputs, Plant};
 /// Default number of tether links (convergence study in the crate docs).
 pub const DEFAULT_LINKS: usize = 5;
 /// Default largest internal step, s.
-pub const DEFAULT_INTERNAL_STEP: f64 = 2.5e-3;
+pub const DEFAULT_INTERNAL_STEP: f64 = DEFAULT_COMM_STEP / 3.0;
 /// Default communication step, s.
 pub const DEFAULT_COMM_STEP: f64 = 0.01;
 

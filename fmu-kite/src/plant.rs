@@ -14,7 +14,7 @@
 
 use crate::params::{Method, Params, N_QUERY};
 use crate::tether::{link_load, LinkConstants};
-use kite_vehicle::{surface_loads, SurfaceTable};
+use kite_vehicle::{surface_axes, surface_loads_with_axes, SurfaceAxes, SurfaceTable};
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -63,14 +63,16 @@ struct Stages {
     y0: Vec<f64>,
 }
 
-/// Tether-link Jacobian blocks and the factorisation of W (scratch).
-#[derive(Clone, Debug, Default)]
+/// Tether-link Jacobian blocks and the factorisation of W. Part of the FMU
+/// state: W is reused over several steps, so a restored state must carry it
+/// to reproduce the run bit for bit.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 struct Work {
     /// Link blocks S_i, D_i (i = 1..=N at index i-1).
     stiff: Vec<Matrix3<f64>>,
     damp: Vec<Matrix3<f64>>,
     /// Drag damping of each link (see `LinkLoad::drag_damping`).
-    drag: Vec<f64>,
+    drag: Vec<Matrix3<f64>>,
     /// Hydrodynamic Jacobian of the kite (`kite_hydro_jacobian`) at the
     /// attitude of the last refresh: `-dF/dv` (ground), `dF/dw`
     /// (ground x body), `-dM/dv` (body x ground), `dM/dw` (body).
@@ -80,11 +82,23 @@ struct Work {
     kite_mw: Matrix3<f64>,
     /// `(I_kite - gh dM/dw)^-1` of the rotational rows.
     rot_z: Matrix3<f64>,
+    /// Masses of an interior node and of the kite body in W.
+    node_mass: f64,
+    kite_mass: f64,
+    /// Internal step W was built for (0 = no valid W) and its age, s.
+    step: f64,
+    age: f64,
     /// Block-tridiagonal factorisation: inverted pivots and off-diagonals.
     pivot_inv: Vec<Matrix3<f64>>,
     off: Vec<Matrix3<f64>>,
+    /// `off[j] * pivot_inv[j]`, the forward-elimination multipliers.
+    elim: Vec<Matrix3<f64>>,
     fwd: Vec<Vector3<f64>>,
+    spring: Vec<Vector3<f64>>,
 }
+
+/// Largest age of the W matrix of the implicit methods, s.
+pub const W_REFRESH: f64 = 0.05;
 
 /// ROS2's gamma = 1 + 1/sqrt(2) (L-stable).
 const ROS2_GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
@@ -95,8 +109,8 @@ pub struct Plant {
     pub params: Params,
     table: SurfaceTable,
     inertia_inv: Matrix3<f64>,
+    axes: [SurfaceAxes; 4],
     y: Vec<f64>,
-    #[serde(skip)]
     work: Work,
     #[serde(skip)]
     stages: Stages,
@@ -164,6 +178,7 @@ impl Plant {
         let lay = Layout {
             n: params.tether.links,
         };
+        let axes = surface_axes(&params.vehicle);
         let mut y = vec![0.0; lay.size()];
         let ini = &params.init;
         let (se, ce) = ini.elevation.sin_cos();
@@ -190,6 +205,7 @@ impl Plant {
             params,
             table,
             inertia_inv,
+            axes,
             y,
             work: Work::default(),
             stages: Stages::default(),
@@ -282,10 +298,11 @@ impl Plant {
         let lc = self.link_constants(y[lay.length()]);
 
         // Hydrodynamics of the four surfaces, each in its own flow.
-        let (f_hydro, mut m_kite, _) = kite_hydro(veh, &self.table, u, &r, &vk, &w);
+        let hydro = (veh, &self.table, &self.axes);
+        let (f_hydro, mut m_kite, _) = kite_hydro(hydro, u, &r, &vk, &w);
         if jac {
             let base = (&f_hydro, &m_kite);
-            let [fv, fw, mv, mw] = kite_hydro_jacobian(veh, &self.table, u, &r, &vk, &w, base);
+            let [fv, fw, mv, mw] = kite_hydro_jacobian(hydro, u, &r, &vk, &w, base);
             let wk = &mut self.work;
             (wk.kite_fv, wk.kite_fw, wk.kite_mv, wk.kite_mw) = (fv, fw, mv, mw);
         }
@@ -340,9 +357,9 @@ impl Plant {
             }
             diag.max_strain = diag.max_strain.max(l.strain);
             if jac {
-                self.work.stiff[i - 1] = l.stiffness;
-                self.work.damp[i - 1] = l.damping;
-                self.work.drag[i - 1] = l.drag_damping;
+                self.work.stiff[i - 1] = l.stiffness(&lc);
+                self.work.damp[i - 1] = l.damping(&lc);
+                self.work.drag[i - 1] = l.drag_damping();
             }
             lower = upper;
         }
@@ -433,11 +450,18 @@ impl Plant {
         }
         let w = &mut self.work;
         if w.stiff.len() != n {
-            for m in [&mut w.stiff, &mut w.damp, &mut w.pivot_inv, &mut w.off] {
+            for m in [
+                &mut w.stiff,
+                &mut w.damp,
+                &mut w.pivot_inv,
+                &mut w.off,
+                &mut w.elim,
+            ] {
                 *m = vec![Matrix3::zeros(); n];
             }
-            w.drag = vec![0.0; n];
+            w.drag = vec![Matrix3::zeros(); n];
             w.fwd = vec![Vector3::zeros(); n];
+            w.spring = vec![Vector3::zeros(); n];
         }
     }
 
@@ -448,13 +472,15 @@ impl Plant {
     fn factor(&mut self, gh: f64) -> Result<(), String> {
         let n = self.links();
         let lc = self.link_constants(self.y[self.layout().length()]);
+        self.work.node_mass = lc.mass;
+        self.work.kite_mass = self.body_mass(n, &lc);
         let id = Matrix3::identity();
         for j in 1..=n {
             let mut a = id * self.body_mass(j, &lc);
             for i in [j, j + 1] {
                 if i <= n {
                     let w = &self.work;
-                    a += gh * (w.damp[i - 1] + id * w.drag[i - 1]) + gh * gh * w.stiff[i - 1];
+                    a += gh * (w.damp[i - 1] + w.drag[i - 1]) + gh * gh * w.stiff[i - 1];
                 }
             }
             if j == n {
@@ -470,7 +496,9 @@ impl Plant {
             // off[j-1] couples bodies j and j+1 through link j+1.
             if j < n {
                 let w = &self.work;
-                self.work.off[j - 1] = -(gh * (w.damp[j] - id * w.drag[j]) + gh * gh * w.stiff[j]);
+                // Lower and upper blocks are equal (not transposed), as the
+                // block-tridiagonal elimination below assumes.
+                self.work.off[j - 1] = -(gh * (w.damp[j] - w.drag[j]) + gh * gh * w.stiff[j]);
             }
             if j > 1 {
                 let b = self.work.off[j - 2];
@@ -479,6 +507,9 @@ impl Plant {
             self.work.pivot_inv[j - 1] = a
                 .try_inverse()
                 .ok_or_else(|| format!("singular tether matrix at node {j}"))?;
+            if j < n {
+                self.work.elim[j - 1] = self.work.off[j - 1] * self.work.pivot_inv[j - 1];
+            }
         }
         Ok(())
     }
@@ -489,34 +520,29 @@ impl Plant {
     fn solve(&mut self, gh: f64, r: &[f64], k: &mut [f64]) {
         let lay = self.layout();
         let n = lay.n;
-        let lc = self.link_constants(self.y[lay.length()]);
-        k.copy_from_slice(r);
+        k[6 * n..].copy_from_slice(&r[6 * n..]);
         let iw = self.params.vehicle.inertia * v3(r, lay.omega());
         let w = &mut self.work;
-        // rhs_j = m_j rv_j - gh (S_j (rx_j - rx_{j-1}) + S_{j+1} (rx_j - rx_{j+1}))
-        let rx = |j: usize| {
-            if j == 0 {
-                Vector3::zeros()
-            } else {
-                v3(r, lay.pos(j))
-            }
-        };
+        // Spring terms t_i = S_i (rx_i - rx_{i-1}) of each link; body j gets
+        // rhs_j = m_j rv_j - gh (t_j - t_{j+1}).
+        let mut prev = Vector3::zeros();
+        for i in 1..=n {
+            let x = v3(r, lay.pos(i));
+            w.spring[i - 1] = w.stiff[i - 1] * (x - prev);
+            prev = x;
+        }
         for j in 1..=n {
-            let m = if j == n {
-                self.params.vehicle.mass + 0.5 * lc.mass
-            } else {
-                lc.mass
-            };
-            let mut s = w.stiff[j - 1] * (rx(j) - rx(j - 1));
+            let m = if j == n { w.kite_mass } else { w.node_mass };
+            let mut s = w.spring[j - 1];
             if j < n {
-                s += w.stiff[j] * (rx(j) - rx(j + 1));
+                s -= w.spring[j];
             }
             let mut rhs = m * v3(r, lay.vel(j)) - gh * s;
             if j == n {
                 rhs += gh * w.kite_fw * (w.rot_z * iw);
             }
             if j > 1 {
-                rhs -= w.off[j - 2] * (w.pivot_inv[j - 2] * w.fwd[j - 2]);
+                rhs -= w.elim[j - 2] * w.fwd[j - 2];
             }
             w.fwd[j - 1] = rhs;
         }
@@ -528,7 +554,7 @@ impl Plant {
             }
             next = w.pivot_inv[j - 1] * y;
             put3(k, lay.vel(j), &next);
-            put3(k, lay.pos(j), &(rx(j) + gh * next));
+            put3(k, lay.pos(j), &(v3(r, lay.pos(j)) + gh * next));
         }
         // `next` is now the kite's kv.
         put3(k, lay.omega(), &(w.rot_z * (iw - gh * w.kite_mv * next)));
@@ -618,24 +644,37 @@ impl Plant {
     }
 
     /// Advance by `h` with the inputs held, in equal sub-steps no longer
-    /// than `solver.max_step`. The implicit methods build W once per call
-    /// (a W-method keeps its order with an outdated matrix; within one
-    /// communication step the kite turns by less than 0.01 rad).
+    /// than `solver.max_step`. The implicit methods rebuild W when the
+    /// sub-step length changes and otherwise every [`W_REFRESH`] s: a
+    /// W-method keeps its order with an outdated matrix, and in 50 ms the
+    /// kite turns by less than 0.05 rad.
     pub fn advance(&mut self, u: &Inputs, h: f64) -> Result<(), String> {
         let n = (h / self.params.solver.max_step).ceil().max(1.0) as usize;
         let dt = h / n as f64;
-        for k in 0..n {
-            self.substep(u, dt, k == 0)?;
+        for _ in 0..n {
+            let w = &mut self.work;
+            let refresh = w.step != dt || w.age >= W_REFRESH - 1e-12;
+            if refresh {
+                (w.step, w.age) = (dt, 0.0);
+            }
+            w.age += dt;
+            self.substep(u, dt, refresh)?;
         }
         Ok(())
     }
 }
 
+/// What the hydrodynamic loads need besides the state.
+type Hydro<'a> = (
+    &'a kite_vehicle::Vehicle,
+    &'a SurfaceTable,
+    &'a [SurfaceAxes; 4],
+);
+
 /// Hydrodynamic force (ground) and moment (body) on the kite at attitude
 /// `r`, CM velocity `vk` (ground) and body rates `w`.
 fn kite_hydro(
-    veh: &kite_vehicle::Vehicle,
-    table: &SurfaceTable,
+    (veh, table, axes): Hydro,
     u: &Inputs,
     r: &Matrix3<f64>,
     vk: &Vector3<f64>,
@@ -645,7 +684,7 @@ fn kite_hydro(
         let rs = veh.surfaces[s].aero_centre;
         r.transpose() * (u.flow[1 + s] - vk) - w.cross(&rs)
     });
-    let per = surface_loads(veh, table, &v_app, u.deflections);
+    let per = surface_loads_with_axes(veh, table, axes, &v_app, u.deflections);
     let (mut f, mut m) = (Vector3::zeros(), Vector3::zeros());
     for (s, l) in veh.surfaces.iter().zip(&per) {
         f += l.force;
@@ -654,13 +693,15 @@ fn kite_hydro(
     (r * f, m, per)
 }
 
-/// Jacobian of [`kite_hydro`] in (vk, w) by forward differences from the
-/// already computed `(f0, m0)` (6 evaluations, once per W refresh):
-/// `(-dF/dv, dF/dw, -dM/dv, dM/dw)`.
+/// Jacobian of [`kite_hydro`] in (vk, w): `(-dF/dv, dF/dw, -dM/dv,
+/// dM/dw)`, once per W refresh. Forward differences from the computed
+/// `(f0, m0)` in v_x, v_z and q, which keep a kite that is symmetric about
+/// the ground x-z plane symmetric; central differences in v_y, p and r, so
+/// that such a state gets an exactly mirror-symmetric W (forward
+/// differences leave O(d) asymmetric entries).
 #[allow(clippy::too_many_arguments)]
 fn kite_hydro_jacobian(
-    veh: &kite_vehicle::Vehicle,
-    table: &SurfaceTable,
+    hydro: Hydro,
     u: &Inputs,
     r: &Matrix3<f64>,
     vk: &Vector3<f64>,
@@ -670,15 +711,24 @@ fn kite_hydro_jacobian(
     let mut out = [Matrix3::zeros(); 4];
     // sqrt(machine epsilon) relative to the speeds involved.
     let d = 1.5e-8 * (1.0 + vk.norm() + (u.flow[0] - vk).norm());
+    let eval = |k: usize, e: Vector3<f64>| {
+        let (f, m, _) = if k < 3 {
+            kite_hydro(hydro, u, r, &(vk + e), w)
+        } else {
+            kite_hydro(hydro, u, r, vk, &(w + e))
+        };
+        (f, m)
+    };
     for k in 0..6 {
         let mut e = Vector3::zeros();
         e[k % 3] = d;
-        let (f, m, _) = if k < 3 {
-            kite_hydro(veh, table, u, r, &(vk + e), w)
+        let (f, m) = eval(k, e);
+        let (df, dm) = if matches!(k, 1 | 3 | 5) {
+            let (fm, mm) = eval(k, -e);
+            ((f - fm) / (2.0 * d), (m - mm) / (2.0 * d))
         } else {
-            kite_hydro(veh, table, u, r, vk, &(w + e))
+            ((f - f0) / d, (m - m0) / d)
         };
-        let (df, dm) = ((f - f0) / d, (m - m0) / d);
         if k < 3 {
             out[0].set_column(k, &-df);
             out[2].set_column(k, &-dm);

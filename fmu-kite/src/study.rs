@@ -58,6 +58,8 @@ pub struct LapMeans {
     pub end_time: f64,
     /// Internal steps taken.
     pub substeps: usize,
+    /// Smallest tension at the winch over the averaged laps, N.
+    pub min_tension: f64,
 }
 
 /// The reference surface table of the workspace.
@@ -96,6 +98,7 @@ impl OpenLoop {
         let d = plant.diagnostics();
         let mut prev = (d.tension_winch * plant.spool_speed(), d.tension_winch);
         let mut steps = 0;
+        let mut min_tension = f64::INFINITY;
         while t < self.max_time {
             plant.advance(&u, h)?;
             steps += n_sub;
@@ -123,6 +126,7 @@ impl OpenLoop {
                 if a0 < start {
                     t_start = t + f0 * h;
                 }
+                min_tension = min_tension.min(d.tension_winch);
             }
             if a1 >= end {
                 let t_end = t + f1 * h;
@@ -133,6 +137,7 @@ impl OpenLoop {
                     lap_time: span / self.laps as f64,
                     end_time: t + h,
                     substeps: steps,
+                    min_tension,
                 });
             }
             turned = a1;

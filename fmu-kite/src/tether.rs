@@ -61,14 +61,46 @@ pub struct LinkLoad {
     /// `-spring + drag_half + buoyancy_half`).
     pub on_lower: Vector3<f64>,
     pub on_upper: Vector3<f64>,
-    /// d(tension force on the upper node)/d(x_upper - x_lower), negated:
-    /// `S = k e e^T + (T/l)(I - e e^T)`, the W-method's stiffness block.
-    pub stiffness: Matrix3<f64>,
+    /// Unit vector from the lower to the upper node and the length.
+    pub dir: Vector3<f64>,
+    pub len: f64,
+    /// Apparent flow of the link and `0.5*rho*Cd*d*l`.
+    pub v_app: Vector3<f64>,
+    pub drag_len: f64,
+}
+
+impl LinkLoad {
+    /// `S = k e e^T + (T/l)(I - e e^T)`: minus d(tension force on the upper
+    /// node)/d(x_upper - x_lower), the W-method's stiffness block. It keeps
+    /// the taut-link stiffness even when slack, so that a link snapping
+    /// taut inside a step stays stable; any W keeps order 2.
+    pub fn stiffness(&self, lc: &LinkConstants) -> Matrix3<f64> {
+        let eet = self.dir * self.dir.transpose();
+        let mut s = lc.k * eet;
+        if self.len > 1e-12 {
+            s += self.tension / self.len * (Matrix3::identity() - eet);
+        }
+        s
+    }
+
     /// `D = c e e^T`, the damping block.
-    pub damping: Matrix3<f64>,
-    /// Approximate drag damping `0.25*rho*Cd*d*l*|e x v|/2`: d(half drag
-    /// on either end node)/d(velocity of either end node) = `-drag_damping * I`.
-    pub drag_damping: f64,
+    pub fn damping(&self, lc: &LinkConstants) -> Matrix3<f64> {
+        lc.c * self.dir * self.dir.transpose()
+    }
+
+    /// Minus d(half drag on either end node)/d(velocity of either end
+    /// node): the drag `f |e x v| v` (f = 0.5 rho Cd d l) has
+    /// `d/dv = f (|e x v| I + v v_n^T / |e x v|)`, `v_n = v - (e.v) e`, and
+    /// the apparent flow holds half of each node's velocity: a quarter.
+    pub fn drag_damping(&self) -> Matrix3<f64> {
+        let v = self.v_app;
+        let vn = v - self.dir.dot(&v) * self.dir;
+        let cross = vn.norm();
+        if cross < 1e-9 {
+            return Matrix3::zeros();
+        }
+        0.25 * self.drag_len * (cross * Matrix3::identity() + v * vn.transpose() / cross)
+    }
 }
 
 /// Loads of one link between nodes at `xa` (winch side) and `xb`.
@@ -92,24 +124,18 @@ pub fn link_load(
         0.0
     };
     let v_app = flow - 0.5 * (va + vb);
-    let drag_coef = lc.drag_factor * len * e.cross(&v_app).norm();
-    let drag = drag_coef * v_app;
+    let drag_len = lc.drag_factor * len;
+    let drag = drag_len * e.cross(&v_app).norm() * v_app;
     let half = 0.5 * drag + Vector3::new(0.0, 0.0, 0.5 * lc.net_up);
-    let eet = e * e.transpose();
-    // The W-method keeps the taut-link stiffness even when slack, so that a
-    // link snapping taut inside a step stays stable; any W keeps order 2.
-    let mut stiffness = lc.k * eet;
-    if len > 1e-12 {
-        stiffness += tension / len * (Matrix3::identity() - eet);
-    }
     LinkLoad {
         tension,
         strain: stretch / lc.rest,
         on_lower: tension * e + half,
         on_upper: -tension * e + half,
-        stiffness,
-        damping: lc.c * eet,
-        drag_damping: 0.25 * drag_coef,
+        dir: e,
+        len,
+        v_app,
+        drag_len,
     }
 }
 

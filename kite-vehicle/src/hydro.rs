@@ -5,6 +5,7 @@
 use crate::table::SurfaceTable;
 use crate::vehicle::{SurfaceId, Vehicle};
 use nalgebra::{Matrix3, Vector3};
+use serde::{Deserialize, Serialize};
 
 /// Apparent speeds below this (m/s) give no force: the flow angles are
 /// undefined and the force is below 1e-9 N anyway.
@@ -73,16 +74,29 @@ struct FlowGeometry {
     drag_dir: Vector3<f64>,
 }
 
-fn flow_geometry(v: &Vehicle, id: SurfaceId, v_app: &Vector3<f64>) -> Option<FlowGeometry> {
+/// Span axis and normal of a surface in body axes (`Surface::span_axis`,
+/// `Surface::normal`), precomputed for [`surface_loads_with_axes`].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SurfaceAxes {
+    pub span: Vector3<f64>,
+    pub normal: Vector3<f64>,
+}
+
+/// The axes of the four surfaces.
+pub fn surface_axes(v: &Vehicle) -> [SurfaceAxes; 4] {
+    [0, 1, 2, 3].map(|i| SurfaceAxes {
+        span: v.surfaces[i].span_axis(),
+        normal: v.surfaces[i].normal(),
+    })
+}
+
+fn flow_geometry(v: &Vehicle, ax: &SurfaceAxes, v_app: &Vector3<f64>) -> Option<FlowGeometry> {
     let speed = v_app.norm();
     if !(speed > MIN_SPEED) {
         return None;
     }
-    let s = &v.surfaces[id as usize];
     let drag_dir = v_app / speed;
-    let (sin, cos) = s.roll.sin_cos();
-    let span = Vector3::new(0.0, cos, sin);
-    let normal = Vector3::new(0.0, -sin, cos);
+    let (span, normal) = (ax.span, ax.normal);
     let lift = drag_dir.cross(&span);
     let lift_norm = lift.norm();
     let lift_dir = if lift_norm > 1e-12 {
@@ -108,9 +122,21 @@ pub fn surface_loads(
     v_app_body: &[Vector3<f64>; 4],
     deflections: [f64; 3],
 ) -> [SurfaceLoad; 4] {
+    surface_loads_with_axes(v, table, &surface_axes(v), v_app_body, deflections)
+}
+
+/// [`surface_loads`] with the surface axes computed once by the caller
+/// (`axes = surface_axes(v)`; saves the trigonometry in inner loops).
+pub fn surface_loads_with_axes(
+    v: &Vehicle,
+    table: &SurfaceTable,
+    axes: &[SurfaceAxes; 4],
+    v_app_body: &[Vector3<f64>; 4],
+    deflections: [f64; 3],
+) -> [SurfaceLoad; 4] {
     let d = v.clip_deflections(deflections);
     SurfaceId::ALL.map(|id| {
-        let Some(g) = flow_geometry(v, id, &v_app_body[id as usize]) else {
+        let Some(g) = flow_geometry(v, &axes[id as usize], &v_app_body[id as usize]) else {
             return SurfaceLoad {
                 alpha: 0.0,
                 cl: 0.0,

@@ -64,8 +64,8 @@ mod table;
 mod vehicle;
 
 pub use hydro::{
-    flow_angles, hydro_loads, moment_linearization, surface_loads, Linearization, Loads,
-    SurfaceLoad,
+    flow_angles, hydro_loads, moment_linearization, surface_axes, surface_loads,
+    surface_loads_with_axes, Linearization, Loads, SurfaceAxes, SurfaceLoad,
 };
 pub use table::{Coefficients, SurfaceTable, TableError};
 pub use vehicle::{

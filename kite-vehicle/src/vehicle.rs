@@ -62,15 +62,26 @@ pub struct Surface {
     pub area: f64,
 }
 
+/// `(sin, cos)` with exact zeros at multiples of 90 deg: `cos(-pi/2)` is
+/// 6e-17 in floating point, which would give the fin a spurious side force
+/// in perfectly symmetric flow.
+fn sin_cos_exact(angle: f64) -> (f64, f64) {
+    let (s, c) = angle.sin_cos();
+    let snap = |x: f64| if x.abs() < 1e-15 { 0.0 } else { x };
+    (snap(s), snap(c))
+}
+
 impl Surface {
     /// Span axis (unit, body frame).
     pub fn span_axis(&self) -> Vector3<f64> {
-        Vector3::new(0.0, self.roll.cos(), self.roll.sin())
+        let (s, c) = sin_cos_exact(self.roll);
+        Vector3::new(0.0, c, s)
     }
     /// Normal (unit, body frame): the direction of positive lift when the
     /// flow comes along body +x.
     pub fn normal(&self) -> Vector3<f64> {
-        Vector3::new(0.0, -self.roll.sin(), self.roll.cos())
+        let (s, c) = sin_cos_exact(self.roll);
+        Vector3::new(0.0, -s, c)
     }
 }
 

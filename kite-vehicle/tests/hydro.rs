@@ -83,9 +83,10 @@ fn symmetric_flow_gives_no_roll_yaw_or_side_force() {
     let (v, t) = (Vehicle::default(), table());
     for a in [-0.3, 0.0, 0.1, 0.25] {
         let l = hydro_loads(&v, &t, &uniform(at_alpha(2.0, a)), [0.0, 0.2, 0.0]);
-        let scale = l.force_body.norm();
-        assert!(l.force_body.y.abs() < 1e-12 * scale);
-        assert!(l.moment_body.x.abs() < 1e-11 * scale && l.moment_body.z.abs() < 1e-11 * scale);
+        // Exactly: the half-wings are mirror images and the fin's axes are
+        // exact at -90 deg.
+        assert_eq!(l.force_body.y, 0.0);
+        assert_eq!((l.moment_body.x, l.moment_body.z), (0.0, 0.0));
     }
 }
 
