@@ -116,13 +116,20 @@ impl Turbulence {
         let mut prod = DMatrix::<f64>::zeros(n, 6);
         let mut coef = vec![0.0; n * 6 * lines];
         for k in 0..lines {
-            coh.fill_lower(&mut mat);
-            let chol = nalgebra::Cholesky::new(mat).ok_or_else(|| not_positive(s, freqs[k], k))?;
-            let l = chol.unpack();
             draw_phases(&mut rng, &mut phases);
-            l.mul_to(&phases, &mut prod);
+            if coh.is_identity() {
+                // Every off-diagonal entry is 0: L = I exactly, so L * phases
+                // = phases (the result the factorisation would give, bit for bit).
+                prod.copy_from(&phases);
+            } else {
+                coh.fill_lower(&mut mat);
+                let chol =
+                    nalgebra::Cholesky::new(mat).ok_or_else(|| not_positive(s, freqs[k], k))?;
+                let l = chol.unpack();
+                l.mul_to(&phases, &mut prod);
+                mat = l;
+            }
             store_line(&mut coef, &prod, k, lines, amp[k], &sigma);
-            mat = l;
             coh.next_line();
         }
         Ok(Turbulence {
@@ -275,6 +282,20 @@ impl Coherence {
         for (c, r) in self.current.iter_mut().zip(&self.ratio) {
             *c = flush(*c * r);
         }
+    }
+
+    /// True when every off-diagonal entry is 0 (coherence decays with f, so
+    /// the high lines of a coarse grid are uncorrelated to double precision).
+    fn is_identity(&self) -> bool {
+        let mut p = 0;
+        for j in 0..self.n {
+            let len = self.n - j;
+            if self.current[p + 1..p + len].iter().any(|&c| c != 0.0) {
+                return false;
+            }
+            p += len;
+        }
+        true
     }
 }
 
