@@ -280,8 +280,9 @@ struct Runner<'f, 'm> {
     store: Store,
     /// Time in each member's fmi2DoStep.
     in_fmu: Vec<Duration>,
-    /// Time in the fmi2Get/fmi2Set calls of the feedthrough passes.
-    exchange_time: Duration,
+    /// Time in each member's fmi2Get/fmi2Set calls of the feedthrough
+    /// passes (where feedthrough outputs are computed).
+    exchange_time: Vec<Duration>,
     log: Vec<(String, i32, String)>,
     buf_real: Vec<f64>,
     buf_int: Vec<i32>,
@@ -323,16 +324,17 @@ impl<'f> Runner<'f, '_> {
 
     /// Run the feedthrough pass at one communication point.
     fn exchange(&mut self) -> Result<(), Fail> {
-        // Timed as a whole (a clock read per batch would cost as much as
-        // the master's own work on a light FMU).
-        let t0 = Instant::now();
+        // One clock read per batch (~25 ns): small against any FMU call
+        // that does work, and it tells which FMU the get/set time is in.
+        let mut t0 = Instant::now();
         for i in 0..self.batches.len() {
-            if let Err(e) = self.batch(i) {
-                self.exchange_time += t0.elapsed();
-                return Err((self.batches[i].member, e));
-            }
+            let m = self.batches[i].member;
+            let res = self.batch(i);
+            let t1 = Instant::now();
+            self.exchange_time[m] += t1 - t0;
+            t0 = t1;
+            res.map_err(|e| (m, e))?;
         }
-        self.exchange_time += t0.elapsed();
         Ok(())
     }
 
@@ -414,7 +416,7 @@ pub fn run(
         batches: compile(schedule, members, &store),
         store,
         in_fmu: vec![Duration::ZERO; members.len()],
-        exchange_time: Duration::ZERO,
+        exchange_time: vec![Duration::ZERO; members.len()],
         log: Vec::new(),
         buf_real: Vec::new(),
         buf_int: Vec::new(),
@@ -511,7 +513,12 @@ pub fn run(
             .iter()
             .map(|m| format!("{} doStep", m.role))
             .zip(r.in_fmu.iter().copied())
-            .chain([("get/set, all FMUs".to_string(), r.exchange_time)])
+            .chain(
+                members
+                    .iter()
+                    .map(|m| format!("{} get/set", m.role))
+                    .zip(r.exchange_time.iter().copied()),
+            )
             .collect(),
         observer: observer_time,
     };
