@@ -33,12 +33,12 @@
 //! interpolated in the course angle. Reproduce with
 //! `cargo run --release -p fmu-kite --example study -- steps|links|methods`.
 //!
-//! Internal step (ROS2, N = 5): mean power 41302.6 / 41396.1 / 41436.4 /
-//! 41450.7 W at h = 10 / 5 / 2.5 / 1.25 ms: halving changes it by 0.23 %,
-//! 0.097 %, 0.034 %; at the default h = 10/3 ms, 41424.2 W against
-//! 41446.7 W at 5/3 ms: **0.054 %** (test
+//! Internal step (ROS2, N = 5): mean power 41298.9 / 41394.6 / 41435.9 /
+//! 41450.6 W at h = 10 / 5 / 2.5 / 1.25 ms: halving changes it by 0.23 %,
+//! 0.100 %, 0.035 %; at the default h = 10/3 ms, 41423.3 W against
+//! 41446.4 W at 5/3 ms: **0.056 %** (test
 //! `open_loop_flight_converges_in_the_internal_step`). With N = 1 the
-//! changes are 0.07 % and below already at 10 ms: the stiff part is the
+//! changes are 0.10 % at 10 ms and 0.016 % at 5 ms: the stiff part is the
 //! light, strongly damped tether nodes (damping rate ~2e4 1/s at N = 5).
 //!
 //! Integrators (N = 5): explicit RK4 diverges at 4e-4 s, is wrong at 2e-4 s
@@ -46,23 +46,23 @@
 //! at the edge of stability of the node damping) and agrees at 5e-5 s
 //! (41456.3 W, 0.014 % from ROS2 at 1.25 ms), at ~80,000 right-hand-side
 //! evaluations per simulated second against ~640 for ROS2 at the default
-//! step (2 per step plus the W refresh every 50 ms). Linearly implicit
-//! Euler is first order: 40754.9 / 41066.6 / 41251.6 W at 10 / 5 / 2.5 ms.
+//! step (2 per step plus the W refresh every 100 ms). Linearly implicit
+//! Euler is first order: 40750.1 / 41064.3 / 41250.5 W at 10 / 5 / 2.5 ms.
 //!
 //! Number of links (ROS2, h = 2.5 ms), mean power / mean tension:
 //!
 //! | N | power (W) | tension (N) | power vs N = 27 |
 //! |---|---|---|---|
-//! | 1 | 55496.7 | 116426.6 | +35.1 % |
-//! | 2 | 43644.2 | 91561.2 | +6.3 % |
-//! | 3 | 42148.2 | 88422.9 | +2.6 % |
-//! | 4 | 41657.2 | 87392.7 | +1.4 % |
-//! | 5 | 41436.4 | 86929.6 | +0.90 % |
-//! | 6 | 41317.9 | 86681.0 | +0.61 % |
-//! | 8 | 41201.2 | 86436.1 | +0.33 % |
-//! | 12 | 41118.4 | 86262.5 | +0.13 % |
-//! | 20 | 41076.2 | 86173.9 | +0.03 % |
-//! | 27 | 41065.5 | 86151.4 | 0 |
+//! | 1 | 55490.9 | 116414.4 | +35.1 % |
+//! | 2 | 43642.7 | 91558.1 | +6.3 % |
+//! | 3 | 42147.4 | 88421.2 | +2.6 % |
+//! | 4 | 41656.6 | 87391.4 | +1.4 % |
+//! | 5 | 41435.9 | 86928.4 | +0.90 % |
+//! | 6 | 41317.5 | 86680.0 | +0.61 % |
+//! | 8 | 41200.8 | 86435.2 | +0.33 % |
+//! | 12 | 41118.1 | 86261.7 | +0.13 % |
+//! | 20 | 41075.9 | 86173.3 | +0.03 % |
+//! | 27 | 41065.3 | 86150.9 | 0 |
 //!
 //! The error falls like 1/N^2 (one link, the authors' setting, lumps the
 //! tether drag at the midpoint with half the kite speed and under-counts

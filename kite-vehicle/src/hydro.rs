@@ -90,6 +90,7 @@ pub fn surface_axes(v: &Vehicle) -> [SurfaceAxes; 4] {
     })
 }
 
+#[inline]
 fn flow_geometry(v: &Vehicle, ax: &SurfaceAxes, v_app: &Vector3<f64>) -> Option<FlowGeometry> {
     let speed = v_app.norm();
     if !(speed > MIN_SPEED) {
@@ -127,6 +128,7 @@ pub fn surface_loads(
 
 /// [`surface_loads`] with the surface axes computed once by the caller
 /// (`axes = surface_axes(v)`; saves the trigonometry in inner loops).
+#[inline]
 pub fn surface_loads_with_axes(
     v: &Vehicle,
     table: &SurfaceTable,

@@ -130,12 +130,14 @@ impl SurfaceTable {
     }
 
     /// Range of the grid, rad.
+    #[inline]
     pub fn alpha_range(&self) -> (f64, f64) {
         (self.alpha[0], self.alpha[self.alpha.len() - 1])
     }
 
     /// Coefficients of `surface` (index in `SurfaceId` order) at `alpha`
     /// (rad), clipped to the grid range, linear in between.
+    #[inline]
     pub fn lookup(&self, surface: usize, alpha: f64) -> Coefficients {
         let (i, w) = self.locate(alpha);
         let (a, b) = (self.rows[i][surface], self.rows[i + 1][surface]);
@@ -158,6 +160,7 @@ impl SurfaceTable {
     }
 
     /// Interval index and weight of `alpha`.
+    #[inline]
     fn locate(&self, alpha: f64) -> (usize, f64) {
         let n = self.alpha.len();
         let (lo, hi) = self.alpha_range();

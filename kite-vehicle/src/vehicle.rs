@@ -40,6 +40,7 @@ impl SurfaceId {
 
     /// Which control acts on this surface and with which sign: the port
     /// half-wing sees `-delta_a`, the starboard one `+delta_a`.
+    #[inline]
     pub fn control(self) -> (usize, f64) {
         match self {
             SurfaceId::PortWing => (AILERON, -1.0),
@@ -96,6 +97,7 @@ pub struct ControlIncrement {
 
 impl ControlIncrement {
     /// `(dCL, dCD)` at deflection `d_deg` (degrees).
+    #[inline]
     pub fn at(&self, d_deg: f64) -> (f64, f64) {
         (
             (self.dcl[0] * d_deg + self.dcl[1]) * d_deg,
@@ -195,17 +197,20 @@ impl Default for Vehicle {
 
 impl Vehicle {
     /// Weight `mass * gravity`, N.
+    #[inline]
     pub fn weight(&self) -> f64 {
         self.mass * self.gravity
     }
 
     /// Buoyancy force `buoyancy_factor * weight`, N (acts up at
     /// `buoyancy_centre`).
+    #[inline]
     pub fn buoyancy(&self) -> f64 {
         self.buoyancy_factor * self.mass * self.gravity
     }
 
     /// Deflections clipped to the limits.
+    #[inline]
     pub fn clip_deflections(&self, d: [f64; 3]) -> [f64; 3] {
         let mut out = d;
         for (o, lim) in out.iter_mut().zip(self.deflection_limit) {
