@@ -1,12 +1,18 @@
 //! Speed of the flow field (targets of issue 3, one core):
-//! - `eval/*`: one communication step of 32 query points at the default
+//! - `*/eval/*`: one communication step of 32 query points at the default
 //!   settings with turbulence on; per-point cost = time / 32 (target
 //!   <= 0.5 us per point);
-//! - `setup/default`: generating the default grid (target < 0.2 s);
-//! - `setup/nodes/*`, `setup/lines/*`, `eval_lines/*`: how the costs grow
+//! - `*/setup/default`: generating the default grid (target < 0.2 s);
+//! - `*/setup/nodes/*`, `*/setup/lines/*`, `*/eval_lines/*`: how the costs grow
 //!   with grid nodes and spectral lines.
 //!
+//! Each benchmark runs twice: `wall/...` (wall-clock time) and `cpu/...`
+//! (the thread's CPU time, `CLOCK_THREAD_CPUTIME_ID`): on a shared machine
+//! the wall time also counts the other jobs, the CPU time is the cost on
+//! one core.
+//!
 //! `cargo bench -p fmu-flow --bench flow`
+use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
 use fmu_flow::field::{Field, Scratch};
 use fmu_flow::{build_field, default_turbulence, grid, spectrum, Params, N_QUERY};
@@ -46,11 +52,16 @@ fn scattered_points() -> Vec<[f64; 3]> {
         .collect()
 }
 
-fn bench_eval(c: &mut Criterion, name: &str, field: &Field, pts: &[[f64; 3]]) {
+fn bench_eval<M: Measurement + 'static>(
+    c: &mut Criterion<M>,
+    name: String,
+    field: &Field,
+    pts: &[[f64; 3]],
+) {
     let mut scratch = Scratch::default();
     let mut out = vec![[0.0; 3]; pts.len()];
     let mut t = 0.0;
-    c.bench_function(name, |b| {
+    c.bench_function(&name, |b| {
         b.iter(|| {
             t += 0.01;
             field
@@ -61,16 +72,31 @@ fn bench_eval(c: &mut Criterion, name: &str, field: &Field, pts: &[[f64; 3]]) {
     });
 }
 
-fn eval(c: &mut Criterion) {
+fn eval<M: Measurement + 'static>(c: &mut Criterion<M>, pre: &str) {
     let field = field_with(default_turbulence());
-    bench_eval(c, "eval/32_points_kite_and_tether", &field, &kite_points());
-    bench_eval(c, "eval/32_points_32_cells", &field, &scattered_points());
+    bench_eval(
+        c,
+        format!("{pre}/eval/32_points_kite_and_tether"),
+        &field,
+        &kite_points(),
+    );
+    bench_eval(
+        c,
+        format!("{pre}/eval/32_points_32_cells"),
+        &field,
+        &scattered_points(),
+    );
     let plain = build_field(&Params::with_profile("constant"), None).unwrap();
-    bench_eval(c, "eval/32_points_no_turbulence", &plain, &kite_points());
+    bench_eval(
+        c,
+        format!("{pre}/eval/32_points_no_turbulence"),
+        &plain,
+        &kite_points(),
+    );
 }
 
-fn eval_lines(c: &mut Criterion) {
-    let mut g = c.benchmark_group("eval_lines");
+fn eval_lines<M: Measurement + 'static>(c: &mut Criterion<M>, pre: &str) {
+    let mut g = c.benchmark_group(format!("{pre}/eval_lines"));
     for lines in [12, 24, 48, 96, 192] {
         let mut s = default_turbulence();
         s.band = spectrum::Band::new(0.1, 1.0, lines).unwrap();
@@ -90,8 +116,8 @@ fn eval_lines(c: &mut Criterion) {
     g.finish();
 }
 
-fn setup(c: &mut Criterion) {
-    let mut g = c.benchmark_group("setup");
+fn setup<M: Measurement + 'static>(c: &mut Criterion<M>, pre: &str) {
+    let mut g = c.benchmark_group(format!("{pre}/setup"));
     g.sample_size(10).measurement_time(Duration::from_secs(4));
     g.bench_function("default", |b| b.iter(|| field_with(default_turbulence())));
     for (ny, nz) in [(11, 5), (16, 7), (21, 9), (31, 11), (41, 13)] {
@@ -114,5 +140,67 @@ fn setup(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, eval, eval_lines, setup);
+/// Thread CPU time in nanoseconds (Linux `clock_gettime`).
+struct ThreadCpu;
+
+#[repr(C)]
+struct Timespec {
+    sec: i64,
+    nsec: i64,
+}
+extern "C" {
+    fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
+}
+const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
+
+fn thread_cpu_ns() -> u64 {
+    let mut ts = Timespec { sec: 0, nsec: 0 };
+    // SAFETY: a valid pointer to a timespec; the clock id exists on Linux.
+    let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    assert_eq!(rc, 0, "clock_gettime(CLOCK_THREAD_CPUTIME_ID)");
+    ts.sec as u64 * 1_000_000_000 + ts.nsec as u64
+}
+
+impl Measurement for ThreadCpu {
+    type Intermediate = u64;
+    type Value = u64;
+    fn start(&self) -> u64 {
+        thread_cpu_ns()
+    }
+    fn end(&self, start: u64) -> u64 {
+        thread_cpu_ns() - start
+    }
+    fn add(&self, a: &u64, b: &u64) -> u64 {
+        a + b
+    }
+    fn zero(&self) -> u64 {
+        0
+    }
+    fn to_f64(&self, v: &u64) -> f64 {
+        *v as f64
+    }
+    fn formatter(&self) -> &dyn ValueFormatter {
+        // Nanoseconds, like the wall clock.
+        WallTime.formatter()
+    }
+}
+
+fn wall(c: &mut Criterion) {
+    all(c, "wall");
+}
+
+fn cpu(_: &mut Criterion) {
+    let mut c = Criterion::default()
+        .configure_from_args()
+        .with_measurement(ThreadCpu);
+    all(&mut c, "cpu");
+}
+
+fn all<M: Measurement + 'static>(c: &mut Criterion<M>, pre: &str) {
+    eval(c, pre);
+    eval_lines(c, pre);
+    setup(c, pre);
+}
+
+criterion_group!(benches, wall, cpu);
 criterion_main!(benches);

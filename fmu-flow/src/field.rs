@@ -70,7 +70,7 @@ impl Field {
         nodes
             .map(|z| {
                 let (v, _) = profile.velocity(origin_depth - z, time_offset)?;
-                Ok(v[0].hypot(v[1]))
+                Ok(libm::hypot(v[0], v[1]))
             })
             .collect()
     }
@@ -131,7 +131,7 @@ impl Field {
 
 /// `out += U (u' e + v' (z x e) + w' z)` with e the mean flow direction.
 fn add_fluctuation(out: &mut [f64; 3], mean: [f64; 2], f: [f64; 3]) {
-    let speed = mean[0].hypot(mean[1]);
+    let speed = libm::hypot(mean[0], mean[1]);
     if speed == 0.0 {
         return;
     }

@@ -98,7 +98,7 @@ impl Grid {
     /// Distance between nodes `i` and `j`.
     pub fn distance(&self, i: usize, j: usize) -> f64 {
         let (a, b) = (self.node(i), self.node(j));
-        (a.0 - b.0).hypot(a.1 - b.1)
+        libm::hypot(a.0 - b.0, a.1 - b.1)
     }
 
     /// The cell holding (y, z). Along an axis with one node, both "corners"

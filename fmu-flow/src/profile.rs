@@ -262,7 +262,7 @@ impl ProfileTable {
                 t.vel.push(if keep_direction {
                     [u, v]
                 } else {
-                    [u.hypot(v), 0.0]
+                    [libm::hypot(u, v), 0.0]
                 });
             }
         }
