@@ -63,7 +63,8 @@ pub fn allocate(
         a[(2, RUDDER)],
     );
     let det = a11 * a22 - a12 * a21;
-    if !(det.abs() > 1e-9 * (a11 * a22).abs()) || det == 0.0 {
+    // Singular (or NaN): no unique aileron/rudder pair.
+    if !(det.abs() > 1e-9 * (a11 * a22).abs()) {
         return unsolved;
     }
     let (r1, r2) = (m_des.x - m0.x, m_des.z - m0.z);

@@ -235,3 +235,128 @@ impl Core {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::path::Lemniscate;
+    use crate::pid::PidGains;
+
+    fn params() -> Params {
+        let pid = |kp, kd| PidGains {
+            kp,
+            ki: 0.0,
+            kd,
+            tau: 0.001,
+            i_limit: 0.0,
+        };
+        Params {
+            path: PathParams {
+                shape: Lemniscate {
+                    a: 0.8,
+                    b: 1.6,
+                    mean_elevation: 0.3,
+                    mean_azimuth: 0.0,
+                },
+                alpha0: 6f64.to_radians(),
+                search_window: 0.5,
+                relocate_angle: 10f64.to_radians(),
+            },
+            roll: RollParams {
+                k_gamma: 0.2,
+                xi_min: -0.35,
+                xi_max: 0.35,
+            },
+            moment: MomentParams {
+                roll: pid(630_254.0, 630_254.0),
+                yaw: pid(2e5, 0.0),
+            },
+            spool: SpoolParams {
+                enabled: true,
+                mean_length: 125.0,
+                centre: 0.25,
+                initial_width: 0.125,
+                width_min: 0.0,
+                width_max: 0.25,
+                speed_fraction: 1.0 / 3.0,
+                length_gain: 0.1,
+                elevator_in: 23f64.to_radians(),
+                elevator_out: 0.0,
+            },
+            max_s_jump: 0.05,
+            min_allocation_speed: 0.1,
+        }
+    }
+
+    /// A kite moved exactly along the path (wings level, lift outward)
+    /// with a ds/dt that is slow at the lobe ends, and a perfect winch.
+    #[test]
+    fn kinematic_laps_solve_the_width_and_keep_the_tether_length() {
+        let p = params();
+        let vehicle = Vehicle::default();
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../data/kite/surfaces_avl.csv");
+        let table = SurfaceTable::from_csv_path(path).unwrap();
+        let sdot = |s: f64| 0.011 - 0.003 * (4.0 * std::f64::consts::PI * s).cos();
+        let (h, mut s, mut length) = (0.01, 0.02, 125.0);
+        let mut core = Core::default();
+        let mut prev = None;
+        let mut starts = Vec::new();
+        let mut last = None;
+        while starts.len() < 7 {
+            let x = p.path.shape.point(s, length);
+            let t = p.path.shape.tangent(s, length);
+            let v = t * sdot(s);
+            let (z, xa) = (x.normalize(), -t.normalize());
+            let y = z.cross(&xa);
+            let i = Inputs {
+                position: x,
+                velocity: v,
+                euler: [y.z.atan2(z.z), (-xa.z).asin(), xa.y.atan2(xa.x)],
+                rates: V3::zeros(),
+                beta: 0.0,
+                flow: V3::new(1.5, 0.0, 0.0),
+                tether_length: length,
+            };
+            let out = core.sample(&p, &vehicle, &table, &i, prev).unwrap();
+            assert!(out.angle_error < 1e-4 && !out.safe_mode);
+            if last != Some(out.laps) {
+                starts.push((out.laps, length, out.spool_width));
+                last = Some(out.laps);
+            }
+            length += out.winch_speed * h;
+            s = crate::geometry::wrap_unit(s + sdot(s) * h);
+            prev = Some(h);
+        }
+        // The width solved from the region means of this profile.
+        let b = crate::spool::boundaries(0.25, 0.125);
+        let mean: [f64; 5] = std::array::from_fn(|k| {
+            // time-weighted mean of sdot over region k = length / time
+            let n = 10_000;
+            let ds = (b[k + 1] - b[k]) / n as f64;
+            let time: f64 = (0..n)
+                .map(|j| ds / sdot(b[k] + (j as f64 + 0.5) * ds))
+                .sum();
+            (b[k + 1] - b[k]) / time
+        });
+        let w = crate::spool::solve_width(0.25, &mean);
+        // starts: (lap index, length, width) at the start of laps 0..4; lap
+        // 1 (the first full one) yields the width used from lap 2 on.
+        assert_eq!(
+            starts.iter().map(|s| s.0).collect::<Vec<_>>(),
+            (0..7).collect::<Vec<_>>()
+        );
+        assert!(
+            (starts[2].2 - w).abs() < 2e-3,
+            "width {} vs {w}",
+            starts[2].2
+        );
+        // Lap 2 starts 2.8 m long (laps 0-1 only had the feedback around
+        // l_T0); one lap with the set-point of eq. 31 brings it back, after
+        // which the length repeats from lap to lap, far inside the 1 m per
+        // lap the closed loop must meet.
+        let drift: Vec<f64> = starts.windows(2).map(|w| (w[1].1 - w[0].1).abs()).collect();
+        assert!(drift[3..].iter().all(|&d| d < 0.1), "{starts:?}");
+        assert!(drift[4..].iter().all(|&d| d < 0.01), "{starts:?}");
+        assert!((starts[6].1 - 125.0).abs() < 0.1, "{starts:?}");
+    }
+}

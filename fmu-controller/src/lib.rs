@@ -27,6 +27,9 @@
 //! commits that sample (integrators, filters, lap statistics, the last
 //! `s*`) and holds the commands over the step.
 
+// `!(x > 0.0)` is deliberate throughout: it rejects NaN as well.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod allocation;
 pub mod controller;
 pub mod geometry;

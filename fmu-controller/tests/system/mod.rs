@@ -194,10 +194,9 @@ impl System {
     /// the FMU and carries its message (a plant discard is a physical stop).
     pub fn step(&mut self) -> Result<(), String> {
         self.exchange()?;
-        for u in 0..3 {
-            match self.units[u].step(self.t, self.h) {
-                Ok(_) => {}
-                Err(e) => return Err(format!("t = {:.2} s, {}: {e}", self.t, NAMES[u])),
+        for (unit, name) in self.units.iter_mut().zip(NAMES) {
+            if let Err(e) = unit.step(self.t, self.h) {
+                return Err(format!("t = {:.2} s, {name}: {e}", self.t));
             }
         }
         self.t += self.h;
