@@ -89,7 +89,10 @@ side-slip at 8 m/s), so <code>moment.yaw.kp</code> is the whole directional stif
 2.59 deg, 16.7 kW); 4e5 and 8e5 drive the rudder to its limits (13.7 and 9.1 kW). The default is
 2e5 N m/rad. <code>roll.k_gamma</code> = 0.4 or 0.6 tracks tighter (RMS 1.07 / 0.80 deg) for
 slightly less power (19.8 / 19.3 kW); the reference 0.2 is kept. A reel-in elevator of 0.2 rad
-instead of 23 deg gives negative net power; 0.5 rad makes the plant diverge.</p>
+instead of 23 deg gives negative net power; 0.5 rad makes the plant diverge. With this plant the
+tension minima come a little after the lobe ends: <code>spool.centre</code> = 0.28 (with
+<code>spool.width_max</code> = 0.19) gives 22.8 kW instead of 19.7 kW over 900 s, 0.31 gives 22.4 kW,
+0.22 gives 15.3 kW; the paper's 0.25 stays the default.</p>
 
 <h3>Sampling and bad input</h3>
 <p>The commands at a communication point depend directly on the inputs at that point (declared
