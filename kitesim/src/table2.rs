@@ -152,6 +152,7 @@ pub fn write(out: &Path, rows: &[Row]) -> Result<String, String> {
     let mut md = String::from(
         "| case | tether (m) | flow ours (m/s) | flow paper | power ours (kW) | power paper | Cp ours | Cp paper |\n|---|---|---|---|---|---|---|---|\n",
     );
+    let mut notes = String::new();
     for (r, c) in rows.iter().zip(CASES) {
         let (pf, pp) = (c.3, c.4);
         match &r.result {
@@ -168,14 +169,17 @@ pub fn write(out: &Path, rows: &[Row]) -> Result<String, String> {
             Err(e) => {
                 csv += &format!("{},{},,\n", r.case, r.tether);
                 md += &format!(
-                    "| {} | {} | failed | {pf} | failed | {pp} | - | {:.3} |\n",
+                    "| {} | {} | stopped | {pf} | stopped | {pp} | - | {:.3} |\n",
                     r.case,
                     r.tether,
                     cp(pp, pf)
                 );
-                md += &format!("\n<!-- {}: {} -->\n", r.scenario, e.replace("--", "- -"));
+                notes += &format!("- {}: {e}\n", r.scenario);
             }
         }
+    }
+    if !notes.is_empty() {
+        md += &format!("\nRuns that did not complete:\n\n{notes}");
     }
     md += "\nTurbulent / constant-flow mean power:\n\n";
     for (turb, cons, paper) in [
