@@ -7,6 +7,7 @@ use fmu_kite::study::reference_table;
 use fmu_kite::{Inputs, KitePlant, Method, Params, Plant, DEFAULT_COMM_STEP};
 use nalgebra::Vector3;
 use std::path::Path;
+use std::time::Instant;
 
 /// A plant flying open-loop loops (see `study::OpenLoop`) after 20 s.
 fn flying(links: usize, method: Method, step: f64) -> (Plant, Inputs) {
@@ -60,34 +61,41 @@ fn bench(c: &mut Criterion) {
     }
     g.finish();
 
-    // The whole FMI path: 96 flow inputs set, outputs read every step.
+    // The whole FMI path: 96 flow inputs set, outputs read every step. A
+    // fresh instance per sample; the winch sits mid-water (100 m deep in
+    // 200 m) so that the open-loop loops, which drift towards elevation 0,
+    // stay in the water however long criterion runs.
     let res = Path::new(env!("CARGO_MANIFEST_DIR")).join("../data/kite");
-    let mut k = Local::<KitePlant>::new("bench", Some(&res));
-    let decl = k.declarations();
-    let vr = |n: &str| decl.by_name(n).unwrap().vr;
-    let flow: Vec<u32> = (1..=32)
-        .flat_map(|i| ["u", "v", "w"].map(|c| vr(&format!("flow[{i}].{c}"))))
-        .collect();
-    let outs: Vec<u32> = ["kite.x", "kite.y", "kite.z", "tether.tension", "power"]
-        .map(vr)
-        .to_vec();
-    let mut values = vec![0.0; flow.len()];
-    for v in values.iter_mut().step_by(3) {
-        *v = 1.43;
-    }
-    k.set_reals(&flow, &values).unwrap();
-    k.set_real("ctrl.aileron", 0.02).unwrap();
-    k.init(0.0).unwrap();
-    let mut t = 0.0;
-    let mut out = vec![0.0; outs.len()];
     c.bench_function("fmu_1s_default", |b| {
-        b.iter(|| {
-            for _ in 0..100 {
+        b.iter_custom(|seconds| {
+            let mut k = Local::<KitePlant>::new("bench", Some(&res));
+            let decl = k.declarations();
+            let vr = |n: &str| decl.by_name(n).unwrap().vr;
+            let flow: Vec<u32> = (1..=32)
+                .flat_map(|i| ["u", "v", "w"].map(|c| vr(&format!("flow[{i}].{c}"))))
+                .collect();
+            let outs: Vec<u32> = ["kite.x", "kite.y", "kite.z", "tether.tension", "power"]
+                .map(vr)
+                .to_vec();
+            let mut values = vec![0.0; flow.len()];
+            for v in values.iter_mut().step_by(3) {
+                *v = 1.43;
+            }
+            k.set_reals(&flow, &values).unwrap();
+            k.set_real("ctrl.aileron", 0.02).unwrap();
+            k.set_real("site.origin_depth", 100.0).unwrap();
+            k.set_real("site.water_depth", 200.0).unwrap();
+            k.init(0.0).unwrap();
+            let mut out = vec![0.0; outs.len()];
+            let mut t = 0.0;
+            let start = Instant::now();
+            for _ in 0..seconds * 100 {
                 k.set_reals(&flow, &values).unwrap();
                 k.step(t, DEFAULT_COMM_STEP).unwrap();
                 k.get_reals(&outs, &mut out).unwrap();
                 t += DEFAULT_COMM_STEP;
             }
+            start.elapsed()
         })
     });
 }

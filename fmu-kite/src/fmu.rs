@@ -33,8 +33,10 @@ struct RealParam {
     unit: &'static str,
     desc: String,
     get: Box<dyn Fn(&Params) -> f64>,
-    set: Box<dyn Fn(&mut Params, f64)>,
+    set: Setter,
 }
+
+type Setter = Box<dyn Fn(&mut Params, f64)>;
 
 macro_rules! rp {
     ($name:expr, $unit:expr, $desc:expr, |$p:ident| $field:expr) => {
@@ -290,7 +292,7 @@ impl KitePlant {
             plant.attitude(),
         );
         let veh = &plant.params.vehicle;
-        let mut points = vec![x; N_QUERY];
+        let mut points = [x; N_QUERY];
         for (s, surf) in veh.surfaces.iter().enumerate() {
             points[1 + s] = x + r * surf.aero_centre;
         }

@@ -577,7 +577,6 @@ impl Plant {
         let mut w = std::mem::take(&mut self.stages);
         let mut y = std::mem::take(&mut w.y0);
         y.copy_from_slice(&self.y);
-        let size = y.len();
         match self.params.solver.method {
             Method::Ros2 => {
                 let gh = ROS2_GAMMA * h;
@@ -618,8 +617,9 @@ impl Plant {
                 let t = std::mem::take(&mut w.tmp);
                 self.rhs(&t, u, &mut w.k4, false);
                 w.tmp = t;
-                for i in 0..size {
-                    self.y[i] = y[i] + h / 6.0 * (w.k1[i] + 2.0 * (w.k2[i] + w.k3[i]) + w.k4[i]);
+                let ks = w.k1.iter().zip(&w.k2).zip(w.k3.iter().zip(&w.k4));
+                for ((o, y), ((k1, k2), (k3, k4))) in self.y.iter_mut().zip(&y).zip(ks) {
+                    *o = y + h / 6.0 * (k1 + 2.0 * (k2 + k3) + k4);
                 }
             }
         }

@@ -150,8 +150,10 @@ mod tests {
     #[test]
     fn reference_whole_tether_constants() {
         // REFERENCE_KITE.md: k = 65,144 N/m, c = 11,771 N s/m at L = 125 m.
-        let mut t = TetherParams::default();
-        t.links = 1;
+        let t = TetherParams {
+            links: 1,
+            ..Default::default()
+        };
         let c = LinkConstants::new(&t, 125.0, 945.35, 1000.0, 9.81);
         assert!((c.k - 65_144.0).abs() < 1.0, "{}", c.k);
         assert!((c.c - 11_771.0).abs() < 1.0, "{}", c.c);

@@ -57,7 +57,7 @@ pub struct Linearization {
 /// flow.
 pub fn flow_angles(v_app_body: &Vector3<f64>) -> (f64, f64) {
     let speed = v_app_body.norm();
-    if !(speed > MIN_SPEED) {
+    if speed.is_nan() || speed <= MIN_SPEED {
         return (0.0, 0.0);
     }
     (
@@ -93,7 +93,7 @@ pub fn surface_axes(v: &Vehicle) -> [SurfaceAxes; 4] {
 #[inline]
 fn flow_geometry(v: &Vehicle, ax: &SurfaceAxes, v_app: &Vector3<f64>) -> Option<FlowGeometry> {
     let speed = v_app.norm();
-    if !(speed > MIN_SPEED) {
+    if speed.is_nan() || speed <= MIN_SPEED {
         return None;
     }
     let drag_dir = v_app / speed;
