@@ -2,7 +2,7 @@
 //! communication-step study (documented in the crate's README section of
 //! the FMU documentation).
 //!
-//! cargo run --release -p fmu-controller --example fly -- [h] [duration] [name=value ...]
+//! [TRACE=seconds] [KITE_MASTER=gauss-seidel] cargo run --release -p fmu-controller --example fly -- [h] [duration] [name=value ...]
 //! where name is `ctrl:<var>`, `plant:<var>` or `flow:<var>` (Real
 //! parameters), e.g. `ctrl:moment.roll.kp=3e5`.
 
@@ -43,6 +43,8 @@ fn main() {
         }
     }
     let mut sys = System::new(&setup, h).unwrap();
+    // KITE_MASTER=gauss-seidel: plant, flow, controller in sequence.
+    sys.gauss_seidel = std::env::var("KITE_MASTER").is_ok_and(|m| m == "gauss-seidel");
     if std::env::var("TRACE").is_ok() {
         let names_c = [
             "path.s",

@@ -78,6 +78,22 @@ fn twice_the_default_step_still_flies() {
     assert!(s.laps >= 3 && s.rms_angle_deg <= 3.0);
 }
 
+#[test]
+fn a_gauss_seidel_master_flies_the_same() {
+    // The commands feed through from the inputs and the memory is committed
+    // only by fmi2DoStep, so the order plant -> flow -> controller gives the
+    // controller the same samples: in constant flow, the same flight.
+    let fly_with = |gauss_seidel: bool| {
+        let mut sys = System::new(&Setup::default(), default_step()).unwrap();
+        sys.gauss_seidel = gauss_seidel;
+        fly(&mut sys, 400.0, 1, usize::MAX)
+    };
+    let (jacobi, gs) = (fly_with(false), fly_with(true));
+    report("constant flow, Gauss-Seidel master", &gs);
+    assert!(gs.lost.is_none() && gs.laps == jacobi.laps);
+    assert!((gs.mean_power - jacobi.mean_power).abs() <= 1e-3 * jacobi.mean_power);
+}
+
 /// The paper's MSR configuration: CNAPS profile with turbulence, kite
 /// below a surface platform (origin at the surface, mean elevation -0.3).
 fn turbulent_cnaps(seed: i32) -> Setup {

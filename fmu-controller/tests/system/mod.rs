@@ -14,8 +14,9 @@
 //!
 //! Every input therefore sees its source at the same communication point
 //! (no artificial delay, nothing extrapolated), which is the sampled-data
-//! loop the controller is designed for; a Gauss-Seidel order would feed
-//! the controller the plant's state one step later than the plant's flow.
+//! loop the controller is designed for. `gauss_seidel` switches to the
+//! sequential order plant -> flow -> controller, which the controller's
+//! feed-through makes give the same commands (a closed-loop test).
 
 pub mod flight;
 
@@ -127,6 +128,8 @@ pub struct System {
     wires: [Vec<Wire>; 3],
     pub t: f64,
     pub h: f64,
+    /// Step with [`System::step_gauss_seidel`] instead of the default order.
+    pub gauss_seidel: bool,
 }
 
 /// Parameters of each FMU (plant, flow, controller), by name.
@@ -151,6 +154,7 @@ impl System {
             wires,
             t: 0.0,
             h,
+            gauss_seidel: false,
         })
     }
 
@@ -193,10 +197,27 @@ impl System {
     /// One communication step: exchange, then step every FMU. `Err` names
     /// the FMU and carries its message (a plant discard is a physical stop).
     pub fn step(&mut self) -> Result<(), String> {
+        if self.gauss_seidel {
+            return self.step_gauss_seidel();
+        }
         self.exchange()?;
         for (unit, name) in self.units.iter_mut().zip(NAMES) {
             if let Err(e) = unit.step(self.t, self.h) {
                 return Err(format!("t = {:.2} s, {name}: {e}", self.t));
+            }
+        }
+        self.t += self.h;
+        Ok(())
+    }
+
+    /// One step of a Gauss-Seidel master instead (plant, flow, controller:
+    /// each FMU's inputs set from the latest outputs right before its own
+    /// step), to show that the loop does not depend on the master's order.
+    fn step_gauss_seidel(&mut self) -> Result<(), String> {
+        for u in [PLANT, FLOW, CTRL] {
+            self.feed(u)?;
+            if let Err(e) = self.units[u].step(self.t, self.h) {
+                return Err(format!("t = {:.2} s, {}: {e}", self.t, NAMES[u]));
             }
         }
         self.t += self.h;
