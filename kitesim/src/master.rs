@@ -108,6 +108,10 @@ impl Store {
     pub fn write_text(&self, (t, i): (VarType, usize), out: &mut Vec<u8>) {
         use std::io::Write;
         let _ = match t {
+            VarType::Real if self.real[i].is_finite() => {
+                out.extend_from_slice(ryu::Buffer::new().format_finite(self.real[i]).as_bytes());
+                Ok(())
+            }
             VarType::Real => write!(out, "{}", self.real[i]),
             VarType::String => out.write_all(self.string[i].as_bytes()),
             _ => write!(out, "{}", self.int[i]),

@@ -54,7 +54,7 @@ pub const PLOT_SERIES: [&str; 8] = [
 ];
 
 pub struct Recorder {
-    csv: Option<csv::Writer<std::io::BufWriter<std::fs::File>>>,
+    csv: Option<std::io::BufWriter<std::fs::File>>,
     csv_error: Option<String>,
     every: u64,
     power: Option<(VarType, usize)>,
@@ -71,7 +71,7 @@ pub struct Recorder {
     pub series: Vec<(String, (VarType, usize), Vec<f64>)>,
     header_written: bool,
     column_slots: Vec<(VarType, usize)>,
-    /// Reused text buffer of one CSV field.
+    /// Reused buffer of one CSV row.
     field: Vec<u8>,
 }
 
@@ -84,9 +84,10 @@ impl Recorder {
         store_columns: &Store,
     ) -> Result<Recorder, String> {
         let csv = match csv_path {
-            Some(p) => Some(csv::Writer::from_writer(std::io::BufWriter::new(
+            Some(p) => Some(std::io::BufWriter::with_capacity(
+                1 << 20,
                 std::fs::File::create(p).map_err(|e| format!("{}: {e}", p.display()))?,
-            ))),
+            )),
             None => None,
         };
         let series = PLOT_SERIES
@@ -133,34 +134,36 @@ impl Recorder {
         }
     }
 
+    /// One CSV row, built in a reused buffer: numbers as they are, text
+    /// quoted where RFC 4180 needs it.
     fn write_row(&mut self, t: f64, store: &Store) {
         let Some(w) = self.csv.as_mut() else { return };
-        let mut res = Ok(());
+        let row = &mut self.field;
+        row.clear();
         if !self.header_written {
-            let mut h = vec!["time".to_string()];
-            h.extend(store.columns.iter().map(|(n, _)| n.clone()));
-            res = w.write_record(&h);
+            row.extend_from_slice(b"time");
+            for (n, _) in &store.columns {
+                row.push(b',');
+                push_text(row, n.as_bytes());
+            }
+            row.push(b'\n');
             self.header_written = true;
-        }
-        if self.column_slots.is_empty() {
             self.column_slots = store.column_slots();
         }
-        let buf = &mut self.field;
-        let mut write = |w: &mut csv::Writer<_>, f: &dyn Fn(&mut Vec<u8>)| {
-            buf.clear();
-            f(buf);
-            w.write_field(&buf[..])
-        };
-        res = res.and_then(|_| {
-            write(w, &|b| {
-                use std::io::Write;
-                let _ = write!(b, "{t}");
-            })
-        });
+        row.extend_from_slice(ryu::Buffer::new().format(t).as_bytes());
+        let mut text = Vec::new();
         for &slot in &self.column_slots {
-            res = res.and_then(|_| write(w, &|b| store.write_text(slot, b)));
+            row.push(b',');
+            if slot.0 == VarType::String {
+                text.clear();
+                store.write_text(slot, &mut text);
+                push_text(row, &text);
+            } else {
+                store.write_text(slot, row);
+            }
         }
-        if let Err(e) = res.and_then(|_| w.write_record(None::<&[u8]>)) {
+        row.push(b'\n');
+        if let Err(e) = w.write_all(row) {
             self.csv_error.get_or_insert(e.to_string());
         }
     }
@@ -269,4 +272,23 @@ pub fn partial(path: &Path) -> PathBuf {
     let mut s = path.as_os_str().to_owned();
     s.push(".partial");
     PathBuf::from(s)
+}
+
+/// A text field, quoted if it holds a comma, quote or line break.
+fn push_text(row: &mut Vec<u8>, text: &[u8]) {
+    if text
+        .iter()
+        .any(|c| matches!(c, b',' | b'"' | b'\n' | b'\r'))
+    {
+        row.push(b'"');
+        for &c in text {
+            if c == b'"' {
+                row.push(b'"');
+            }
+            row.push(c);
+        }
+        row.push(b'"');
+    } else {
+        row.extend_from_slice(text);
+    }
 }
