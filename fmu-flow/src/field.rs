@@ -168,8 +168,8 @@ impl Scratch {
                 self.values[j] = turb.node(j, &self.phasors);
                 self.stamp[j] = self.generation;
             }
-            for c in 0..3 {
-                f[c] += w * self.values[j][c];
+            for (fc, v) in f.iter_mut().zip(self.values[j]) {
+                *fc += w * v;
             }
         }
         f

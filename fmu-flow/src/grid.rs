@@ -25,7 +25,7 @@ impl Axis {
         if n == 0 {
             return Err(format!("turbulence.n{name} must be at least 1"));
         }
-        if !(max > min) && n > 1 {
+        if n > 1 && max <= min {
             return Err(format!(
                 "turbulence.{name}_min = {min} m must be below turbulence.{name}_max = {max} m \
                  when turbulence.n{name} = {n} > 1"

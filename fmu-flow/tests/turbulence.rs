@@ -233,7 +233,7 @@ fn little_energy_outside_the_band() {
         for (q, c) in spec.iter().enumerate() {
             let f = q as f64 / (m as f64 * 0.1);
             let p = c.norm_sqr();
-            if f < 0.1 - 4.0 / 600.0 || f > 1.0 + 4.0 / 600.0 {
+            if !(0.1 - 4.0 / 600.0..=1.0 + 4.0 / 600.0).contains(&f) {
                 outside += p;
             } else {
                 inside += p;
