@@ -53,10 +53,15 @@ fn main() {
     let ratio: Vec<String> = (0..3)
         .map(|c| format!("{:.4}", (var[c] / n).sqrt() / (sigma[c] * share.sqrt())))
         .collect();
+    // One realisation's variance spreads by up to sqrt(sum g_k^2) (relative;
+    // see tests/turbulence.rs), its std by half that: here the lowest lines,
+    // fully coherent over the grid, carry most of the variance.
+    let g = settings.band.line_variances();
+    let spread = 0.5 * g.iter().map(|g| g * g).sum::<f64>().sqrt() / share;
     println!(
         "{{\"nodes\": {}, \"components\": 3, \"samples\": {NT}, \"lines\": {lines}, \
          \"setup_s\": {setup:.4}, \"series_s\": {generate:.4}, \"total_s\": {:.4}, \
-         \"std_over_expected_uvw\": [{}]}}",
+         \"std_over_expected_uvw\": [{}], \"std_relative_spread_one_seed\": {spread:.3}}}",
         settings.grid.len(),
         setup + generate,
         ratio.join(", ")
