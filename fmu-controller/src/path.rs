@@ -119,7 +119,7 @@ impl Lemniscate {
         }
         let a = lo + best.saturating_sub(1) as f64 * step;
         let b = lo + (best + 1).min(n - 1) as f64 * step;
-        let (s, fs) = golden_section(f, a, b, 1e-10);
+        let (s, fs) = golden_section(f, a, b, S_TOLERANCE);
         if fs < best_f {
             (wrap_unit(s), fs)
         } else {
@@ -139,7 +139,7 @@ impl Lemniscate {
             .filter(|&i| fs[i] <= fs[(i + n - 1) % n] && fs[i] <= fs[(i + 1) % n])
             .map(|i| {
                 let c = i as f64 * step;
-                let (s, a) = golden_section(f, c - step, c + step, 1e-10);
+                let (s, a) = golden_section(f, c - step, c + step, S_TOLERANCE);
                 if a < fs[i] {
                     (wrap_unit(s), a)
                 } else {
@@ -188,6 +188,11 @@ pub struct PathParams {
 /// default window of 0.5 and 0.01 over the whole path: both far finer than
 /// the lobes of the figure-8, so each bracket holds one minimum).
 const LOCAL_SAMPLES: usize = 21;
+/// Resolution of s* (1e-9 of a lap: micrometres on a 125 m sphere).
+const S_TOLERANCE: f64 = 1e-9;
+/// Half-width of the first, narrow bracket around the previous s*: about
+/// 100 times the change of s* in a 10 ms step.
+const TRACK_BRACKET: f64 = 0.01;
 const GLOBAL_SAMPLES: usize = 101;
 
 /// Result of level 1 at one position.
@@ -227,6 +232,19 @@ fn global_closest(p: &PathParams, x: &V3, velocity: &V3) -> (f64, f64) {
         .unwrap_or((0.0, std::f64::consts::PI))
 }
 
+/// The local search: a golden-section search on a narrow bracket around
+/// the previous `s*` (where the kite almost always still is), and the
+/// sampled search over the whole window when the minimum lies on that
+/// bracket's edge.
+fn track(p: &PathParams, x: &V3, prev: f64) -> (f64, f64) {
+    let (lo, hi) = (prev - TRACK_BRACKET, prev + TRACK_BRACKET);
+    let (s, a) = golden_section(|s| p.shape.angle_to(x, s), lo, hi, S_TOLERANCE);
+    if s - lo > 2.0 * S_TOLERANCE && hi - s > 2.0 * S_TOLERANCE {
+        return (wrap_unit(s), a);
+    }
+    p.shape.closest(x, prev, p.search_window, LOCAL_SAMPLES)
+}
+
 /// `s*` of eq. 16 and whether the global search set it: the local search
 /// around `last`, unless there is none or the kite is lost (alpha above the
 /// relocation angle), then the global search if it finds a closer point.
@@ -235,7 +253,7 @@ pub fn closest_point(p: &PathParams, x: &V3, velocity: &V3, last: Option<f64>) -
         let (s, a) = global_closest(p, x, velocity);
         return (s, a, true);
     };
-    let (s, a) = p.shape.closest(x, prev, p.search_window, LOCAL_SAMPLES);
+    let (s, a) = track(p, x, prev);
     if a <= p.relocate_angle {
         return (s, a, false);
     }
