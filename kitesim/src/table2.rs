@@ -201,6 +201,7 @@ pub fn write(out: &Path, rows: &[Row]) -> Result<String, String> {
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     results::write_atomic(&out.join("table2.csv"), csv.as_bytes())?;
     results::write_atomic(&out.join("table2.md"), md.as_bytes())?;
+    paper_figures(out, rows)?;
     for (stem, turb, cons) in [
         ("fig7_msr_lap_power", "msr-125", "const-msr-125"),
         ("fig8_adcp_lap_power", "adcp-125", "const-adcp-125"),
@@ -233,6 +234,107 @@ pub fn write(out: &Path, rows: &[Row]) -> Result<String, String> {
         }
     }
     Ok(md)
+}
+
+/// Columns `names` of a results.csv between t0 and t1, time shifted to t0.
+fn read_window(
+    path: &Path,
+    names: &[&str],
+    t0: f64,
+    t1: f64,
+) -> Result<Vec<Vec<(f64, f64)>>, String> {
+    let err = |e: csv::Error| format!("{}: {e}", path.display());
+    let mut r = csv::Reader::from_path(path).map_err(err)?;
+    let h = r.headers().map_err(err)?.clone();
+    let cols: Vec<Option<usize>> = names
+        .iter()
+        .map(|n| h.iter().position(|x| x == *n))
+        .collect();
+    let mut out = vec![Vec::new(); names.len()];
+    for rec in r.records() {
+        let rec = rec.map_err(err)?;
+        let t: f64 = rec[0].parse().unwrap_or(f64::NAN);
+        if t < t0 || t > t1 {
+            continue;
+        }
+        for (k, c) in cols.iter().enumerate() {
+            if let Some(v) = c.and_then(|c| rec[c].parse::<f64>().ok()) {
+                out[k].push((t - t0, v));
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Fig. 4-6 as in the paper: MSR and ADCP (125 m) on one figure, over the
+/// last two complete laps of each run, time from the start of those laps.
+fn paper_figures(out: &Path, rows: &[Row]) -> Result<(), String> {
+    let figs = [
+        (
+            "fig4_flow_speed",
+            "kite.flow_speed",
+            1.0,
+            "Flow speed at the kite's centre of mass, two laps",
+            "flow speed (m/s)",
+        ),
+        (
+            "fig5_kite_speed",
+            "kite.speed",
+            1.0,
+            "Kite speed, two laps",
+            "kite speed (m/s)",
+        ),
+        (
+            "fig6_tether_tension",
+            "tether.tension",
+            1e-3,
+            "Tether tension at the winch, two laps",
+            "tension (kN)",
+        ),
+    ];
+    let names: Vec<&str> = figs.iter().map(|f| f.1).collect();
+    let mut data = Vec::new();
+    for scen in ["msr-125", "adcp-125"] {
+        let Some(Row {
+            result: Ok((_, _, laps, _)),
+            ..
+        }) = rows.iter().find(|r| r.scenario == scen)
+        else {
+            continue;
+        };
+        if laps.len() < 2 {
+            continue;
+        }
+        let (t0, t1) = (laps[laps.len() - 2].t_start, laps[laps.len() - 1].t_end);
+        data.push((
+            scen,
+            read_window(&out.join(scen).join("results.csv"), &names, t0, t1)?,
+        ));
+    }
+    if data.is_empty() {
+        return Ok(());
+    }
+    for (k, (stem, _, scale, title, ylabel)) in figs.iter().enumerate() {
+        let lines: Vec<crate::plots::Line> = data
+            .iter()
+            .map(|(s, cols)| {
+                (
+                    s.to_string(),
+                    cols[k].iter().map(|&(t, v)| (t, v * scale)).collect(),
+                )
+            })
+            .collect();
+        let c = crate::plots::Chart {
+            title,
+            x_label: "time from the start of the two laps (s)",
+            y_label: ylabel,
+            lines: &lines,
+            markers: false,
+            equal_axes: false,
+        };
+        crate::plots::chart(out, stem, &c)?;
+    }
+    Ok(())
 }
 
 pub fn default_out() -> PathBuf {
