@@ -340,3 +340,64 @@ fn paper_figures(out: &Path, rows: &[Row]) -> Result<(), String> {
 pub fn default_out() -> PathBuf {
     PathBuf::from("out").join("table2")
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lap(index: usize, p: f64) -> Lap {
+        Lap {
+            index,
+            t_start: index as f64 * 10.0,
+            t_end: index as f64 * 10.0 + 10.0,
+            mean_power_kw: p,
+            mean_flow_mps: 1.4,
+        }
+    }
+
+    #[test]
+    fn table_files_hold_every_case_and_the_ratios() {
+        let rows: Vec<Row> = CASES
+            .iter()
+            .map(|c| Row {
+                case: c.0,
+                tether: c.1,
+                scenario: c.2,
+                result: if c.2 == "adcp-50" {
+                    Err("stopped at t = 3 s".into())
+                } else {
+                    Ok((
+                        1.5,
+                        if c.2 == "const-msr-125" { 20.0 } else { 18.0 },
+                        vec![lap(1, 1.0)],
+                        String::new(),
+                    ))
+                },
+            })
+            .collect();
+        let d = tempfile::tempdir().unwrap();
+        let md = write(d.path(), &rows).unwrap();
+        let csv = std::fs::read_to_string(d.path().join("table2.csv")).unwrap();
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(lines[0], "case,tether_m,mean_flow_mps,mean_power_kw");
+        assert_eq!(lines.len(), 9);
+        assert_eq!(lines[1], "msr,50,1.5,18");
+        assert_eq!(lines[3], "const-msr,125,1.5,20");
+        assert_eq!(lines[5], "adcp,50,,");
+        assert!(md.contains("- msr-125: 90.0 % (paper 90.5 %)"), "{md}");
+        assert!(md.contains("- adcp-50: stopped at t = 3 s"), "{md}");
+        // Cp = 18e3 / (0.5 * 1000 * 10 * 1.5^3) = 1.067
+        assert!(
+            md.contains("| msr | 125 | 1.500 | 1.43 | 18.00 | 23.9 | 1.067 | 1.635 |"),
+            "{md}"
+        );
+        assert!(d.path().join("fig7_msr_lap_power.png").exists());
+    }
+
+    #[test]
+    fn constant_cases_follow_their_turbulent_partner() {
+        assert_eq!(partner(2).map(|j| CASES[j].2), Some("msr-125"));
+        assert_eq!(partner(6).map(|j| CASES[j].2), Some("adcp-125"));
+        assert_eq!(partner(0), None);
+    }
+}

@@ -159,6 +159,34 @@ fn run_writes_results_summary_plots_and_ssp() {
 }
 
 #[test]
+fn fmu_replaces_a_role() {
+    let (d, a, b) = coupled_pair();
+    let sc = pair_scenario(d.path(), &a, &b, "");
+    let own = d.path().join("own.fmu");
+    std::fs::copy(&a, &own).unwrap();
+    let arg = format!("a={}", own.display());
+    let (code, _, err) = kitesim(
+        &[
+            "run",
+            sc.to_str().unwrap(),
+            "--fmu",
+            &arg,
+            "--out",
+            "r",
+            "--stop",
+            "0.1",
+            "--no-plots",
+        ],
+        d.path(),
+    );
+    assert_eq!(code, 0, "{err}");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(d.path().join("r/summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(summary["fmus"]["a"]["path"], own.display().to_string());
+}
+
+#[test]
 fn list_shows_every_standard_scenario() {
     let d = tempfile::tempdir().unwrap();
     let (code, out, _) = kitesim(&["list"], d.path());
