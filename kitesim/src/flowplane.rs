@@ -48,7 +48,7 @@ pub fn fig3(dir: &Path, p: &Prepared, t: f64) -> Result<(), String> {
             Value::Real(x) => inst.set_real(&r, &[*x]),
             Value::Integer(i) => inst.set_integer(&r, &[*i]),
             Value::Boolean(b) => inst.set_boolean(&r, &[*b as i32]),
-            Value::String(s) => inst.set_string(&r, &[s.clone()]),
+            Value::String(s) => inst.set_string(&r, std::slice::from_ref(s)),
         }
         .map_err(fail)?;
     }

@@ -320,7 +320,7 @@ impl<'f> Runner<'f, '_> {
                 Value::Real(x) => inst.set_real(&vr, &[*x])?,
                 Value::Integer(i) => inst.set_integer(&vr, &[*i])?,
                 Value::Boolean(b) => inst.set_boolean(&vr, &[*b as i32])?,
-                Value::String(s) => inst.set_string(&vr, &[s.clone()])?,
+                Value::String(s) => inst.set_string(&vr, std::slice::from_ref(s))?,
             }
         }
         Ok(())

@@ -276,7 +276,7 @@ pub fn typed(s: &Setting, md: &ModelDescription) -> Result<(usize, Value), Strin
     let from_text = matches!(s.origin.as_str(), "--set");
     let wrong = |found: &str| err(format!("expected {} value, found {found}", article(var.ty)));
     let v = match (&s.value, var.ty.family()) {
-        (toml::Value::String(t), ty) if from_text => parse_text(t, ty).map_err(|m| err(m))?,
+        (toml::Value::String(t), ty) if from_text => parse_text(t, ty).map_err(&err)?,
         (toml::Value::Float(x), VarType::Real) => Value::Real(*x),
         (toml::Value::Integer(i), VarType::Real) => Value::Real(*i as f64),
         (toml::Value::Integer(i), VarType::Integer) => Value::Integer(
