@@ -26,6 +26,14 @@
 //! with no delay (`update_outputs`), however often it reads. `fmi2DoStep`
 //! commits that sample (integrators, filters, lap statistics, the last
 //! `s*`) and holds the commands over the step.
+//!
+//! ## Defaults, gains and communication step
+//! Defaults are the reference code's (REFERENCE_KITE.md) except the yaw
+//! stiffness (`moment.yaw.kp` = 2e5 N m/rad, why in `src/vars.rs`); the default
+//! communication step is 10 ms. The study behind both (steps from 1 ms to
+//! 100 ms, gain variations) is in the FMU's documentation (`src/doc.rs`) and is
+//! reproduced with `cargo run --release -p fmu-controller --example fly`.
+//! The closed-loop tests (`tests/closed_loop.rs`) fly the three FMUs.
 
 // `!(x > 0.0)` is deliberate throughout: it rejects NaN as well.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
