@@ -131,6 +131,7 @@ impl Core {
         check(i)?;
         let frame = SphereFrame::at(&i.position).expect("checked above");
         let flow_speed = i.flow.norm();
+        let first_sample = self.spool.is_none();
         let spool = *self
             .spool
             .get_or_insert_with(|| SpoolState::new(&p.spool, flow_speed));
@@ -143,6 +144,12 @@ impl Core {
         self.last_s = Some(path.s);
         let laps = self.laps.get_or_insert_with(|| LapTracker::new(path.s));
         let mut spool = spool;
+        if first_sample {
+            // ds/dt of the initial motion along the path stands in for the
+            // region means until a lap has been measured.
+            let along = i.velocity.dot(&path.p_par);
+            spool.assume_uniform_sdot(along / p.path.shape.tangent(path.s, frame.radius).norm());
+        }
         if let Some(h) = h {
             let step = laps.update(path.s, path.relocated, p.max_s_jump);
             spool.record(&p.spool, step.s_prev, step.ds, h, self.last_flow_speed);
@@ -350,11 +357,15 @@ mod tests {
             "width {} vs {w}",
             starts[2].2
         );
-        // Lap 2 starts 2.8 m long (laps 0-1 only had the feedback around
-        // l_T0); one lap with the set-point of eq. 31 brings it back, after
-        // which the length repeats from lap to lap, far inside the 1 m per
-        // lap the closed loop must meet.
+        // Laps 0-1 run on the initial ds/dt (here the slowest, at s = 0.02),
+        // lap 2 on the measured region means: every lap start stays within
+        // 0.5 m of l_T0, and once the means are in use the length repeats
+        // from lap to lap far inside the 1 m the closed loop must meet.
         let drift: Vec<f64> = starts.windows(2).map(|w| (w[1].1 - w[0].1).abs()).collect();
+        assert!(
+            starts.iter().all(|s| (s.1 - 125.0).abs() < 0.5),
+            "{starts:?}"
+        );
         assert!(drift[3..].iter().all(|&d| d < 0.1), "{starts:?}");
         assert!(drift[4..].iter().all(|&d| d < 0.01), "{starts:?}");
         assert!((starts[6].1 - 125.0).abs() < 0.1, "{starts:?}");

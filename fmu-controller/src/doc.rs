@@ -54,8 +54,8 @@ of the five regions:
 <code>s_w = [sc/sd1 + 0.5/sd3 + (0.5 - sc)/sd5] / [1/sd1 + 2/sd2 + 2/sd3 + 2/sd4 + 1/sd5]</code>,
 clipped to [<code>spool.width_min</code>, <code>spool.width_max</code>]. The winch command is
 <code>&plusmn;u_spool + k_l (l_SP(s) - l_T)</code>, kept &ge; 0 while reeling out and &le; 0 while reeling in,
-with the set-point <code>l_SP</code> of eq. 31 around <code>spool.mean_length</code> (until the first valid
-lap: <code>spool.mean_length</code> itself). Elevator <code>spool.elevator_out</code> while reeling out
+with the set-point <code>l_SP</code> of eq. 31 around <code>spool.mean_length</code> (until a lap has been
+measured, with the kite's initial ds/dt along the path in every region). Elevator <code>spool.elevator_out</code> while reeling out
 (high angle of attack), <code>spool.elevator_in</code> while reeling in.</p>
 <p>Laps are counted at forward crossings of <code>s = 0</code> of the unwrapped <code>s*</code> (robust
 to the wrap and to a kite drifting back over it). A lap feeds the statistics only if flown in full

@@ -24,7 +24,9 @@
 //! over the path, `l_SP(s) = l_T0 + sum_i sign_i u_spool |[0, s] in region i| / sdot_i`,
 //! and a proportional loop tracks it: `u_T = sign u_spool + k_l (l_SP - l_T)`,
 //! kept >= 0 while reeling out and <= 0 while reeling in. Until a valid lap
-//! has given `sdot`, the set-point is `l_T0`.
+//! has given `sdot`, the set-point uses the ds/dt of the kite's initial
+//! motion along the path in every region (or is `l_T0` if it moves
+//! backwards or not at all).
 //!
 //! The elevator trims the kite: `elevator_out` (high angle of attack) while
 //! reeling out, `elevator_in` (low angle of attack) while reeling in.
@@ -148,6 +150,14 @@ impl SpoolState {
             u_spool: p.speed_fraction * flow_speed,
             sdot: None,
             stats: LapStats::default(),
+        }
+    }
+
+    /// Until a lap has been measured, take `sdot` (> 0) in every region
+    /// for the set-point of eq. 31 (ignored if not positive and finite).
+    pub fn assume_uniform_sdot(&mut self, sdot: f64) {
+        if self.sdot.is_none() && sdot > 0.0 && sdot.is_finite() {
+            self.sdot = Some([sdot; REGIONS]);
         }
     }
 
@@ -313,6 +323,23 @@ mod tests {
         assert_eq!(st.command(&p, 0.25, 110.0).winch_speed, 0.0);
         // Slightly short while reeling out: faster out.
         assert!((st.command(&p, 0.05, 124.0).winch_speed - 0.6).abs() < 1e-12);
+    }
+
+    #[test]
+    fn initial_sdot_is_taken_only_if_usable_and_nothing_was_measured() {
+        let p = params();
+        let mut st = SpoolState::new(&p, 1.5);
+        st.assume_uniform_sdot(-0.01);
+        st.assume_uniform_sdot(f64::NAN);
+        assert_eq!(st.sdot, None);
+        st.assume_uniform_sdot(0.01);
+        assert_eq!(st.sdot, Some([0.01; REGIONS]));
+        st.assume_uniform_sdot(0.02);
+        assert_eq!(st.sdot, Some([0.01; REGIONS]));
+        // Uniform ds/dt: the set-point is the triangle of eq. 31 around
+        // l_T0, +u_spool * 0.125 / sdot at the start of the first window.
+        let l = st.command(&p, 0.125, 125.0).length_setpoint;
+        assert!((l - (125.0 + 0.5 * 0.125 / 0.01)).abs() < 1e-9, "{l}");
     }
 
     #[test]
