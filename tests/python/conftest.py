@@ -22,3 +22,26 @@ def fmu_path(model_identifier: str) -> str:
 @pytest.fixture(scope="session")
 def fmu_dir() -> pathlib.Path:
     return FMU_DIR
+
+
+# fmpy's native logger proxy (fmpy/logging) remembers the last Python logger
+# it wrapped in a process-wide variable. A test that passes its own `logger`
+# to simulate_fmu leaves that variable pointing at a callback Python frees
+# after the test, and the next FMU2Slave using fmpy's default callbacks then
+# logs through freed memory (a crash inside fmpy, seen as SIGSEGV/SIGILL).
+# After every test, re-install fmpy's default logger behind the proxy.
+_KEEP_ALIVE = []
+
+
+@pytest.fixture(autouse=True)
+def _restore_fmpy_default_logger():
+    yield
+    import ctypes
+
+    from fmpy import fmi2
+    from fmpy.logging import addLoggerProxy
+
+    cb = fmi2.fmi2CallbackLoggerTYPE(fmi2.printLogMessage)
+    _KEEP_ALIVE.append(cb)
+    fmi2.defaultCallbacks.logger = cb
+    addLoggerProxy(ctypes.byref(fmi2.defaultCallbacks))
