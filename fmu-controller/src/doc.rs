@@ -68,31 +68,30 @@ FMUs at their defaults (constant 1.43 m/s, 125 m, seabed), 600 s, with
 (numbers after the first lap):</p>
 <table>
 <tr><th>communication step h</th><th>result</th></tr>
-<tr><td>0.1 s, 0.05 s</td><td>fails: the roll loop is unstable (aileron at its limit within 2 s),
-the kite stops flying cross-current, no lap</td></tr>
-<tr><td>0.04 s</td><td>fails: no lap in 300 s</td></tr>
-<tr><td>0.03 s</td><td>fails: the plant state diverges at 492 s</td></tr>
-<tr><td>0.025 s</td><td>flies, but power 17.7 kW (-12 %), tether drift 5 m per lap</td></tr>
-<tr><td>0.02 s</td><td>20.13 kW, RMS path angle 1.79 deg</td></tr>
-<tr><td><b>0.01 s (default)</b></td><td>20.14 kW, 1.79 deg</td></tr>
-<tr><td>0.005, 0.002, 0.001 s</td><td>20.14, 20.15, 20.15 kW, 1.79 deg</td></tr>
+<tr><td>0.1, 0.05, 0.04 s</td><td>fails: the roll loop is unstable (aileron at its limit within
+2 s), the kite stops flying cross-current, no lap in 300 s</td></tr>
+<tr><td>0.03 s</td><td>flies, degraded: 18.6 kW (-9 %), tether drift 4.3 m per lap; an earlier version of
+the controller made the plant diverge at this step</td></tr>
+<tr><td>0.025, 0.02 s</td><td>20.39, 20.40 kW, RMS path angle 1.78 deg</td></tr>
+<tr><td><b>0.01 s (default)</b></td><td>20.41 kW, 1.78 deg</td></tr>
+<tr><td>0.005, 0.002, 0.001 s</td><td>20.42, 20.42, 20.42 kW, 1.78 deg</td></tr>
 </table>
 <p>The limit is the roll derivative loop: with the reference <code>kd = 630,254 N m s/rad</code>
 and <code>Ixx = 6303 kg m^2</code>, <code>kd h / Ixx</code> is 1 at 10 ms and 2 at 20 ms, where a
-sampled rate loop loses stability (the kite's own roll damping widens the margin a little). At
-h = 10 ms, doubling <code>kd</code> still flies (19.1 kW), tripling it fails: a gain margin of
-2 to 3 on <code>kd</code> and of 2.5 on the step; results agree with 1 ms to 0.1 %. The default
-communication step is therefore 10 ms.</p>
+sampled rate loop without damping would lose stability (the kite's own roll damping moves the
+limit to about 30 ms). At h = 10 ms, doubling <code>kd</code> still flies (19.5 kW), tripling it
+fails (no lap in 600 s): a gain margin of 2 to 3 on <code>kd</code> and of 2.5 on the step, and the
+results agree with 1 ms to 0.1 %. The default communication step is therefore 10 ms.</p>
 <p>Yaw: the allocation (eq. 21) cancels the kite's own static yaw moment (about 8e5 N m per rad of
 side-slip at 8 m/s), so <code>moment.yaw.kp</code> is the whole directional stiffness. The reference
 5,729.6 N m/rad lets the side-slip drift (laps of 104-110 s instead of 92 s, RMS path angle
-2.59 deg, 16.7 kW); 4e5 and 8e5 drive the rudder to its limits (13.7 and 9.1 kW). The default is
-2e5 N m/rad. <code>roll.k_gamma</code> = 0.4 or 0.6 tracks tighter (RMS 1.07 / 0.80 deg) for
-slightly less power (19.8 / 19.3 kW); the reference 0.2 is kept. A reel-in elevator of 0.2 rad
-instead of 23 deg gives negative net power; 0.5 rad makes the plant diverge. With this plant the
-tension minima come a little after the lobe ends: <code>spool.centre</code> = 0.28 (with
-<code>spool.width_max</code> = 0.19) gives 22.8 kW instead of 19.7 kW over 900 s, 0.31 gives 22.4 kW,
-0.22 gives 15.3 kW; the paper's 0.25 stays the default.</p>
+2.59 deg, 17.0 kW); 4e5 and 8e5 drive the rudder to its limits (13.3 and 8.4 kW). The default is
+2e5 N m/rad. <code>roll.k_gamma</code> = 0.4 or 0.6 tracks tighter (RMS 1.06 / 0.79 deg) for
+slightly less power (20.2 / 19.7 kW); the reference 0.2 is kept. A reel-in elevator of 0.2 rad
+instead of 23 deg gives negative net power (-1.2 kW); 0.5 rad makes the plant diverge. With this
+plant the tension minima come a little after the lobe ends: over 900 s with
+<code>spool.width_max</code> = 0.19, <code>spool.centre</code> = 0.22 / 0.25 / 0.28 / 0.31 gives
+15.8 / 20.0 / 22.9 / 22.2 kW; the paper's 0.25 stays the default.</p>
 
 <h3>Sampling and bad input</h3>
 <p>The commands at a communication point depend directly on the inputs at that point (declared

@@ -262,9 +262,9 @@ impl Vars {
         // Yaw stiffness 2e5 N m/rad, not the reference code's 5,729.6: the
         // allocation cancels the kite's own static yaw moment (M_o, eq. 21;
         // about 8e5 N m/rad of side-slip at 8 m/s), so the PID gain is the
-        // whole stiffness. 5,729.6 lets beta drift (slower laps, twice the
-        // path error), 8e5 drives the rudder into its limits at 10 ms
-        // (study in the documentation).
+        // whole stiffness. 5,729.6 lets beta drift (slower laps, 45 % more
+        // path error, 17 % less power), 8e5 drives the rudder into its limits
+        // at 10 ms (study in the documentation).
         let yaw = declare_pid(d, "yaw", "the side-slip angle beta", YAW_KP, 0.0, 1.0e5);
         let spool_enabled = d
             .boolean("spool.enabled")
