@@ -117,7 +117,8 @@ impl Model for KiteController {
                 step_size: DEFAULT_STEP,
             },
             documentation: doc::HTML,
-            resources: &["data/kite/surfaces_avl.csv"],
+            // data/README.md travels along as resources/README.md: the provenance.
+            resources: &["data/kite/surfaces_avl.csv", "data/README.md"],
         }
     }
 

@@ -324,7 +324,8 @@ impl Model for OceanFlow {
                 step_size: DEFAULT_STEP,
             },
             documentation: include_str!("../doc/OceanFlow.html"),
-            resources: &["data/flow/cnaps_hatteras_2014.csv", "data/flow/adcp_synthetic_hatteras.csv"],
+            // data/README.md travels along as resources/README.md: the provenance.
+            resources: &["data/flow/cnaps_hatteras_2014.csv", "data/flow/adcp_synthetic_hatteras.csv", "data/README.md"],
         }
     }
 

@@ -380,7 +380,8 @@ impl Model for KitePlant {
                 step_size: crate::DEFAULT_COMM_STEP,
             },
             documentation: include_str!("doc.html"),
-            resources: &["data/kite/surfaces_avl.csv"],
+            // data/README.md travels along as resources/README.md: the provenance.
+            resources: &["data/kite/surfaces_avl.csv", "data/README.md"],
         }
     }
 
