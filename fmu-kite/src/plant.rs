@@ -100,6 +100,24 @@ struct Work {
 /// Largest age of the W matrix of the implicit methods, s.
 pub const W_REFRESH: f64 = 0.1;
 
+/// Halvings of a rejected ROS2 sub-step before the step fails: 10/3 ms
+/// becomes 0.2 ms, 1/30 of the kite's fastest rotational time scales
+/// (Ixx / |dM/dp| = 6 ms in roll; 6 ms for the stalled-tail pitch mode).
+pub const MAX_HALVINGS: u32 = 4;
+
+/// Tolerances of ROS2's local error estimate per sub-step: absolute (by
+/// unit) and relative. A divergence guard, not an accuracy control: a
+/// local error of 1 m/s or 1 rad/s in 3 ms means the step does not follow
+/// the dynamics. Resolved flight stays below 0.15 of them in the launch
+/// transient and below 0.012 after it (adcp-125, msr-125, 300 s), so that
+/// ordinary runs are not changed by a bit; the diverging step of the
+/// stalled tail reached 8e3 to 1e6.
+const ATOL_POSITION: f64 = 0.1; // m
+const ATOL_VELOCITY: f64 = 1.0; // m/s
+const ATOL_QUATERNION: f64 = 0.1;
+const ATOL_RATE: f64 = 1.0; // rad/s
+const RTOL: f64 = 0.1;
+
 /// ROS2's gamma = 1 + 1/sqrt(2) (L-stable).
 const ROS2_GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
 
@@ -571,7 +589,11 @@ impl Plant {
     /// One internal step of length `h` with the configured method; the
     /// implicit methods rebuild their matrix W when `refresh` (else they
     /// reuse the last one, built for the same `h`).
-    pub fn substep(&mut self, u: &Inputs, h: f64, refresh: bool) -> Result<(), String> {
+    ///
+    /// Returns ROS2's scaled local error estimate (<= 1: accepted; see
+    /// [`Plant::error_estimate`]), 0 for the other methods, and infinity when
+    /// the state became non-finite.
+    pub fn substep(&mut self, u: &Inputs, h: f64, refresh: bool) -> Result<f64, String> {
         self.ensure_work();
         // The stage vectors are moved out so that rhs() can borrow self.
         let mut w = std::mem::take(&mut self.stages);
@@ -594,6 +616,15 @@ impl Plant {
                 for ((o, y), (k1, k2)) in self.y.iter_mut().zip(&y).zip(w.k1.iter().zip(&w.k2)) {
                     *o = y + h * (1.5 * k1 + 0.5 * k2);
                 }
+                // Embedded first-order solution y0 + h k1: the difference
+                // h (k1 + k2) / 2 estimates the local error; filtered by
+                // W^-1 (Shampine), which damps the estimate in the stiff,
+                // L-stably damped tether modes and amplifies it in a mode
+                // near W's singularity.
+                for (e, (k1, k2)) in w.tmp.iter_mut().zip(w.k1.iter().zip(&w.k2)) {
+                    *e = 0.5 * h * (k1 + k2);
+                }
+                self.solve(gh, &w.tmp, &mut w.k4);
             }
             Method::ImplicitEuler => {
                 self.rhs(&y, u, &mut w.tmp, refresh);
@@ -624,13 +655,76 @@ impl Plant {
             }
         }
         w.y0 = y;
+        let ros2 = self.params.solver.method == Method::Ros2;
         self.stages = w;
         self.normalize_quaternion();
         // NaN and inf propagate into the sum.
         if !self.y.iter().sum::<f64>().is_finite() {
-            return Err("the plant state became non-finite (internal step too large?)".into());
+            return Ok(f64::INFINITY);
         }
-        Ok(())
+        Ok(if ros2 { self.error_estimate().0 } else { 0.0 })
+    }
+
+    /// Largest `|err_i| / (atol_i + RTOL |y_i|)` of the last ROS2 step and
+    /// the index of that component. The bound is a divergence guard, not an
+    /// accuracy control: ROS2's stability function has a pole at
+    /// `h lambda = 1/gamma`, so a mode with a positive real eigenvalue near
+    /// `1/(gamma h)` (e.g. the pitch damping reversed by a stalled tail,
+    /// `dM/dq > 0`) is amplified by orders of magnitude in one step while
+    /// the state stays finite. In resolved flight the estimate is far below
+    /// these tolerances (see `ATOL_*`).
+    fn error_estimate(&self) -> (f64, usize) {
+        let lay = self.layout();
+        let (y0, err) = (&self.stages.y0, &self.stages.k4);
+        let mut worst = (0.0, 0);
+        for (i, (e, y)) in err.iter().zip(y0).enumerate() {
+            let atol = if i < lay.vel(1) {
+                ATOL_POSITION
+            } else if i < lay.quat() {
+                ATOL_VELOCITY
+            } else if i < lay.omega() {
+                ATOL_QUATERNION
+            } else if i < lay.length() {
+                ATOL_RATE
+            } else if i == lay.length() {
+                ATOL_POSITION
+            } else {
+                ATOL_VELOCITY
+            };
+            let r = e.abs() / (atol + RTOL * y.abs());
+            if r > worst.0 || r.is_nan() {
+                worst = (r, i);
+            }
+        }
+        worst
+    }
+
+    /// Name of state component `i` (error messages).
+    fn component_name(&self, i: usize) -> String {
+        let lay = self.layout();
+        let n = lay.n;
+        let axis = |k: usize| ["x", "y", "z"][k % 3];
+        let body = |j: usize| {
+            if j == n {
+                "kite".to_string()
+            } else {
+                format!("tether node {j}")
+            }
+        };
+        if i < lay.vel(1) {
+            format!("{} position {}", body(i / 3 + 1), axis(i))
+        } else if i < lay.quat() {
+            let k = i - lay.vel(1);
+            format!("{} velocity v{}", body(k / 3 + 1), axis(k))
+        } else if i < lay.omega() {
+            format!("kite attitude quaternion[{}]", i - lay.quat())
+        } else if i < lay.length() {
+            format!("kite body rate {}", ["p", "q", "r"][i - lay.omega()])
+        } else if i == lay.length() {
+            "tether length".into()
+        } else {
+            "spool speed".into()
+        }
     }
 
     fn normalize_quaternion(&mut self) {
@@ -647,19 +741,66 @@ impl Plant {
     /// W-method keeps its order with an outdated matrix, and in 100 ms the
     /// kite turns by less than 0.1 rad (mean power changes by 0.004 % against
     /// a refresh every 10 ms).
+    ///
+    /// A ROS2 sub-step whose local error estimate exceeds the tolerances is
+    /// rejected and redone as two halves, down to [`MAX_HALVINGS`] halvings;
+    /// beyond that the step fails with an error naming the diverging state
+    /// component, instead of passing on a finite but absurd state.
     pub fn advance(&mut self, u: &Inputs, h: f64) -> Result<(), String> {
         let n = (h / self.params.solver.max_step).ceil().max(1.0) as usize;
         let dt = h / n as f64;
         for _ in 0..n {
-            let w = &mut self.work;
-            let refresh = w.step != dt || w.age >= W_REFRESH - 1e-12;
-            if refresh {
-                (w.step, w.age) = (dt, 0.0);
-            }
-            w.age += dt;
-            self.substep(u, dt, refresh)?;
+            self.checked_substep(u, dt, 0)?;
         }
         Ok(())
+    }
+
+    fn checked_substep(&mut self, u: &Inputs, dt: f64, halvings: u32) -> Result<(), String> {
+        let w = &mut self.work;
+        let refresh = w.step != dt || w.age >= W_REFRESH - 1e-12;
+        if refresh {
+            (w.step, w.age) = (dt, 0.0);
+        }
+        w.age += dt;
+        let err = self.substep(u, dt, refresh)?;
+        if err <= 1.0 {
+            return Ok(());
+        }
+        if halvings == MAX_HALVINGS {
+            return Err(self.divergence_message(u, dt, err));
+        }
+        let y0 = std::mem::take(&mut self.stages.y0);
+        self.y.copy_from_slice(&y0);
+        self.stages.y0 = y0;
+        for _ in 0..2 {
+            self.checked_substep(u, 0.5 * dt, halvings + 1)?;
+        }
+        Ok(())
+    }
+
+    /// What diverged, and the state before the failed sub-step.
+    fn divergence_message(&self, u: &Inputs, dt: f64, err: f64) -> String {
+        let (_, i) = self.error_estimate();
+        let y0 = &self.stages.y0;
+        let lay = self.layout();
+        let n = lay.n;
+        let what = if err.is_finite() {
+            format!(
+                "{}: local error estimate {:.3e} times its tolerance",
+                self.component_name(i),
+                err
+            )
+        } else {
+            "the state became non-finite".into()
+        };
+        format!(
+            "integration diverged at internal step {dt:.3e} s (after {MAX_HALVINGS} halvings): \
+             {what}; state before the step: kite speed {:.3} m/s, body rates {:.3?} rad/s, \
+             deflections {:.3?} rad",
+            v3(y0, lay.vel(n)).norm(),
+            v3(y0, lay.omega()).as_slice(),
+            u.deflections,
+        )
     }
 }
 
