@@ -747,7 +747,7 @@ impl Plant {
     /// beyond that the step fails with an error naming the diverging state
     /// component, instead of passing on a finite but absurd state.
     pub fn advance(&mut self, u: &Inputs, h: f64) -> Result<(), String> {
-        let n = (h / self.params.solver.max_step).ceil().max(1.0) as usize;
+        let n = substeps(h, self.params.solver.max_step);
         let dt = h / n as f64;
         for _ in 0..n {
             self.checked_substep(u, dt, 0)?;
@@ -757,7 +757,11 @@ impl Plant {
 
     fn checked_substep(&mut self, u: &Inputs, dt: f64, halvings: u32) -> Result<(), String> {
         let w = &mut self.work;
-        let refresh = w.step != dt || w.age >= W_REFRESH - 1e-12;
+        // A master's h_k = t_{k+1} - t_k differs from h in the last bits; a W
+        // matrix built for a sub-step within 1e-9 of dt is as good (a W-method
+        // keeps its order with an approximate matrix), so rounding does not
+        // force a rebuild every step.
+        let refresh = (w.step - dt).abs() > 1e-9 * dt || w.age >= W_REFRESH - 1e-12;
         if refresh {
             (w.step, w.age) = (dt, 0.0);
         }
@@ -878,4 +882,25 @@ fn kite_hydro_jacobian(
         }
     }
     out
+}
+
+/// Number of equal sub-steps of at most `max_step` in a communication step
+/// `h`. A ratio within 1e-9 above a whole number counts as that number: masters
+/// form h_k = t_{k+1} - t_k, which lands a few ulps above or below h, and the
+/// sub-step count must not flip between 3 and 4 on such rounding.
+pub(crate) fn substeps(h: f64, max_step: f64) -> usize {
+    ((h / max_step) * (1.0 - 1e-9)).ceil().max(1.0) as usize
+}
+
+#[cfg(test)]
+mod substep_tests {
+    #[test]
+    fn rounding_of_the_master_step_does_not_change_the_count() {
+        let m = crate::DEFAULT_INTERNAL_STEP;
+        for h in [0.01, 0.00999999999999801, 0.010000000000002] {
+            assert_eq!(super::substeps(h, m), 3, "h = {h:e}");
+        }
+        assert_eq!(super::substeps(0.0101, m), 4);
+        assert_eq!(super::substeps(1e-4, m), 1);
+    }
 }
