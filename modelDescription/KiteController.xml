@@ -444,7 +444,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- 106 -->
-    <ScalarVariable name="status.safe_mode" valueReference="105" description="kite more than 90 deg from the figure-8&apos;s centre (behind the winch): neutral surfaces, reel-out elevator, winch held" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="status.safe_mode" valueReference="105" description="safe command (neutral surfaces, reel-out elevator, winch held): kite more than 90 deg from the figure-8&apos;s centre (behind the winch), or tether.length &lt;= 0 or kite at the winch (input ignored, memory unchanged)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>

@@ -72,8 +72,59 @@ pub struct Output {
     pub spool_mode: i32,
     pub allocation_solved: bool,
     pub saturated: [bool; 3],
-    /// The kite was behind the winch: neutral surfaces, winch held.
-    pub safe_mode: bool,
+    /// Why the safe command (neutral surfaces, winch held) was given, if it
+    /// was.
+    pub safe: Option<Safe>,
+}
+
+/// Why a sample got the safe command (`status.safe_mode`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Safe {
+    /// More than 90 deg from the centre of the figure-8: no path to
+    /// follow. The memory of the levels is reset.
+    BehindWinch,
+    /// `tether.length` <= 0 (e.g. a master's zero before the first real
+    /// input): the sample is ignored, the memory is left as it was.
+    TetherLength(f64),
+    /// The kite at the winch, where its direction is undefined: ignored
+    /// like [`Safe::TetherLength`].
+    AtWinch(V3),
+}
+
+impl Safe {
+    /// The input(s) that caused it, as named in the model description.
+    pub fn input(&self) -> &'static str {
+        match self {
+            Safe::BehindWinch => "kite.x/y/z (behind the winch)",
+            Safe::TetherLength(_) => "tether.length",
+            Safe::AtWinch(_) => "kite.x/y/z",
+        }
+    }
+
+    /// The sample was ignored: the memory was not touched.
+    pub fn ignored(&self) -> bool {
+        !matches!(self, Safe::BehindWinch)
+    }
+
+    /// The warning for the log.
+    pub fn message(&self) -> String {
+        match self {
+            Safe::BehindWinch => "kite behind the winch (more than 90 deg from the centre of the \
+                                  figure-8): safe command (neutral surfaces, winch held) until it \
+                                  is back"
+                .to_string(),
+            Safe::TetherLength(l) => format!(
+                "tether.length = {l} m is not > 0: input ignored (controller memory unchanged), \
+                 safe command (neutral surfaces, winch held) until it is"
+            ),
+            Safe::AtWinch(x) => format!(
+                "kite.x/y/z = {:?} m: the kite is at the winch, its direction is undefined: \
+                 input ignored (controller memory unchanged), safe command (neutral surfaces, \
+                 winch held) until it is away",
+                x.as_slice()
+            ),
+        }
+    }
 }
 
 /// Memory carried from sample to sample.
@@ -87,7 +138,8 @@ pub struct Core {
     last_flow_speed: f64,
 }
 
-/// Input that cannot be controlled from (an FMI error, naming the input).
+/// Non-finite input (an FMI error, naming the input). The FMI layer
+/// already rejects non-finite sets; this guards the Rust API.
 fn check(i: &Inputs) -> Result<(), String> {
     let finite = |name: &str, v: &[f64]| {
         if v.iter().all(|x| x.is_finite()) {
@@ -102,19 +154,20 @@ fn check(i: &Inputs) -> Result<(), String> {
     finite("kite.p/q/r", i.rates.as_slice())?;
     finite("kite.beta", &[i.beta])?;
     finite("kite.flow_u/v/w", i.flow.as_slice())?;
-    if !(i.tether_length > 0.0) || !i.tether_length.is_finite() {
-        return Err(format!(
-            "tether.length = {} m: must be > 0",
-            i.tether_length
-        ));
+    finite("tether.length", &[i.tether_length])
+}
+
+/// Finite input no kite can have: a tether length <= 0 or a kite at the
+/// winch (1 mm), such as the zeros some masters (fmpy's `simulate_ssp`)
+/// feed before the first real outputs.
+fn degenerate(i: &Inputs) -> Option<Safe> {
+    if !(i.tether_length > 0.0) {
+        Some(Safe::TetherLength(i.tether_length))
+    } else if !(i.position.norm() >= 1e-3) {
+        Some(Safe::AtWinch(i.position))
+    } else {
+        None
     }
-    if !(i.position.norm() >= 1e-3) {
-        return Err(format!(
-            "kite.x/y/z = {:?} m: the kite is at the winch, its direction is undefined",
-            i.position.as_slice()
-        ));
-    }
-    Ok(())
 }
 
 impl Core {
@@ -129,6 +182,9 @@ impl Core {
         h: Option<f64>,
     ) -> Result<Output, String> {
         check(i)?;
+        if let Some(why) = degenerate(i) {
+            return Ok(self.ignore(p, i, why));
+        }
         let frame = SphereFrame::at(&i.position).expect("checked above");
         let flow_speed = i.flow.norm();
         let first_sample = self.spool.is_none();
@@ -136,7 +192,7 @@ impl Core {
             .spool
             .get_or_insert_with(|| SpoolState::new(&p.spool, flow_speed));
         if i.position.dot(&p.path.shape.centre()) <= 0.0 {
-            return Ok(self.safe_command(p, spool, i));
+            return Ok(self.behind_the_winch(p, spool, i));
         }
 
         // Level 1 and lap bookkeeping.
@@ -144,6 +200,7 @@ impl Core {
         self.last_s = Some(path.s);
         let laps = self.laps.get_or_insert_with(|| LapTracker::new(path.s));
         let mut spool = spool;
+        spool.assume_flow_speed(&p.spool, flow_speed);
         if first_sample {
             // ds/dt of the initial motion along the path stands in for the
             // region means until a lap has been measured.
@@ -213,31 +270,45 @@ impl Core {
             spool_mode: sc.mode,
             allocation_solved: a.solved,
             saturated: a.saturated,
-            safe_mode: false,
+            safe: None,
         })
     }
 
     /// The kite is behind the winch (more than 90 deg from the centre of
-    /// the figure-8): no path to follow. Neutral surfaces with the
-    /// reel-out elevator, the winch held; the memory of the levels is reset
-    /// so that the path is searched globally once the kite is back, and the
-    /// lap in progress is not used for statistics.
-    fn safe_command(&mut self, p: &Params, spool: SpoolState, i: &Inputs) -> Output {
+    /// the figure-8): no path to follow. The safe command; the memory of the
+    /// levels is reset so that the path is searched globally once the kite
+    /// is back, and the lap in progress is not used for statistics.
+    fn behind_the_winch(&mut self, p: &Params, spool: SpoolState, i: &Inputs) -> Output {
         self.last_s = None;
         self.moment = MomentState::default();
         self.saturated = [false; 3];
         if let Some(l) = self.laps.as_mut() {
             l.invalidate();
         }
+        self.safe_command(p, &spool, i, Safe::BehindWinch)
+    }
+
+    /// Degenerate input ([`degenerate`]): the safe command, and no trace in
+    /// the memory (lap detection, s*, integrators, spooling statistics), so
+    /// that the next real sample is the one a run without it would take.
+    fn ignore(&self, p: &Params, i: &Inputs, why: Safe) -> Output {
+        let spool = self
+            .spool
+            .unwrap_or_else(|| SpoolState::new(&p.spool, i.flow.norm()));
+        self.safe_command(p, &spool, i, why)
+    }
+
+    /// Neutral surfaces with the reel-out elevator, the winch held.
+    fn safe_command(&self, p: &Params, spool: &SpoolState, i: &Inputs, why: Safe) -> Output {
         Output {
             deflections: [0.0, p.spool.elevator_out, 0.0],
             winch_speed: 0.0,
             laps: self.laps.map_or(0, |l| l.laps),
             spool_width: spool.width,
             spool_speed: spool.u_spool,
-            length_setpoint: i.tether_length,
+            length_setpoint: i.tether_length.max(0.0),
             angle_error: std::f64::consts::PI,
-            safe_mode: true,
+            safe: Some(why),
             ..Output::default()
         }
     }
@@ -325,7 +396,7 @@ mod tests {
                 tether_length: length,
             };
             let out = core.sample(&p, &vehicle, &table, &i, prev).unwrap();
-            assert!(out.angle_error < 1e-4 && !out.safe_mode);
+            assert!(out.angle_error < 1e-4 && out.safe.is_none());
             if last != Some(out.laps) {
                 starts.push((out.laps, length, out.spool_width));
                 last = Some(out.laps);

@@ -48,7 +48,10 @@ and yaw rows are solved for aileron and rudder, each then clipped to its limit.<
 <h3>Spooling controller</h3>
 <p>Reel-in windows <code>[sc - s_w, sc + s_w]</code> and <code>[0.5 + sc - s_w, 0.5 + sc + s_w]</code>
 (eq. 29-30, <code>sc = spool.centre</code>), reel-out elsewhere, at <code>u_spool</code> =
-<code>spool.speed_fraction</code> times the last lap's mean flow speed at the kite (eq. 24). After every
+<code>spool.speed_fraction</code> times the last lap's mean flow speed at the kite (eq. 24); until a
+valid lap has been measured, times the flow speed at the kite at the current sample (a single first
+sample would not do: fmpy's <code>simulate_ssp</code> hands the controller a zero flow at its first real
+sample, which stopped the winch for the whole first lap, 135 s). After every
 valid lap, <code>s_w</code> solves the net-zero constraint (eq. 28) with that lap's mean ds/dt in each
 of the five regions:
 <code>s_w = [sc/sd1 + 0.5/sd3 + (0.5 - sc)/sd5] / [1/sd1 + 2/sd2 + 2/sd3 + 2/sd4 + 1/sd5]</code>,
@@ -97,9 +100,18 @@ plant the tension minima come a little after the lobe ends: over 900 s with
 <p>The commands at a communication point depend directly on the inputs at that point (declared
 output dependencies): a master that sets the inputs and reads the outputs gets them with no delay;
 <code>fmi2DoStep</code> commits the sample and holds the commands over the step.
-Non-finite inputs are rejected by the FMI layer (<code>fmi2Error</code>); a tether length &le; 0 or a
-kite at the winch is <code>fmi2Error</code> naming the input. A kite more than 90 deg from the
-centre of the figure-8 (behind the winch) gets the documented safe command: aileron and rudder 0,
-the reel-out elevator, winch speed 0, <code>status.safe_mode</code> true, a warning in the log; the
-path is searched globally once it is back. Commands are never NaN.</p>
+Non-finite inputs are rejected by the FMI layer (<code>fmi2Error</code>). Two kinds of input get
+the safe command: aileron and rudder 0, the reel-out elevator, winch speed 0,
+<code>status.safe_mode</code> true, and a warning in the log naming the input (once per entry):</p>
+<ul>
+<li>a kite more than 90 deg from the centre of the figure-8 (behind the winch): the memory of the
+levels is reset and the path is searched globally once it is back;</li>
+<li>input no kite can have, a tether length &le; 0 or a kite within 1 mm of the winch (for example
+the zeros fmpy's <code>simulate_ssp</code> sets on every connection before the first step): the
+sample is ignored, nothing of it enters the memory (lap detection, the s* search, integrators and
+filters, the spooling statistics), so the next sample with real input is the one the controller
+would have taken without it (a first sample if nothing came before; otherwise one step longer
+after the last real sample).</li>
+</ul>
+<p>Commands are never NaN.</p>
 "#;

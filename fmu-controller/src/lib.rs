@@ -67,10 +67,11 @@ pub struct KiteController {
     vehicle: Vehicle,
     table: Option<SurfaceTable>,
     core: Core,
-    /// Length of the last committed step (time to the next sample).
+    /// Time from the last committed sample to the next one (`None` before
+    /// the first: a sample with degenerate input is not committed).
     h_prev: Option<f64>,
-    /// Safe mode was announced in the log.
-    safe_logged: bool,
+    /// The input whose safe mode was announced in the log (once per entry).
+    safe_logged: Option<String>,
 }
 
 impl KiteController {
@@ -88,14 +89,11 @@ impl KiteController {
     }
 
     fn publish(&mut self, ctx: &mut Context, out: &Output) {
-        if out.safe_mode && !self.safe_logged {
-            ctx.warn(&format!(
-                "t = {} s: kite behind the winch (more than 90 deg from the centre of the figure-8): \
-                 safe command (neutral surfaces, winch held) until it is back",
-                ctx.time
-            ));
+        let input = out.safe.map(|w| w.input().to_string());
+        if let Some(why) = out.safe.filter(|_| input != self.safe_logged) {
+            ctx.warn(&format!("t = {} s: {}", ctx.time, why.message()));
         }
-        self.safe_logged = out.safe_mode;
+        self.safe_logged = input;
         self.vars.write_outputs(ctx, out);
     }
 }
@@ -129,7 +127,7 @@ impl Model for KiteController {
             table: None,
             core: Core::default(),
             h_prev: None,
-            safe_logged: false,
+            safe_logged: None,
         }
     }
 
@@ -138,7 +136,7 @@ impl Model for KiteController {
         self.table = Some(self.vars.load_table(ctx)?);
         self.core = Core::default();
         self.h_prev = None;
-        self.safe_logged = false;
+        self.safe_logged = None;
         let out = self.preview(ctx, None)?;
         self.publish(ctx, &out);
         Ok(())
@@ -155,9 +153,14 @@ impl Model for KiteController {
             let p = m.vars.params(ctx)?;
             let table = m.table.as_ref().ok_or("surface table not loaded")?;
             let inputs = m.vars.inputs(ctx);
-            m.core.sample(&p, &m.vehicle, table, &inputs, m.h_prev)?;
-            m.h_prev = Some(h);
-            m.preview(ctx, Some(h))
+            let now = m.core.sample(&p, &m.vehicle, table, &inputs, m.h_prev)?;
+            // An ignored sample leaves the memory as it was: the next one is
+            // `h` further from the last committed sample.
+            m.h_prev = match now.safe {
+                Some(why) if why.ignored() => m.h_prev.map(|h_prev| h_prev + h),
+                _ => Some(h),
+            };
+            m.preview(ctx, m.h_prev)
         };
         let out = run(self, ctx).map_err(StepFailure::Error)?;
         self.publish(ctx, &out);

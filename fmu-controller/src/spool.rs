@@ -5,7 +5,10 @@
 //! `sc = 0.25`, the lobe ends where the tension is low): reel in inside the
 //! two windows of half-width `s_w` (eq. 30), reel out elsewhere, both at the
 //! spool speed `u_spool`, one third of the last lap's mean flow speed at
-//! the kite (eq. 24).
+//! the kite (eq. 24); until a valid lap has been measured, of the flow
+//! speed at the kite at the latest sample (not of the first sample alone: a
+//! master may hand the controller a zero flow once at the start, as fmpy's
+//! `simulate_ssp` does, which would stop the winch for the whole first lap).
 //!
 //! Net-zero spooling (eq. 22), written in the path variable with the mean
 //! `ds/dt` of each region over the last lap, `sdot_i` (eq. 25-28): the time
@@ -127,6 +130,8 @@ pub struct SpoolState {
     pub u_spool: f64,
     /// Mean ds/dt per region from the last valid lap.
     pub sdot: Option<[f64; REGIONS]>,
+    /// `u_spool` comes from a valid lap's mean flow speed.
+    flow_measured: bool,
     stats: LapStats,
 }
 
@@ -143,13 +148,22 @@ pub struct SpoolCommand {
 
 impl SpoolState {
     /// Initial state; `flow_speed`: flow speed at the kite at the start,
-    /// which sets `u_spool` until the first valid lap.
+    /// which sets `u_spool` until the next sample ([`Self::assume_flow_speed`]).
     pub fn new(p: &SpoolParams, flow_speed: f64) -> Self {
         SpoolState {
             width: p.initial_width.clamp(p.width_min, p.width_max),
             u_spool: p.speed_fraction * flow_speed,
             sdot: None,
+            flow_measured: false,
             stats: LapStats::default(),
+        }
+    }
+
+    /// Until a valid lap has given the lap-mean flow speed of eq. 24, the
+    /// flow speed at the kite now stands in for it.
+    pub fn assume_flow_speed(&mut self, p: &SpoolParams, flow_speed: f64) {
+        if !self.flow_measured {
+            self.u_spool = p.speed_fraction * flow_speed;
         }
     }
 
@@ -191,6 +205,7 @@ impl SpoolState {
             }
         });
         self.u_spool = p.speed_fraction * st.flow_time_integral / duration;
+        self.flow_measured = true;
         self.width = solve_width(p.centre, &sdot).clamp(p.width_min, p.width_max);
         self.sdot = Some(sdot);
     }
@@ -300,6 +315,9 @@ mod tests {
         fly_lap(&mut st);
         st.end_lap(&p, true);
         assert!((st.u_spool - 0.5).abs() < 1e-9);
+        // Measured: the current flow speed no longer stands in for it.
+        st.assume_flow_speed(&p, 3.0);
+        assert!((st.u_spool - 0.5).abs() < 1e-9);
         let reeled = fly_lap(&mut st);
         // Region means of a smoothly varying speed: the residual is the
         // within-region variation of 1/sdot, far below one region's worth
@@ -340,6 +358,20 @@ mod tests {
         // l_T0, +u_spool * 0.125 / sdot at the start of the first window.
         let l = st.command(&p, 0.125, 125.0).length_setpoint;
         assert!((l - (125.0 + 0.5 * 0.125 / 0.01)).abs() < 1e-9, "{l}");
+    }
+
+    #[test]
+    fn before_a_lap_u_spool_follows_the_flow_speed_now() {
+        let p = params();
+        // A zero flow in the first sample does not stop the winch.
+        let mut st = SpoolState::new(&p, 0.0);
+        assert_eq!(st.command(&p, 0.05, 125.0).winch_speed, 0.0);
+        st.assume_flow_speed(&p, 1.5);
+        assert!((st.command(&p, 0.05, 125.0).winch_speed - 0.5).abs() < 1e-12);
+        // An invalid lap measures nothing.
+        st.end_lap(&p, false);
+        st.assume_flow_speed(&p, 3.0);
+        assert!((st.u_spool - 1.0).abs() < 1e-12);
     }
 
     #[test]

@@ -503,7 +503,7 @@ impl Vars {
             mode: d.integer("spool.mode").output().description("+1 reeling out, -1 reeling in, 0 spooling off or safe mode").depends_on(&deps).build(),
             solved: d.boolean("alloc.solved").output().description("the allocation had flow enough to solve eq. 21 (false: aileron and rudder neutral)").depends_on(&deps).build(),
             saturated: d.integer("alloc.saturated").output().description("bit mask of clipped deflections: 1 aileron, 2 elevator, 4 rudder").depends_on(&deps).build(),
-            safe: d.boolean("status.safe_mode").output().description("kite more than 90 deg from the figure-8's centre (behind the winch): neutral surfaces, reel-out elevator, winch held").depends_on(&deps).build(),
+            safe: d.boolean("status.safe_mode").output().description("safe command (neutral surfaces, reel-out elevator, winch held): kite more than 90 deg from the figure-8's centre (behind the winch), or tether.length <= 0 or kite at the winch (input ignored, memory unchanged)").depends_on(&deps).build(),
         };
         Vars {
             a,
@@ -663,7 +663,7 @@ impl Vars {
             .enumerate()
             .map(|(i, &s)| (s as i32) << i)
             .sum();
-        ctx.v[h.safe] = o.safe_mode;
+        ctx.v[h.safe] = o.safe.is_some();
     }
 }
 

@@ -125,15 +125,127 @@ fn fmu_state_round_trip_continues_identically() {
     assert_eq!(run(&mut c), a);
 }
 
+const INPUTS: [&str; 17] = [
+    "kite.x",
+    "kite.y",
+    "kite.z",
+    "kite.vx",
+    "kite.vy",
+    "kite.vz",
+    "kite.roll",
+    "kite.pitch",
+    "kite.yaw",
+    "kite.p",
+    "kite.q",
+    "kite.r",
+    "kite.beta",
+    "kite.flow_u",
+    "kite.flow_v",
+    "kite.flow_w",
+    "tether.length",
+];
+
+/// Every Real output, then the Integer and Boolean ones (as f64).
+fn all_outputs(c: &mut Local<KiteController>) -> Vec<f64> {
+    let reals = [
+        "path.s",
+        "path.angle_error",
+        "path.gamma",
+        "path.gamma_des",
+        "roll.xi",
+        "roll.xi_des",
+        "moment.roll_des",
+        "moment.yaw_des",
+        "spool.width",
+        "spool.speed",
+        "spool.length_setpoint",
+    ];
+    let mut v: Vec<f64> = commands(c).to_vec();
+    v.extend(reals.map(|n| c.get_real(n).unwrap()));
+    for n in ["path.lap", "spool.mode", "alloc.saturated"] {
+        v.push(c.get_integer(n).unwrap() as f64);
+    }
+    for n in ["alloc.solved", "status.safe_mode"] {
+        v.push(c.get_boolean(n).unwrap() as u8 as f64);
+    }
+    v
+}
+
+fn assert_safe_command(c: &mut Local<KiteController>) {
+    assert!(c.get_boolean("status.safe_mode").unwrap());
+    // Neutral surfaces, the reel-out elevator (0 by default), winch held.
+    assert_eq!(commands(c), [0.0, 0.0, 0.0, 0.0]);
+    assert_eq!(c.get_integer("spool.mode").unwrap(), 0);
+}
+
+/// The kite on the path, `k` samples of 10 ms into a pass along it (1.2
+/// laps in 600 samples: laps are counted and the spooling statistics fill).
+fn fly(c: &mut Local<KiteController>, t0: f64, samples: usize) -> Vec<Vec<f64>> {
+    (0..samples)
+        .map(|k| {
+            set_on_path(c, (0.1 + 0.002 * k as f64).fract());
+            c.step(t0 + 0.01 * k as f64, 0.01).unwrap();
+            all_outputs(c)
+        })
+        .collect()
+}
+
 #[test]
-fn zero_tether_length_is_an_error_naming_it() {
+fn zero_inputs_get_the_safe_command_and_leave_no_trace() {
+    let mut normal = controller();
+    normal.init(0.0).unwrap();
+    let reference = fly(&mut normal, 0.0, 600);
+    assert!(
+        reference.last().unwrap()[OUTPUTS.len() + 11] >= 1.0,
+        "no lap completed"
+    );
+
+    // fmpy's simulate_ssp: every connection 0.0 in the first step.
+    let mut c = controller();
+    c.init(0.0).unwrap();
+    for n in INPUTS {
+        c.set_real(n, 0.0).unwrap();
+    }
+    c.step(0.0, 0.01).unwrap();
+    assert_safe_command(&mut c);
+    assert!(
+        c.messages()
+            .iter()
+            .any(|m| m.contains("tether.length = 0 m")),
+        "{:?}",
+        c.messages()
+    );
+    // The ignored sample left nothing behind: the same run, one step later,
+    // bit for bit (every output, laps and spooling statistics included).
+    assert_eq!(fly(&mut c, 0.01, 600), reference);
+}
+
+#[test]
+fn zero_tether_length_gets_the_safe_command_naming_it() {
     let mut c = controller();
     c.init(0.0).unwrap();
     set_on_path(&mut c, 0.1);
-    c.set_real("tether.length", 0.0).unwrap();
-    let e = c.step(0.0, 0.01).unwrap_err();
-    assert_eq!(e.status, Status::Error);
-    assert!(e.message.contains("tether.length"), "{}", e.message);
+    c.step(0.0, 0.01).unwrap();
+    assert!(!c.get_boolean("status.safe_mode").unwrap());
+    for (k, l) in [(1, 0.0), (2, -3.0)] {
+        c.set_real("tether.length", l).unwrap();
+        c.step(0.01 * k as f64, 0.01).unwrap();
+        assert_safe_command(&mut c);
+    }
+    // Announced once on entry, naming the input.
+    let warned = |c: &Local<KiteController>| {
+        c.messages()
+            .iter()
+            .filter(|m| m.contains("tether.length"))
+            .count()
+    };
+    assert_eq!(warned(&c), 1, "{:?}", c.messages());
+    // Real input again: the path is still tracked from s* = 0.1.
+    set_on_path(&mut c, 0.1002);
+    c.step(0.03, 0.01).unwrap();
+    assert!(!c.get_boolean("status.safe_mode").unwrap());
+    assert!((c.get_real("path.s").unwrap() - 0.1002).abs() < 1e-4);
+    assert!(commands(&mut c).iter().all(|x| x.is_finite()));
 }
 
 #[test]
@@ -146,14 +258,19 @@ fn nan_state_is_rejected_by_the_layer() {
 }
 
 #[test]
-fn kite_at_the_winch_is_an_error() {
+fn kite_at_the_winch_gets_the_safe_command_naming_it() {
     let mut c = controller();
     c.init(0.0).unwrap();
     for n in ["kite.x", "kite.y", "kite.z"] {
         c.set_real(n, 0.0).unwrap();
     }
-    let e = c.step(0.0, 0.01).unwrap_err();
-    assert!(e.message.contains("kite.x/y/z"), "{}", e.message);
+    c.step(0.0, 0.01).unwrap();
+    assert_safe_command(&mut c);
+    assert!(
+        c.messages().iter().any(|m| m.contains("kite.x/y/z")),
+        "{:?}",
+        c.messages()
+    );
 }
 
 #[test]

@@ -1,6 +1,8 @@
 """KiteController seen from fmpy: validated, simulated at its defaults, and
 driven through FMU2Slave with a kite held on the path (commands follow the
-spooling mode at once) and with bad input (an error status, never NaN)."""
+spooling mode at once) and with bad input (an error status for NaN, the
+documented safe command for a zero tether or a kite behind the winch; never
+NaN commands)."""
 import math
 
 import numpy as np
@@ -104,13 +106,30 @@ def test_commands_follow_the_spooling_mode_without_delay(fmu):
         c.close()
 
 
-def test_zero_tether_length_is_an_error_not_nan(fmu):
+def test_zero_inputs_get_the_safe_command_then_it_flies(fmu):
+    """fmpy's simulate_ssp feeds 0.0 on every connection in the first step."""
+    c = Slave(fmu)
+    try:
+        c.set(**{k: 0.0 for k in on_path(0.1)})
+        c.set(tether__length=0.0)
+        c.s.doStep(0.0, 0.01)
+        assert list(c.get(*COMMANDS)) == [0.0, 0.0, 0.0, 0.0]
+        assert c.s.getBoolean([c.vr["status.safe_mode"]]) == [True]
+        c.set(**on_path(0.1))
+        c.s.doStep(0.01, 0.01)
+        assert c.s.getBoolean([c.vr["status.safe_mode"]]) == [False]
+        assert c.get("path.s")[0] == pytest.approx(0.1, abs=1e-4)
+        assert all(math.isfinite(x) for x in c.get(*COMMANDS))
+    finally:
+        c.close()
+
+
+def test_nan_input_is_an_error_not_nan(fmu):
     c = Slave(fmu)
     try:
         c.set(**on_path(0.1))
-        c.set(tether__length=0.0)
         with pytest.raises(FMICallException):
-            c.s.doStep(0.0, 0.01)
+            c.set(kite__vx=float("nan"))
     finally:
         c.s.freeInstance()
 

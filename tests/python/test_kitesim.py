@@ -148,14 +148,14 @@ def test_defaults_bit_for_bit_with_the_fmpy_loop(defaults):
         assert ours == rec[name][::every], f"{name} differs from the fmpy loop"
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "fmpy's simulate_ssp sets every connector to 0.0 before the first step and feeds those zeros "
-    "as inputs (fmpy/ssp/simulation.py), so KiteController sees tether.length = 0 at t = 0 and "
-    "returns fmi2Error ('tether.length = 0 m: must be > 0'). Runs once the controller holds its "
-    "commands on such a first input instead of failing."))
 def test_defaults_simulate_ssp_mean_power_within_half_a_percent(defaults):
     from fmpy.ssp.simulation import simulate_ssp
     out, summary, h, rows, every = defaults
+    # Every connection is 0.0 in simulate_ssp's first step: KiteController
+    # ignores that sample (tether.length = 0) with its safe command, and its
+    # first real sample has the plant's echo of that zero flow, so u_spool
+    # follows the current flow until a lap is measured. Measured: +0.16 %
+    # (the one-step delay of the commands), 75 s of fmpy.
     res = simulate_ssp(str(out / "system.ssp"), stop_time=STOP, step_size=summary["step"])
     ours = sampled_power(h, rows).mean()
     # simulate_ssp's row at t holds the outputs after the step from t.

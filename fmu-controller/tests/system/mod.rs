@@ -100,7 +100,13 @@ fn resources<M: Model>() -> PathBuf {
         let src = root.join(r);
         let dst = dir.join(src.file_name().unwrap());
         if !dst.exists() {
-            let tmp = dst.with_extension(format!("tmp{}", std::process::id()));
+            // Per thread: the tests of one binary run in parallel threads
+            // of one process, and may copy the same file at once.
+            let tmp = dst.with_extension(format!(
+                "tmp{}-{:?}",
+                std::process::id(),
+                std::thread::current().id()
+            ));
             std::fs::copy(&src, &tmp).unwrap();
             std::fs::rename(&tmp, &dst).unwrap();
         }
