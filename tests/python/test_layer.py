@@ -9,10 +9,12 @@ interleaved and threaded instances match a lone run, and instantiate/free
 cycles do not grow the resident memory.
 """
 import ctypes
+import json
 import math
 import os
 import shutil
 import subprocess
+import sys
 import threading
 import zipfile
 
@@ -343,44 +345,15 @@ def test_four_threads_each_with_its_own_instance_match_a_lone_run(msd):
     assert got == expect
 
 
-def rss_bytes():
-    with open("/proc/self/statm") as f:
-        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
-
-
 def test_instantiate_free_cycles_do_not_grow_memory(msd):
     unzipdir, md, vr = msd
-    # One loaded library; each cycle is fmi2Instantiate ... fmi2FreeInstance
-    # with a short run and an FMU state in between.
-    s = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier)
-
-    def live_instance():
-        s.instantiate()
-        s.setupExperiment(startTime=0.0)
-        s.enterInitializationMode()
-        s.exitInitializationMode()
-        s.doStep(0.0, H)
-        state = s.getFMUstate()
-        s.serializeFMUstate(state)
-        s.freeFMUstate(state)
-        return s.component
-
-    def cycle():
-        s.fmi2FreeInstance(live_instance())
-
-    for _ in range(50):  # warm up the allocators of Python and Rust
-        cycle()
-    before = rss_bytes()
-    for _ in range(300):
-        cycle()
-    growth = rss_bytes() - before
-
-    # What one live instance costs: hold 300 at once.
-    held = [live_instance() for _ in range(300)]
-    per_instance = (rss_bytes() - before - growth) / 300
-    for c in held:
-        s.fmi2FreeInstance(c)
-    s.freeLibrary()
+    probe = os.path.join(os.path.dirname(__file__), "memory_probe.py")
+    out = subprocess.run(
+        [sys.executable, probe, unzipdir, md.guid, md.coSimulation.modelIdentifier, str(H)],
+        capture_output=True, text=True, check=True,
+    )
+    m = json.loads(out.stdout)
+    growth, per_instance = m["growth"], m["per_instance"]
 
     # glibc keeps up to M_TRIM_THRESHOLD (128 KiB) of freed heap resident,
     # so growth below that is not a leak. Above it, a leak of a quarter of an
