@@ -315,12 +315,13 @@ impl Core {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::path::Lemniscate;
     use crate::pid::PidGains;
 
-    fn params() -> Params {
+    /// The reference controller (REFERENCE_KITE.md) for unit tests.
+    pub(crate) fn params() -> Params {
         let pid = |kp, kd| PidGains {
             kp,
             ki: 0.0,

@@ -248,18 +248,7 @@ mod tests {
     use super::*;
 
     fn params() -> SpoolParams {
-        SpoolParams {
-            enabled: true,
-            mean_length: 125.0,
-            centre: 0.25,
-            initial_width: 0.125,
-            width_min: 0.0,
-            width_max: 0.25,
-            speed_fraction: 1.0 / 3.0,
-            length_gain: 0.1,
-            elevator_in: 23f64.to_radians(),
-            elevator_out: 0.0,
-        }
+        crate::controller::tests::params().spool
     }
 
     #[test]
