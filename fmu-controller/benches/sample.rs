@@ -1,79 +1,227 @@
-//! Cost of one communication step of the controller FMU through the FMI
-//! layer: the committed sample and the preview of the held commands (each
-//! all four levels, spooling and allocation).
+//! Cost of one communication step of the controller FMU as a master drives
+//! it, through the FMI layer's code path (`fmi_export::local::Local`, the
+//! same as the C entry points):
+//! - `*/set+get+doStep`: set the 17 inputs, get the four commands, step
+//!   10 ms (the Jacobi master of kitesim and of the closed-loop tests);
+//! - `*/set+doStep`: set the inputs and step without reading the
+//!   feed-through outputs first (a Gauss-Seidel master that reads them
+//!   after the step).
 //!
-//! cargo bench -p fmu-controller
+//! The inputs replay the first 120 s of the closed-loop defaults run (three
+//! FMUs, recorded once at start-up), so the controller sees a launch, real
+//! tracking errors, lap ends and spooling. At the end of the recording the
+//! controller is instantiated afresh, outside the timed part.
+//!
+//! Each benchmark runs twice: `wall/...` (wall-clock time) and `cpu/...`
+//! (the thread's CPU time, `CLOCK_THREAD_CPUTIME_ID`): on a shared machine
+//! the wall time also counts the other jobs, the CPU time is the cost on
+//! one core.
+//!
+//! `cargo bench -p fmu-controller --bench sample`
 
-use criterion::{criterion_group, criterion_main, Criterion};
+#[path = "../tests/system/mod.rs"]
+#[allow(dead_code)]
+mod system;
+
+use criterion::measurement::{Measurement, ValueFormatter, WallTime};
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use fmi_export::local::Local;
-use fmu_controller::controller::Inputs;
-use fmu_controller::path::Lemniscate;
-use fmu_controller::KiteController;
-use kite_vehicle::Vector3;
+use fmi_export::Kind;
+use fmu_controller::{KiteController, DEFAULT_STEP};
 use std::path::Path;
+use std::sync::OnceLock;
+use std::time::{Duration, Instant};
+use system::{Setup, System, CTRL};
 
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap()
+const INPUTS: [&str; 17] = [
+    "kite.x",
+    "kite.y",
+    "kite.z",
+    "kite.vx",
+    "kite.vy",
+    "kite.vz",
+    "kite.roll",
+    "kite.pitch",
+    "kite.yaw",
+    "kite.p",
+    "kite.q",
+    "kite.r",
+    "kite.beta",
+    "kite.flow_u",
+    "kite.flow_v",
+    "kite.flow_w",
+    "tether.length",
+];
+const COMMANDS: [&str; 4] = [
+    "ctrl.aileron",
+    "ctrl.elevator",
+    "ctrl.rudder",
+    "ctrl.winch_speed",
+];
+/// Length of the recording, s.
+const RECORDED: f64 = 120.0;
+
+/// The controller's inputs at every communication point of the closed-loop
+/// defaults run.
+fn record() -> Vec<[f64; 17]> {
+    let mut sys = System::new(&Setup::default(), DEFAULT_STEP).unwrap();
+    let vrs: Vec<u32> = INPUTS.iter().map(|n| sys.vr(CTRL, n)).collect();
+    let steps = (RECORDED / DEFAULT_STEP).round() as usize;
+    (0..steps)
+        .map(|_| {
+            sys.step().unwrap();
+            // The inputs the controller held over this step.
+            let mut x = [0.0; 17];
+            sys.get(CTRL, &vrs, &mut x);
+            x
+        })
+        .collect()
 }
 
-/// A kite on the default path at s = 0.1, flying along it at 8 m/s.
-fn on_path() -> Inputs {
-    let shape = Lemniscate {
-        a: 0.8,
-        b: 1.6,
-        mean_elevation: 0.3,
-        mean_azimuth: 0.0,
-    };
-    let x = shape.point(0.1, 125.0);
-    let t = shape.tangent(0.1, 125.0).normalize();
-    let (z, xa) = (x.normalize(), -t);
-    let y = z.cross(&xa);
-    Inputs {
-        position: x,
-        velocity: 8.0 * t,
-        euler: [y.z.atan2(z.z), (-xa.z).asin(), xa.y.atan2(xa.x)],
-        rates: Vector3::zeros(),
-        beta: 0.01,
-        flow: Vector3::new(1.43, 0.0, 0.0),
-        tether_length: 125.0,
+struct Controller {
+    fmu: Local<KiteController>,
+    inputs: Vec<u32>,
+    commands: Vec<u32>,
+    k: usize,
+}
+
+impl Controller {
+    fn new() -> Controller {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
+        let mut fmu = Local::<KiteController>::new("bench", Some(&root.join("data/kite")));
+        fmu.init(0.0).unwrap();
+        let vr = |n: &&str| fmu.vr(n, Kind::Real).unwrap();
+        let inputs = INPUTS.iter().map(vr).collect();
+        let commands = COMMANDS.iter().map(vr).collect();
+        Controller {
+            fmu,
+            inputs,
+            commands,
+            k: 0,
+        }
+    }
+
+    /// Communication step `k` of the recording.
+    fn step(&mut self, x: &[f64; 17], get: bool) {
+        let mut out = [0.0; 4];
+        self.fmu.set_reals(&self.inputs, x).unwrap();
+        if get {
+            self.fmu.get_reals(&self.commands, &mut out).unwrap();
+        }
+        self.fmu
+            .step(self.k as f64 * DEFAULT_STEP, DEFAULT_STEP)
+            .unwrap();
+        black_box(out);
+        self.k += 1;
     }
 }
 
-fn bench(c: &mut Criterion) {
-    let mut local = Local::<KiteController>::new("bench", Some(&root().join("data/kite")));
-    local.init(0.0).unwrap();
-    let names = [
-        "kite.x",
-        "kite.y",
-        "kite.z",
-        "kite.vx",
-        "kite.vy",
-        "kite.vz",
-        "kite.flow_u",
-    ];
-    let i = on_path();
-    let vals = [
-        i.position.x,
-        i.position.y,
-        i.position.z,
-        i.velocity.x,
-        i.velocity.y,
-        i.velocity.z,
-        1.43,
-    ];
-    let vrs: Vec<u32> = names
-        .iter()
-        .map(|n| local.vr(n, fmi_export::Kind::Real).unwrap())
-        .collect();
-    local.set_reals(&vrs, &vals).unwrap();
-    let mut t = 0.0;
-    c.bench_function("fmi2DoStep (10 ms)", |b| {
-        b.iter(|| {
-            local.step(t, 0.01).unwrap();
-            t += 0.01;
-        })
-    });
+/// `iters` communication steps, timed by `clock`; the restarts at the end
+/// of the recording are not timed.
+fn run(
+    trace: &[[f64; 17]],
+    c: &mut Controller,
+    iters: u64,
+    get: bool,
+    clock: fn() -> Duration,
+) -> Duration {
+    let mut total = Duration::ZERO;
+    let mut left = iters as usize;
+    while left > 0 {
+        if c.k == trace.len() {
+            *c = Controller::new();
+        }
+        let n = left.min(trace.len() - c.k);
+        let t0 = clock();
+        for _ in 0..n {
+            let x = trace[c.k];
+            c.step(&x, get);
+        }
+        total += clock() - t0;
+        left -= n;
+    }
+    total
 }
 
-criterion_group!(benches, bench);
+fn all<M: Measurement<Value = Duration> + 'static>(
+    c: &mut Criterion<M>,
+    pre: &str,
+    clock: fn() -> Duration,
+) {
+    let trace = trace();
+    for (name, get) in [("set+get+doStep", true), ("set+doStep", false)] {
+        let mut ctrl = Controller::new();
+        c.bench_function(&format!("{pre}/{name}"), |b| {
+            b.iter_custom(|iters| run(trace, &mut ctrl, iters, get, clock))
+        });
+    }
+}
+
+fn trace() -> &'static [[f64; 17]] {
+    static TRACE: OnceLock<Vec<[f64; 17]>> = OnceLock::new();
+    TRACE.get_or_init(record)
+}
+
+fn wall_clock() -> Duration {
+    static START: OnceLock<Instant> = OnceLock::new();
+    START.get_or_init(Instant::now).elapsed()
+}
+
+/// Thread CPU time (Linux `clock_gettime`).
+struct ThreadCpu;
+
+#[repr(C)]
+struct Timespec {
+    sec: i64,
+    nsec: i64,
+}
+extern "C" {
+    fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
+}
+const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
+
+fn thread_cpu() -> Duration {
+    let mut ts = Timespec { sec: 0, nsec: 0 };
+    // SAFETY: a valid pointer to a timespec; the clock id exists on Linux.
+    let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    assert_eq!(rc, 0, "clock_gettime(CLOCK_THREAD_CPUTIME_ID)");
+    Duration::new(ts.sec as u64, ts.nsec as u32)
+}
+
+impl Measurement for ThreadCpu {
+    type Intermediate = Duration;
+    type Value = Duration;
+    fn start(&self) -> Duration {
+        thread_cpu()
+    }
+    fn end(&self, start: Duration) -> Duration {
+        thread_cpu() - start
+    }
+    fn add(&self, a: &Duration, b: &Duration) -> Duration {
+        *a + *b
+    }
+    fn zero(&self) -> Duration {
+        Duration::ZERO
+    }
+    fn to_f64(&self, v: &Duration) -> f64 {
+        v.as_nanos() as f64
+    }
+    fn formatter(&self) -> &dyn ValueFormatter {
+        // Nanoseconds, like the wall clock.
+        WallTime.formatter()
+    }
+}
+
+fn wall(c: &mut Criterion) {
+    all(c, "wall", wall_clock);
+}
+
+fn cpu(_: &mut Criterion) {
+    let mut c = Criterion::default()
+        .configure_from_args()
+        .with_measurement(ThreadCpu);
+    all(&mut c, "cpu", thread_cpu);
+}
+
+criterion_group!(benches, wall, cpu);
 criterion_main!(benches);
