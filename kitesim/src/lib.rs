@@ -9,6 +9,7 @@
 //! - [`scenario`], [`run`], [`results`], [`plots`], [`ssp`], [`table2`]:
 //!   the command line's jobs.
 
+mod clock;
 pub mod flowplane;
 pub mod fmu;
 pub mod master;

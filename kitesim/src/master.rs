@@ -25,12 +25,13 @@
 //! Time of step k is `t0 + k*h` (not an accumulated sum), so every master
 //! that does the same gets the same communication points to the last bit.
 
+use crate::clock::Clock;
 use crate::fmu::{CallError, Fmu, Instance, DISCARD};
 use crate::md::VarType;
 use crate::scenario::Value;
 use crate::system::{Schedule, Stage, VarRef};
 use std::collections::HashMap;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 /// One FMU in a run: its role, the loaded FMU, and the parameter values to
 /// set before initialisation.
@@ -282,11 +283,12 @@ struct Runner<'f, 'm> {
     inst: Vec<Instance<'f>>,
     batches: Vec<Batch>,
     store: Store,
-    /// Time in each member's fmi2DoStep.
-    in_fmu: Vec<Duration>,
-    /// Time in each member's fmi2Get/fmi2Set calls of the feedthrough
-    /// passes (where feedthrough outputs are computed).
-    exchange_time: Vec<Duration>,
+    clock: Clock,
+    /// Clock ticks in each member's fmi2DoStep.
+    in_fmu: Vec<u64>,
+    /// Clock ticks in each member's fmi2Get/fmi2Set calls of the
+    /// feedthrough passes (where feedthrough outputs are computed).
+    exchange_time: Vec<u64>,
     log: Vec<(String, i32, String)>,
     buf_real: Vec<f64>,
     buf_int: Vec<i32>,
@@ -328,13 +330,13 @@ impl<'f> Runner<'f, '_> {
 
     /// Run the feedthrough pass at one communication point.
     fn exchange(&mut self) -> Result<(), Fail> {
-        // One clock read per batch (~25 ns): small against any FMU call
-        // that does work, and it tells which FMU the get/set time is in.
-        let mut t0 = Instant::now();
+        // One clock read per batch: it tells which FMU the get/set time is
+        // in (the master's copying around a call is counted with the call).
+        let mut t0 = self.clock.now();
         for i in 0..self.batches.len() {
             let m = self.batches[i].member;
             let res = self.batch(i);
-            let t1 = Instant::now();
+            let t1 = self.clock.now();
             self.exchange_time[m] += t1 - t0;
             t0 = t1;
             res.map_err(|e| (m, e))?;
@@ -419,8 +421,9 @@ pub fn run(
         inst,
         batches: compile(schedule, members, &store),
         store,
-        in_fmu: vec![Duration::ZERO; members.len()],
-        exchange_time: vec![Duration::ZERO; members.len()],
+        clock: Clock::start(),
+        in_fmu: vec![0; members.len()],
+        exchange_time: vec![0; members.len()],
         log: Vec::new(),
         buf_real: Vec::new(),
         buf_int: Vec::new(),
@@ -449,8 +452,8 @@ pub fn run(
             return Err(init_err(&mut r, m, e));
         }
     }
-    let wall = Instant::now();
-    let mut observer_time = Duration::ZERO;
+    r.clock = Clock::start();
+    let mut observer_ticks = 0u64;
     let n = ((settings.stop - settings.start) / settings.step - 1e-9)
         .ceil()
         .max(0.0) as u64;
@@ -468,10 +471,11 @@ pub fn run(
             };
             break;
         }
-        let t0 = Instant::now();
+        let t0 = r.clock.now();
         observer.sample(k, t, &r.store);
         progress(t);
-        observer_time += t0.elapsed();
+        let mut t1 = r.clock.now();
+        observer_ticks += t1 - t0;
         end_time = t;
         if k == n {
             break;
@@ -479,9 +483,10 @@ pub fn run(
         let h = (time_of(k + 1)).min(settings.stop) - t;
         let mut failed = None;
         for m in 0..members.len() {
-            let t0 = Instant::now();
             let res = r.inst[m].do_step(t, h);
-            r.in_fmu[m] += t0.elapsed();
+            let t2 = r.clock.now();
+            r.in_fmu[m] += t2 - t1;
+            t1 = t2;
             if let Err(e) = res {
                 failed = Some((m, e));
                 break;
@@ -510,21 +515,22 @@ pub fn run(
         }
         k += 1;
     }
+    let (wall, to_duration) = r.clock.finish();
     let timing = Timing {
-        wall: wall.elapsed(),
+        wall,
         steps: k,
         in_fmu: members
             .iter()
             .map(|m| format!("{} doStep", m.role))
-            .zip(r.in_fmu.iter().copied())
+            .zip(r.in_fmu.iter().map(|&t| to_duration(t)))
             .chain(
                 members
                     .iter()
                     .map(|m| format!("{} get/set", m.role))
-                    .zip(r.exchange_time.iter().copied()),
+                    .zip(r.exchange_time.iter().map(|&t| to_duration(t))),
             )
             .collect(),
-        observer: observer_time,
+        observer: to_duration(observer_ticks),
     };
     if outcome == Outcome::Completed {
         for i in r.inst.iter_mut() {
