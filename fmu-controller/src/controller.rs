@@ -17,7 +17,7 @@ use kite_vehicle::{SurfaceTable, Vehicle};
 use serde::{Deserialize, Serialize};
 
 /// Everything the controller reads from the plant at one sample.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Inputs {
     /// Centre of mass, ground frame, m.
     pub position: V3,

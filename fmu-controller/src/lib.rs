@@ -51,7 +51,7 @@ pub mod spool;
 mod doc;
 mod vars;
 
-use controller::{Core, Output};
+use controller::{Core, Inputs, Output, Params};
 use fmi_export::{Context, Declarations, DefaultExperiment, Model, ModelInfo, StepFailure};
 use kite_vehicle::{SurfaceTable, Vehicle};
 use serde::{Deserialize, Serialize};
@@ -72,6 +72,46 @@ pub struct KiteController {
     h_prev: Option<f64>,
     /// The input whose safe mode was announced in the log (once per entry).
     safe_logged: Option<String>,
+    /// The sample at the current communication point, not yet committed
+    /// (see [`Pending`]). Not part of the FMU state: recomputed on demand.
+    #[serde(skip)]
+    pending: Option<Pending>,
+}
+
+/// A sample taken on a copy of the memory: computed once for the
+/// feed-through outputs, however often the master reads them, and
+/// committed by `fmi2DoStep` when nothing it depends on has changed since
+/// (a master may set inputs or tunable parameters after reading). It
+/// always belongs to the current `core`: committing or resetting the
+/// memory drops it.
+#[derive(Clone)]
+struct Pending {
+    key: Option<Key>,
+    /// The memory after the sample.
+    core: Core,
+    out: Output,
+}
+
+/// Capacity of a [`Key`]: the parameters and inputs take ~300 bytes.
+const KEY_BYTES: usize = 512;
+
+/// What a sample depends on besides the memory: the tuning, the inputs and
+/// the time since the last committed sample, as the exact bytes of their
+/// values (postcard: an f64 by its bits, so that 0.0 and -0.0, which can
+/// take different branches of atan2, are different keys).
+#[derive(Clone, PartialEq)]
+struct Key {
+    len: usize,
+    bytes: [u8; KEY_BYTES],
+}
+
+impl Key {
+    /// `None` if it does not fit (then nothing is reused).
+    fn of(p: &Params, i: &Inputs, h: Option<f64>) -> Option<Key> {
+        let mut bytes = [0; KEY_BYTES];
+        let len = postcard::to_slice(&(p, i, h), &mut bytes).ok()?.len();
+        Some(Key { len, bytes })
+    }
 }
 
 impl KiteController {
@@ -81,11 +121,28 @@ impl KiteController {
             .ok_or_else(|| "surface table not loaded (instance not initialised)".to_string())
     }
 
-    /// The outputs of a sample taken on a copy of the memory.
-    fn preview(&self, ctx: &Context, h: Option<f64>) -> Result<Output, String> {
-        let mut core = self.core.clone();
+    /// The sample at the current inputs and parameters, `h_prev` after the
+    /// last committed one, on a copy of the memory: the pending one if its
+    /// key matches, else computed and kept as pending.
+    fn sample(&mut self, ctx: &Context) -> Result<&Pending, String> {
         let p = self.vars.params(ctx)?;
-        core.sample(&p, &self.vehicle, self.table()?, &self.vars.inputs(ctx), h)
+        let inputs = self.vars.inputs(ctx);
+        let key = Key::of(&p, &inputs, self.h_prev);
+        let hit =
+            matches!((&self.pending, &key), (Some(pd), Some(k)) if pd.key.as_ref() == Some(k));
+        if !hit {
+            let mut core = self.core.clone();
+            let out = core.sample(&p, &self.vehicle, self.table()?, &inputs, self.h_prev)?;
+            self.pending = Some(Pending { key, core, out });
+        }
+        Ok(self.pending.as_ref().expect("set above"))
+    }
+
+    /// Write the outputs of the sample at the current inputs.
+    fn publish_sample(&mut self, ctx: &mut Context) -> Result<(), String> {
+        let out = self.sample(ctx)?.out;
+        self.publish(ctx, &out);
+        Ok(())
     }
 
     fn publish(&mut self, ctx: &mut Context, out: &Output) {
@@ -128,6 +185,7 @@ impl Model for KiteController {
             core: Core::default(),
             h_prev: None,
             safe_logged: None,
+            pending: None,
         }
     }
 
@@ -137,34 +195,32 @@ impl Model for KiteController {
         self.core = Core::default();
         self.h_prev = None;
         self.safe_logged = None;
-        let out = self.preview(ctx, None)?;
-        self.publish(ctx, &out);
-        Ok(())
+        self.pending = None;
+        self.publish_sample(ctx)
     }
 
     fn update_outputs(&mut self, ctx: &mut Context) -> Result<(), String> {
-        let out = self.preview(ctx, self.h_prev)?;
-        self.publish(ctx, &out);
-        Ok(())
+        self.publish_sample(ctx)
     }
 
     fn do_step(&mut self, ctx: &mut Context, _t: f64, h: f64) -> Result<(), StepFailure> {
-        let run = |m: &mut Self, ctx: &mut Context| -> Result<Output, String> {
-            let p = m.vars.params(ctx)?;
-            let table = m.table.as_ref().ok_or("surface table not loaded")?;
-            let inputs = m.vars.inputs(ctx);
-            let now = m.core.sample(&p, &m.vehicle, table, &inputs, m.h_prev)?;
-            // An ignored sample leaves the memory as it was: the next one is
-            // `h` further from the last committed sample.
-            m.h_prev = match now.safe {
+        let run = |m: &mut Self, ctx: &mut Context| -> Result<(), String> {
+            let now = m.sample(ctx)?;
+            let (core, safe) = (now.core.clone(), now.out.safe);
+            // An ignored sample leaves the memory as it was (`core` is that
+            // memory): the next one is `h` further from the last committed
+            // sample.
+            m.h_prev = match safe {
                 Some(why) if why.ignored() => m.h_prev.map(|h_prev| h_prev + h),
                 _ => Some(h),
             };
-            m.preview(ctx, m.h_prev)
+            m.core = core;
+            m.pending = None;
+            // The commands held over the next step are those of the inputs
+            // held now, until the master sets new ones.
+            m.publish_sample(ctx)
         };
-        let out = run(self, ctx).map_err(StepFailure::Error)?;
-        self.publish(ctx, &out);
-        Ok(())
+        run(self, ctx).map_err(StepFailure::Error)
     }
 }
 

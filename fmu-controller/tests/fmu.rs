@@ -310,3 +310,89 @@ fn bad_parameters_are_errors_naming_them() {
         e.message
     );
 }
+
+/// How a master drives one communication point (the sample computed for
+/// the feed-through outputs is reused by the step only if nothing changed).
+#[derive(Clone, Copy, Debug)]
+enum Pattern {
+    /// Save and restore the FMU state (which drops any sample kept for
+    /// reuse), set the inputs, step: every sample computed afresh.
+    Fresh,
+    /// Set the inputs, step, read.
+    StepOnly,
+    /// Set, read the commands (twice), step: the step reuses the sample.
+    GetThenStep,
+    /// Set other inputs, read, set the real ones, read, step.
+    SetTwice,
+    /// Set, read, then change a tunable parameter before the step.
+    TuneAfterGet,
+    /// Change the parameter first, then set, read, step.
+    TuneBeforeGet,
+}
+
+/// 600 samples along the path through `pattern`; the outputs after every
+/// step. From sample 300 on, the roll channel's derivative filter
+/// `moment.roll.tau` is 0.05 s in the Tune* patterns (a parameter that
+/// enters the memory, the filter state, at the very sample).
+fn drive(pattern: Pattern) -> Vec<Vec<f64>> {
+    let mut c = controller();
+    c.init(0.0).unwrap();
+    (0..600)
+        .map(|k| {
+            let s = (0.1 + 0.002 * k as f64).fract();
+            let tune = k == 300;
+            match pattern {
+                Pattern::Fresh => {
+                    let state = c.serialize_state().unwrap();
+                    c.restore_state(&state).unwrap();
+                    set_on_path(&mut c, s);
+                }
+                Pattern::StepOnly => set_on_path(&mut c, s),
+                Pattern::GetThenStep => {
+                    set_on_path(&mut c, s);
+                    commands(&mut c);
+                    commands(&mut c);
+                }
+                Pattern::SetTwice => {
+                    set_on_path(&mut c, (s + 0.01).fract());
+                    commands(&mut c);
+                    set_on_path(&mut c, s);
+                    commands(&mut c);
+                }
+                Pattern::TuneAfterGet => {
+                    set_on_path(&mut c, s);
+                    commands(&mut c);
+                    if tune {
+                        c.set_real("moment.roll.tau", 0.05).unwrap();
+                    }
+                }
+                Pattern::TuneBeforeGet => {
+                    if tune {
+                        c.set_real("moment.roll.tau", 0.05).unwrap();
+                    }
+                    set_on_path(&mut c, s);
+                    commands(&mut c);
+                }
+            }
+            c.step(0.01 * k as f64, 0.01).unwrap();
+            all_outputs(&mut c)
+        })
+        .collect()
+}
+
+#[test]
+fn the_masters_call_pattern_does_not_change_the_results() {
+    let reference = drive(Pattern::Fresh);
+    assert!(
+        reference.last().unwrap()[OUTPUTS.len() + 11] >= 1.0,
+        "no lap"
+    );
+    for p in [Pattern::StepOnly, Pattern::GetThenStep, Pattern::SetTwice] {
+        // Bit for bit: the step commits the very sample of these inputs.
+        assert!(drive(p) == reference, "{p:?}");
+    }
+    let tuned = drive(Pattern::TuneBeforeGet);
+    assert!(drive(Pattern::TuneAfterGet) == tuned);
+    // The parameter took effect at sample 300, not before.
+    assert!(tuned[..300] == reference[..300] && tuned[301] != reference[301]);
+}
