@@ -17,8 +17,18 @@
 //! [parameters.flow]           # role -> parameter name -> value
 //! profile = "cnaps"
 //! "turbulence.enabled" = true
+//!
+//! [paper.plant]                # settings of the paper authors' model: applied
+//! "tether.links" = 1           # like [parameters], but dropped for the
+//!                              # converged model (Scenario::converged)
 //! ```
 //! Unknown keys and wrong types are errors naming the file and line.
+//!
+//! `[paper.ROLE]` holds what makes the FMUs reproduce the paper's own
+//! (coarser) model rather than the converged one: the one-link tether, the
+//! authors' four turbulence lines. A scenario runs with them; `kitesim
+//! table2` also runs every case without them, at the FMUs' defaults for
+//! those names. A name may not be in both tables of a role.
 
 use crate::md::{Causality, ModelDescription, VarType};
 use serde::Deserialize;
@@ -46,8 +56,13 @@ struct File {
     #[serde(default)]
     fmus: BTreeMap<String, String>,
     #[serde(default)]
-    parameters: BTreeMap<String, BTreeMap<String, toml::Spanned<toml::Value>>>,
+    parameters: Tables,
+    #[serde(default)]
+    paper: Tables,
 }
+
+/// role -> parameter name -> value (with where it was written).
+type Tables = BTreeMap<String, BTreeMap<String, toml::Spanned<toml::Value>>>;
 
 fn default_interval() -> f64 {
     0.1
@@ -65,6 +80,9 @@ pub struct Setting {
     pub value: toml::Value,
     /// "file:line" or "--set".
     pub origin: String,
+    /// From a `[paper.ROLE]` table: part of the paper's model, dropped by
+    /// [`Scenario::converged`].
+    pub paper: bool,
 }
 
 #[derive(Clone, Debug)]
@@ -131,22 +149,33 @@ impl Scenario {
                 .map(|(role, file)| (role.clone(), resolve_fmu(file, base, fmu_dir)))
                 .collect()
         };
-        let mut settings = Vec::new();
-        for (role, table) in f.parameters {
-            if !fmus.iter().any(|(r, _)| *r == role) {
-                return Err(format!(
-                    "{}: [parameters.{role}]: no FMU has the role {role:?}",
-                    path.display()
-                ));
-            }
-            for (name, v) in table {
-                let line = line_of(&text, v.span().start);
-                settings.push(Setting {
-                    role: role.clone(),
-                    name,
-                    value: v.into_inner(),
-                    origin: at(line),
-                });
+        let mut settings: Vec<Setting> = Vec::new();
+        for (paper, tables) in [(false, f.parameters), (true, f.paper)] {
+            let section = if paper { "paper" } else { "parameters" };
+            for (role, table) in tables {
+                if !fmus.iter().any(|(r, _)| *r == role) {
+                    return Err(format!(
+                        "{}: [{section}.{role}]: no FMU has the role {role:?}",
+                        path.display()
+                    ));
+                }
+                for (name, v) in table {
+                    let line = line_of(&text, v.span().start);
+                    if let Some(o) = settings.iter().find(|o| o.role == role && o.name == name) {
+                        return Err(format!(
+                            "{}: {role}.{name} is set in both [parameters.{role}] ({}) and [paper.{role}]",
+                            at(line),
+                            o.origin
+                        ));
+                    }
+                    settings.push(Setting {
+                        role: role.clone(),
+                        name,
+                        value: v.into_inner(),
+                        origin: at(line),
+                        paper,
+                    });
+                }
             }
         }
         Ok(Scenario {
@@ -163,6 +192,12 @@ impl Scenario {
             fmus,
             settings,
         })
+    }
+
+    /// The converged model: drop the `[paper.ROLE]` settings, so those
+    /// parameters keep the FMUs' defaults.
+    pub fn converged(&mut self) {
+        self.settings.retain(|s| !s.paper);
     }
 
     /// Apply `--fmu ROLE=PATH`.
@@ -206,6 +241,7 @@ impl Scenario {
             name: name.into(),
             value: toml::Value::String(value.into()),
             origin: "--set".into(),
+            paper: false,
         });
         Ok(())
     }
@@ -381,5 +417,52 @@ mod tests {
             .unwrap_err()
             .contains("no FMU has the role"));
         assert!(s.add_set("flow").is_err());
+    }
+
+    #[test]
+    fn paper_tables_are_applied_and_dropped_for_the_converged_model() {
+        let text = "description = \"x\"\nstop_time = 10.0\n[parameters.plant]\nk = 3\n[paper.plant]\nlinks = 1\n";
+        let (_d, p) = write(text);
+        let mut s = Scenario::load(&p, Path::new("/fmu")).unwrap();
+        let names = |s: &Scenario| -> Vec<(String, bool)> {
+            s.settings
+                .iter()
+                .map(|x| (x.name.clone(), x.paper))
+                .collect()
+        };
+        assert_eq!(names(&s), [("k".into(), false), ("links".into(), true)]);
+        assert!(s.settings[1].origin.ends_with("case.toml:6"));
+        s.converged();
+        assert_eq!(names(&s), [("k".into(), false)]);
+        let (_d, p) = write("description = \"x\"\nstop_time = 10.0\n[parameters.plant]\nk = 3\n[paper.plant]\nk = 1\n");
+        let e = Scenario::load(&p, Path::new("/fmu")).unwrap_err();
+        assert!(e.contains("case.toml:6: plant.k is set in both"), "{e}");
+        let (_d, p) = write("description = \"x\"\nstop_time = 10.0\n[paper.nobody]\nk = 1\n");
+        let e = Scenario::load(&p, Path::new("/fmu")).unwrap_err();
+        assert!(e.contains("[paper.nobody]: no FMU has the role"), "{e}");
+    }
+
+    /// Every setting of every standard scenario names a parameter of the
+    /// committed modelDescription of its FMU, with a value of its type.
+    #[test]
+    fn standard_scenarios_set_existing_parameters() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+        let mut n = 0;
+        for e in std::fs::read_dir(root.join("scenarios")).unwrap() {
+            let path = e.unwrap().path();
+            if path.extension().is_none_or(|x| x != "toml") {
+                continue;
+            }
+            let s = Scenario::load(&path, Path::new("/fmu")).unwrap();
+            for set in &s.settings {
+                let (_, fmu) = s.fmus.iter().find(|(r, _)| *r == set.role).unwrap();
+                let stem = fmu.file_stem().unwrap().to_string_lossy();
+                let xml = root.join("modelDescription").join(format!("{stem}.xml"));
+                let md = crate::md::parse(&std::fs::read_to_string(&xml).unwrap()).unwrap();
+                typed(set, &md).unwrap_or_else(|e| panic!("{e}"));
+                n += 1;
+            }
+        }
+        assert!(n > 50, "only {n} settings checked");
     }
 }

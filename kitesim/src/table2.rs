@@ -5,6 +5,14 @@
 //! The two constant-flow cases fly at the mean flow speed that their
 //! turbulent partner measured at the kite (the paper's method), so they run
 //! after it: `profile.constant_speed` is set from the partner's result.
+//!
+//! Every case runs twice: in the paper's model (the scenario as written,
+//! its `[paper.*]` settings included: one tether link, the authors' four
+//! turbulence lines; `DIR/table2.csv`, runs in `DIR/SCENARIO`) and in the
+//! converged model (those settings dropped, the FMUs' defaults;
+//! `DIR/table2_converged.csv`, runs in `DIR/converged/SCENARIO`). The
+//! paper's Table 2 is compared with the first; the second says what a
+//! resolved tether and turbulence spectrum change.
 
 use crate::results::{self, Lap};
 use crate::run::{self, FmuCache, Options};
@@ -25,7 +33,43 @@ pub const CASES: [(&str, u32, &str, f64, f64); 8] = [
     ("adcp", 200, "adcp-200", 1.27, 17.1),
 ];
 
+/// Which model a case runs in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Model {
+    /// The scenario as written, `[paper.*]` settings included.
+    Paper,
+    /// The `[paper.*]` settings dropped: the FMUs' converged defaults.
+    Converged,
+}
+
+pub const MODELS: [Model; 2] = [Model::Paper, Model::Converged];
+
+impl Model {
+    /// Where this model's runs go under the table's output directory.
+    pub fn dir(self, out: &Path) -> PathBuf {
+        match self {
+            Model::Paper => out.to_path_buf(),
+            Model::Converged => out.join("converged"),
+        }
+    }
+
+    fn csv_name(self) -> &'static str {
+        match self {
+            Model::Paper => "table2.csv",
+            Model::Converged => "table2_converged.csv",
+        }
+    }
+
+    fn title(self) -> &'static str {
+        match self {
+            Model::Paper => "Paper's model (scenario files as written: one tether link, four turbulence lines)",
+            Model::Converged => "Converged model (FMU defaults for the [paper.*] settings: resolved tether and turbulence spectrum)",
+        }
+    }
+}
+
 pub struct Row {
+    pub model: Model,
     pub case: &'static str,
     pub tether: u32,
     pub scenario: &'static str,
@@ -42,8 +86,11 @@ pub struct Request<'a> {
     pub sets: &'a [String],
 }
 
-fn load(req: &Request, name: &str) -> Result<Scenario, String> {
+fn load(req: &Request, model: Model, name: &str) -> Result<Scenario, String> {
     let mut s = Scenario::load(&req.scenarios.join(format!("{name}.toml")), req.fmu_dir)?;
+    if model == Model::Converged {
+        s.converged();
+    }
     for f in req.fmu_overrides {
         s.replace_fmu(f)?;
     }
@@ -56,15 +103,16 @@ fn load(req: &Request, name: &str) -> Result<Scenario, String> {
 fn run_case(
     req: &Request,
     cache: &FmuCache,
+    model: Model,
     name: &str,
     constant_speed: Option<f64>,
 ) -> Result<(f64, f64, Vec<Lap>, String), String> {
-    let mut s = load(req, name)?;
+    let mut s = load(req, model, name)?;
     if let Some(v) = constant_speed {
         s.add_set(&format!("flow.profile.constant_speed={v}"))?;
     }
     let p = run::prepare(s, cache, req.stop, req.step)?;
-    let out = req.out.join(name);
+    let out = model.dir(req.out).join(name);
     let f = run::execute(
         &p,
         &Options {
@@ -81,39 +129,50 @@ fn run_case(
     }
 }
 
-/// Run the cases on `threads` worker threads; rows in Table 2's order.
+/// Run the cases of both models on `threads` worker threads; rows in
+/// Table 2's order, the paper's model first.
 pub fn run_all(req: &Request, threads: usize) -> Vec<Row> {
     let cache = FmuCache::default();
-    let results: Mutex<Vec<Option<Row>>> = Mutex::new((0..CASES.len()).map(|_| None).collect());
+    let n = CASES.len();
+    let results: Mutex<Vec<Option<Row>>> =
+        Mutex::new((0..MODELS.len() * n).map(|_| None).collect());
     let run_phase = |jobs: Vec<usize>| {
         let queue = Mutex::new(jobs);
         std::thread::scope(|sc| {
             for _ in 0..threads.max(1) {
                 sc.spawn(|| loop {
-                    let Some(i) = queue.lock().unwrap().pop() else {
+                    let Some(job) = queue.lock().unwrap().pop() else {
                         break;
                     };
+                    let (model, i) = (MODELS[job / n], job % n);
                     let (case, tether, scenario, _, _) = CASES[i];
-                    let constant = partner(i).map(|j| match &results.lock().unwrap()[j] {
-                        Some(Row {
-                            result: Ok((flow, ..)),
-                            ..
-                        }) => Ok(*flow),
-                        _ => Err(format!(
-                            "{} did not complete, so its constant-flow twin has no speed",
-                            CASES[j].2
-                        )),
-                    });
+                    let constant =
+                        partner(i).map(|j| match &results.lock().unwrap()[job - i + j] {
+                            Some(Row {
+                                result: Ok((flow, ..)),
+                                ..
+                            }) => Ok(*flow),
+                            _ => Err(format!(
+                                "{} did not complete, so its constant-flow twin has no speed",
+                                CASES[j].2
+                            )),
+                        });
                     let result = match constant {
                         Some(Err(e)) => Err(e),
-                        Some(Ok(v)) => run_case(req, &cache, scenario, Some(v)),
-                        None => run_case(req, &cache, scenario, None),
+                        Some(Ok(v)) => run_case(req, &cache, model, scenario, Some(v)),
+                        None => run_case(req, &cache, model, scenario, None),
+                    };
+                    let tag = if model == Model::Paper {
+                        ""
+                    } else {
+                        " (converged)"
                     };
                     match &result {
-                        Ok((.., line)) => eprintln!("{scenario}: {line}"),
-                        Err(e) => eprintln!("{scenario}: {e}"),
+                        Ok((.., line)) => eprintln!("{scenario}{tag}: {line}"),
+                        Err(e) => eprintln!("{scenario}{tag}: {e}"),
                     }
-                    results.lock().unwrap()[i] = Some(Row {
+                    results.lock().unwrap()[job] = Some(Row {
+                        model,
                         case,
                         tether,
                         scenario,
@@ -123,8 +182,10 @@ pub fn run_all(req: &Request, threads: usize) -> Vec<Row> {
             }
         });
     };
-    let (turbulent, constant): (Vec<usize>, Vec<usize>) =
-        (0..CASES.len()).rev().partition(|&i| partner(i).is_none());
+    // Popped from the back: the paper's model first.
+    let (turbulent, constant): (Vec<usize>, Vec<usize>) = (0..MODELS.len() * n)
+        .rev()
+        .partition(|&job| partner(job % n).is_none());
     run_phase(turbulent);
     run_phase(constant);
     results
@@ -145,13 +206,14 @@ fn cp(power_kw: f64, flow: f64) -> f64 {
     results::power_coefficient(power_kw, flow)
 }
 
-/// table2.csv, table2.md and the per-lap comparison figures; returns the
-/// Markdown text.
-pub fn write(out: &Path, rows: &[Row]) -> Result<String, String> {
+/// One model's rows: its CSV text and its Markdown table and ratios.
+fn table(model: Model, rows: &[Row]) -> (String, String) {
     let mut csv = String::from("case,tether_m,mean_flow_mps,mean_power_kw\n");
-    let mut md = String::from(
-        "| case | tether (m) | flow ours (m/s) | flow paper | power ours (kW) | power paper | Cp ours | Cp paper |\n|---|---|---|---|---|---|---|---|\n",
+    let mut md = format!(
+        "### {}\n\n| case | tether (m) | flow ours (m/s) | flow paper | power ours (kW) | power paper | Cp ours | Cp paper | Cp ours / paper |\n|---|---|---|---|---|---|---|---|---|\n",
+        model.title()
     );
+    let rows: Vec<&Row> = rows.iter().filter(|r| r.model == model).collect();
     let mut notes = String::new();
     for (r, c) in rows.iter().zip(CASES) {
         let (pf, pp) = (c.3, c.4);
@@ -159,17 +221,18 @@ pub fn write(out: &Path, rows: &[Row]) -> Result<String, String> {
             Ok((f, p, ..)) => {
                 csv += &format!("{},{},{f},{p}\n", r.case, r.tether);
                 md += &format!(
-                    "| {} | {} | {f:.3} | {pf} | {p:.2} | {pp} | {:.3} | {:.3} |\n",
+                    "| {} | {} | {f:.3} | {pf} | {p:.2} | {pp} | {:.3} | {:.3} | {:+.1} % |\n",
                     r.case,
                     r.tether,
                     cp(*p, *f),
-                    cp(pp, pf)
+                    cp(pp, pf),
+                    100.0 * (cp(*p, *f) / cp(pp, pf) - 1.0)
                 );
             }
             Err(e) => {
                 csv += &format!("{},{},,\n", r.case, r.tether);
                 md += &format!(
-                    "| {} | {} | stopped | {pf} | stopped | {pp} | - | {:.3} |\n",
+                    "| {} | {} | stopped | {pf} | stopped | {pp} | - | {:.3} | - |\n",
                     r.case,
                     r.tether,
                     cp(pp, pf)
@@ -198,10 +261,25 @@ pub fn write(out: &Path, rows: &[Row]) -> Result<String, String> {
             _ => md += &format!("- {turb}: not available (paper {paper} %)\n"),
         }
     }
+    (csv, md)
+}
+
+/// table2.csv (paper's model), table2_converged.csv, table2.md (both) and
+/// the per-lap comparison figures (paper's model); returns the Markdown.
+pub fn write(out: &Path, rows: &[Row]) -> Result<String, String> {
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
-    results::write_atomic(&out.join("table2.csv"), csv.as_bytes())?;
+    let mut md = String::new();
+    for model in MODELS {
+        let (csv, text) = table(model, rows);
+        results::write_atomic(&out.join(model.csv_name()), csv.as_bytes())?;
+        if !md.is_empty() {
+            md += "\n";
+        }
+        md += &text;
+    }
+    let rows: Vec<&Row> = rows.iter().filter(|r| r.model == Model::Paper).collect();
     results::write_atomic(&out.join("table2.md"), md.as_bytes())?;
-    paper_figures(out, rows)?;
+    paper_figures(out, &rows)?;
     for (stem, turb, cons) in [
         ("fig7_msr_lap_power", "msr-125", "const-msr-125"),
         ("fig8_adcp_lap_power", "adcp-125", "const-adcp-125"),
@@ -268,7 +346,7 @@ fn read_window(
 
 /// Fig. 4-6 as in the paper: MSR and ADCP (125 m) on one figure, over the
 /// last two complete laps of each run, time from the start of those laps.
-fn paper_figures(out: &Path, rows: &[Row]) -> Result<(), String> {
+fn paper_figures(out: &Path, rows: &[&Row]) -> Result<(), String> {
     let figs = [
         (
             "fig4_flow_speed",
@@ -355,28 +433,33 @@ mod tests {
         }
     }
 
-    #[test]
-    fn table_files_hold_every_case_and_the_ratios() {
-        let rows: Vec<Row> = CASES
+    fn rows() -> Vec<Row> {
+        MODELS
             .iter()
-            .map(|c| Row {
+            .flat_map(|&model| CASES.iter().map(move |c| (model, c)))
+            .map(|(model, c)| Row {
+                model,
                 case: c.0,
                 tether: c.1,
                 scenario: c.2,
-                result: if c.2 == "adcp-50" {
+                result: if c.2 == "adcp-50" && model == Model::Paper {
                     Err("stopped at t = 3 s".into())
                 } else {
-                    Ok((
-                        1.5,
-                        if c.2 == "const-msr-125" { 20.0 } else { 18.0 },
-                        vec![lap(1, 1.0)],
-                        String::new(),
-                    ))
+                    let p = match (c.2, model) {
+                        ("const-msr-125", _) => 20.0,
+                        (_, Model::Paper) => 18.0,
+                        (_, Model::Converged) => 15.0,
+                    };
+                    Ok((1.5, p, vec![lap(1, 1.0)], String::new()))
                 },
             })
-            .collect();
+            .collect()
+    }
+
+    #[test]
+    fn table_files_hold_every_case_of_both_models_and_the_ratios() {
         let d = tempfile::tempdir().unwrap();
-        let md = write(d.path(), &rows).unwrap();
+        let md = write(d.path(), &rows()).unwrap();
         let csv = std::fs::read_to_string(d.path().join("table2.csv")).unwrap();
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(lines[0], "case,tether_m,mean_flow_mps,mean_power_kw");
@@ -384,14 +467,31 @@ mod tests {
         assert_eq!(lines[1], "msr,50,1.5,18");
         assert_eq!(lines[3], "const-msr,125,1.5,20");
         assert_eq!(lines[5], "adcp,50,,");
+        let conv = std::fs::read_to_string(d.path().join("table2_converged.csv")).unwrap();
+        let lines: Vec<&str> = conv.lines().collect();
+        assert_eq!(lines.len(), 9);
+        assert_eq!(lines[0], "case,tether_m,mean_flow_mps,mean_power_kw");
+        assert_eq!(lines[1], "msr,50,1.5,15");
+        assert_eq!(lines[5], "adcp,50,1.5,15");
         assert!(md.contains("- msr-125: 90.0 % (paper 90.5 %)"), "{md}");
+        assert!(md.contains("- msr-125: 75.0 % (paper 90.5 %)"), "{md}");
         assert!(md.contains("- adcp-50: stopped at t = 3 s"), "{md}");
-        // Cp = 18e3 / (0.5 * 1000 * 10 * 1.5^3) = 1.067
+        // Cp = 18e3 / (0.5 * 1000 * 10 * 1.5^3) = 1.067; (unrounded) -34.7 %
         assert!(
-            md.contains("| msr | 125 | 1.500 | 1.43 | 18.00 | 23.9 | 1.067 | 1.635 |"),
+            md.contains("| msr | 125 | 1.500 | 1.43 | 18.00 | 23.9 | 1.067 | 1.635 | -34.7 % |"),
             "{md}"
         );
+        let paper = md.find("### Paper's model").unwrap();
+        let converged = md.find("### Converged model").unwrap();
+        assert!(paper < converged, "{md}");
         assert!(d.path().join("fig7_msr_lap_power.png").exists());
+    }
+
+    #[test]
+    fn models_have_their_own_run_directories() {
+        let out = Path::new("/x");
+        assert_eq!(Model::Paper.dir(out), PathBuf::from("/x"));
+        assert_eq!(Model::Converged.dir(out), PathBuf::from("/x/converged"));
     }
 
     #[test]
