@@ -17,9 +17,11 @@
 //! and `s = 0.25`, `0.75` the ends of the two lobes (azimuth `lambda0 +- a`).
 //!
 //! - `s*` (eq. 16) minimises the angle `alpha(s)` between `x` and
-//!   `Gamma(s)`: a bracketed golden-section search over a window centred on
-//!   the previous `s*` (so the kite stays on its branch where the two
-//!   branches of the figure-8 cross), and a global search over the whole
+//!   `Gamma(s)`: Newton's iteration started at the previous `s*` and kept
+//!   within a narrow bracket around it (so the kite stays on its branch
+//!   where the two branches of the figure-8 cross); if it leaves the bracket
+//!   or does not converge, a golden-section search on the bracket and then
+//!   a sampled search over a wider window; a global search over the whole
 //!   path at the start and whenever the kite is lost (`alpha` above the
 //!   relocation angle).
 //! - `p_perp` (eq. 14): unit vector in the tangent plane at `x` towards
@@ -52,7 +54,55 @@ struct Angles {
     dphi: f64,
 }
 
+/// `Gamma(s)` on the unit sphere and its first two derivatives in `s`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PathJet {
+    pub g: V3,
+    pub dg: V3,
+    pub ddg: V3,
+}
+
 impl Lemniscate {
+    /// `Gamma(s)/|x|`, `dGamma/ds /|x|` and `d^2Gamma/ds^2 /|x|`: with
+    /// `D = 1 + k cos^2 st`, the angles' derivatives in `st` by the
+    /// quotient rule, then `g(lambda, phi)` differentiated twice by the
+    /// chain rule (`g_phiphi = -g`).
+    pub fn jet(&self, s: f64) -> PathJet {
+        let (st, dst) = if self.mean_elevation < 0.0 {
+            (2.0 * PI * s, 2.0 * PI)
+        } else {
+            (2.0 * PI * (1.0 - s), -2.0 * PI)
+        };
+        let k = (self.a / self.b).powi(2);
+        let (sn, cs) = st.sin_cos();
+        let d = 1.0 + k * cs * cs;
+        let d1 = -2.0 * k * sn * cs;
+        let d2 = -2.0 * k * (cs * cs - sn * sn);
+        // lambda - lambda0 = a sin(st) / D
+        let nl = cs * d - sn * d1;
+        let l1 = self.a * nl / (d * d);
+        let l2 = self.a * (-sn * (d + d2) * d - 2.0 * nl * d1) / (d * d * d);
+        // phi - phi0 = k n / D with n = sin(st) cos(st)
+        let (n, n1, n2) = (sn * cs, cs * cs - sn * sn, -4.0 * sn * cs);
+        let np = n1 * d - n * d1;
+        let p1 = k * np / (d * d);
+        let p2 = k * ((n2 * d - n * d2) * d - 2.0 * np * d1) / (d * d * d);
+        let (dl, dp) = (dst * l1, dst * p1);
+        let (ddl, ddp) = (dst * dst * l2, dst * dst * p2);
+        let (sl, cl) = (self.mean_azimuth + self.a * sn / d).sin_cos();
+        let (sp, cp) = (self.mean_elevation + k * n / d).sin_cos();
+        let g = V3::new(cl * cp, sl * cp, sp);
+        let g_l = V3::new(-sl * cp, cl * cp, 0.0);
+        let g_p = V3::new(-cl * sp, -sl * sp, cp);
+        let g_ll = V3::new(-cl * cp, -sl * cp, 0.0);
+        let g_lp = V3::new(sl * sp, -cl * sp, 0.0);
+        PathJet {
+            g,
+            dg: g_l * dl + g_p * dp,
+            ddg: g_ll * (dl * dl) + g_lp * (2.0 * dl * dp) - g * (dp * dp) + g_l * ddl + g_p * ddp,
+        }
+    }
+
     fn angles(&self, s: f64) -> Angles {
         let (st, dst) = if self.mean_elevation < 0.0 {
             (2.0 * PI * s, 2.0 * PI)
@@ -232,12 +282,50 @@ fn global_closest(p: &PathParams, x: &V3, velocity: &V3) -> (f64, f64) {
         .unwrap_or((0.0, std::f64::consts::PI))
 }
 
-/// The local search: a golden-section search on a narrow bracket around
-/// the previous `s*` (where the kite almost always still is), and the
-/// sampled search over the whole window when the minimum lies on that
-/// bracket's edge.
+/// Newton steps of [`newton`] before it gives up (from the previous `s*`
+/// it needs 2-4: the error squares at every step).
+const NEWTON_ITERATIONS: usize = 8;
+/// A Newton step this small ends the iteration: the error left after it is
+/// of the order of the step squared times |c'''/c''| (below 1e-12 for any
+/// sensible figure-8), far inside [`S_TOLERANCE`].
+const NEWTON_STEP: f64 = 1e-8;
+
+/// Newton's iteration for the maximum of `c(s) = u . Gamma(s)/|x|` (`u`
+/// the unit vector of `x`), started at `start` and kept inside `(lo, hi)`.
+/// `c = cos alpha`, so `d(alpha^2)/ds = -(2 alpha / sin alpha) dc/ds`
+/// vanishes exactly where `dc/ds` does, and `c`, unlike `alpha`, is smooth
+/// on the path. `None` if an iterate leaves the bracket, `c` is not concave
+/// there (not near a maximum) or it does not converge.
+pub fn newton(shape: &Lemniscate, u: &V3, start: f64, lo: f64, hi: f64) -> Option<f64> {
+    let mut s = start;
+    for _ in 0..NEWTON_ITERATIONS {
+        let j = shape.jet(s);
+        let (c1, c2) = (u.dot(&j.dg), u.dot(&j.ddg));
+        if !(c2 < 0.0) {
+            return None;
+        }
+        let step = -c1 / c2;
+        s += step;
+        if !(s > lo && s < hi) {
+            return None;
+        }
+        if step.abs() <= NEWTON_STEP {
+            return Some(s);
+        }
+    }
+    None
+}
+
+/// The local search: Newton's iteration from the previous `s*` (where the
+/// kite almost always still is) within a narrow bracket around it; failing
+/// that, a golden-section search on the bracket, and the sampled search
+/// over the whole window when the minimum lies on the bracket's edge.
 fn track(p: &PathParams, x: &V3, prev: f64) -> (f64, f64) {
     let (lo, hi) = (prev - TRACK_BRACKET, prev + TRACK_BRACKET);
+    if let Some(s) = newton(&p.shape, &x.normalize(), prev, lo, hi) {
+        let s = wrap_unit(s);
+        return (s, p.shape.angle_to(x, s));
+    }
     let (s, a) = golden_section(|s| p.shape.angle_to(x, s), lo, hi, S_TOLERANCE);
     if s - lo > 2.0 * S_TOLERANCE && hi - s > 2.0 * S_TOLERANCE {
         return (wrap_unit(s), a);
@@ -347,6 +435,89 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn jet_is_the_point_and_its_derivatives() {
+        for phi0 in [0.3, -0.2] {
+            let p = params(phi0).shape;
+            for i in 0..40 {
+                let s = (i as f64 + 0.37) / 40.0;
+                let j = p.jet(s);
+                assert!((j.g - p.direction(s)).norm() < 1e-15, "s = {s}");
+                assert!((j.dg - p.tangent(s, 1.0)).norm() < 1e-13, "s = {s}");
+                let e = 1e-6;
+                let fd = (p.tangent(s + e, 1.0) - p.tangent(s - e, 1.0)) / (2.0 * e);
+                assert!((fd - j.ddg).norm() < 1e-6 * fd.norm(), "s = {s}");
+            }
+        }
+    }
+
+    /// splitmix64: a portable, seeded stream of uniforms in [0, 1).
+    fn uniforms(mut state: u64) -> impl FnMut() -> f64 {
+        move || {
+            state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            (z ^ (z >> 31)) as f64 / 2f64.powi(64)
+        }
+    }
+
+    #[test]
+    fn newton_agrees_with_the_golden_section_search() {
+        let mut u = uniforms(7);
+        let (mut interior, mut converged) = (0, 0);
+        for i in 0..20_000 {
+            let p = params(if i % 2 == 0 { 0.3 } else { -0.3 });
+            // A point up to alpha_0 to either side of the path, the
+            // previous s* up to 50 steps of 10 ms behind or ahead (ds/dt
+            // ~ 0.011 /s).
+            let s0 = u();
+            let g = p.shape.direction(s0);
+            let side = g.cross(&p.shape.tangent(s0, 1.0)).normalize();
+            let x = 125.0 * (g + (p.alpha0 * (2.0 * u() - 1.0)).tan() * side).normalize();
+            let prev = s0 + 0.0055 * (2.0 * u() - 1.0);
+            let (lo, hi) = (prev - TRACK_BRACKET, prev + TRACK_BRACKET);
+            let (sg, ag) = golden_section(|s| p.shape.angle_to(&x, s), lo, hi, 1e-12);
+            // Only where the minimum lies inside the bracket must Newton
+            // find it.
+            if sg - lo < 1e-9 || hi - sg < 1e-9 {
+                continue;
+            }
+            interior += 1;
+            let ux = x.normalize();
+            let Some(sn) = newton(&p.shape, &ux, prev, lo, hi) else {
+                continue;
+            };
+            converged += 1;
+            // Newton's point is stationary to rounding: the Newton step
+            // from it (its distance from the root, to first order) is nil.
+            let j = p.shape.jet(sn);
+            assert!(
+                (ux.dot(&j.dg) / ux.dot(&j.ddg)).abs() < 1e-13,
+                "{x:?}, {prev}"
+            );
+            // The golden section compares values of alpha, which carry a
+            // rounding error of a few ulp: it cannot resolve s* better than
+            // where 0.5 alpha'' ds^2 = 4 eps alpha, with alpha'' =
+            // -c''/sin(alpha) at the minimum. That is below 1e-9 except
+            // well off the path where alpha is flat (inside a lobe end).
+            let an = p.shape.angle_to(&x, sn);
+            let resolution = (8.0 * f64::EPSILON * an * an.sin() / -ux.dot(&j.ddg)).sqrt();
+            assert!(
+                (sn - sg).abs() < 1e-9 + 10.0 * resolution,
+                "{x:?}, {prev}: {sn} vs {sg} (resolution {resolution:e})"
+            );
+            assert!(an <= ag + 1e-15);
+        }
+        // Newton fails only where it should hand over to the bracketed
+        // search: the previous s* far off and the kite inside a lobe end,
+        // near its centre of curvature, where alpha is not convex there.
+        assert!(
+            converged as f64 > 0.99 * interior as f64,
+            "{converged} of {interior}"
+        );
     }
 
     #[test]
