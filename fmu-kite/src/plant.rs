@@ -14,7 +14,7 @@
 
 use crate::params::{Method, Params, N_QUERY};
 use crate::tether::{link_load, LinkConstants};
-use kite_vehicle::{surface_axes, surface_loads_with_axes, SurfaceAxes, SurfaceTable};
+use kite_vehicle::{control_increments, surface_axes, surface_load, SurfaceAxes, SurfaceTable};
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -61,6 +61,8 @@ struct Stages {
     tmp: Vec<f64>,
     /// State at the start of the step.
     y0: Vec<f64>,
+    /// Absolute tolerance of each state component (`ATOL_*`).
+    atol: Vec<f64>,
 }
 
 /// Tether-link Jacobian blocks and the factorisation of W. Part of the FMU
@@ -93,8 +95,63 @@ struct Work {
     off: Vec<Matrix3<f64>>,
     /// `off[j] * pivot_inv[j]`, the forward-elimination multipliers.
     elim: Vec<Matrix3<f64>>,
-    fwd: Vec<Vector3<f64>>,
-    spring: Vec<Vector3<f64>>,
+    /// Products that `solve` applies to every right-hand side, built from
+    /// the fields above for `products.gh` ([`Work::build_products`]); a cache,
+    /// rebuilt after a restore.
+    #[serde(skip)]
+    products: Products,
+}
+
+/// See [`Work::build_products`].
+#[derive(Clone, Debug, Default)]
+struct Products {
+    /// The `gh` they were built for; 0 = none.
+    gh: f64,
+    /// `gh S_i`.
+    gh_stiff: Vec<Matrix3<f64>>,
+    /// `gh dF/dw (I_kite - gh dM/dw)^-1 I`: the rotational rows' share of
+    /// the kite's translational right-hand side.
+    fw_rot: Matrix3<f64>,
+    /// `(I_kite - gh dM/dw)^-1 I` and `gh (I_kite - gh dM/dw)^-1 (-dM/dv)`:
+    /// the body-rate increment from its right-hand side and the kite's kv.
+    rot_inertia: Matrix3<f64>,
+    rot_mv: Matrix3<f64>,
+}
+
+impl Work {
+    /// Build [`Products`] for `gh` (deterministic in the serialised
+    /// fields, so that a restored state continues bit for bit).
+    fn build_products(&mut self, gh: f64, inertia: &Matrix3<f64>) {
+        let p = &mut self.products;
+        p.gh_stiff.clear();
+        p.gh_stiff.extend(self.stiff.iter().map(|s| gh * s));
+        p.rot_inertia = self.rot_z * inertia;
+        p.fw_rot = gh * self.kite_fw * p.rot_inertia;
+        p.rot_mv = gh * self.rot_z * self.kite_mv;
+        p.gh = gh;
+    }
+}
+
+/// Positions, velocities (as 3-vectors of the N bodies) and the rest
+/// (quaternion, body rates, length, spool speed) of a state-sized vector.
+fn split(y: &[f64], n: usize) -> (&[[f64; 3]], &[[f64; 3]], &[f64]) {
+    let (x, rest) = y.split_at(3 * n);
+    let (v, rest) = rest.split_at(3 * n);
+    (x.as_chunks().0, v.as_chunks().0, rest)
+}
+
+fn split_mut(y: &mut [f64], n: usize) -> (&mut [[f64; 3]], &mut [[f64; 3]], &mut [f64]) {
+    let (x, rest) = y.split_at_mut(3 * n);
+    let (v, rest) = rest.split_at_mut(3 * n);
+    (x.as_chunks_mut().0, v.as_chunks_mut().0, rest)
+}
+
+fn vec3(a: &[f64; 3]) -> Vector3<f64> {
+    Vector3::new(a[0], a[1], a[2])
+}
+
+fn arr3(v: &Vector3<f64>) -> [f64; 3] {
+    [v.x, v.y, v.z]
 }
 
 /// Largest age of the W matrix of the implicit methods, s.
@@ -161,6 +218,22 @@ impl Layout {
     }
     fn size(self) -> usize {
         6 * self.n + 9
+    }
+    /// Absolute tolerance of state component `i` (`ATOL_*`).
+    fn atol(self, i: usize) -> f64 {
+        if i < self.vel(1) {
+            ATOL_POSITION
+        } else if i < self.quat() {
+            ATOL_VELOCITY
+        } else if i < self.omega() {
+            ATOL_QUATERNION
+        } else if i < self.length() {
+            ATOL_RATE
+        } else if i == self.length() {
+            ATOL_POSITION
+        } else {
+            ATOL_VELOCITY
+        }
     }
 }
 
@@ -315,17 +388,18 @@ impl Plant {
 
     /// Right-hand side `dy = f(y)`; fills the link blocks when `jac`.
     fn rhs(&mut self, y: &[f64], u: &Inputs, dy: &mut [f64], jac: bool) -> Diagnostics {
-        let lay = self.layout();
-        let n = lay.n;
+        let n = self.links();
         let veh = &self.params.vehicle;
-        let r = rotation(y, lay.quat());
-        let w = v3(y, lay.omega());
-        let (xk, vk) = (v3(y, lay.pos(n)), v3(y, lay.vel(n)));
-        let lc = self.link_constants(y[lay.length()]);
+        let (x, v, rest) = split(y, n);
+        let r = rotation(rest, 0);
+        let w = Vector3::new(rest[4], rest[5], rest[6]);
+        let vk = vec3(&v[n - 1]);
+        let lc = self.link_constants(rest[7]);
 
         // Hydrodynamics of the four surfaces, each in its own flow.
-        let hydro = (veh, &self.table, &self.axes);
-        let (f_hydro, mut m_kite, _) = kite_hydro(hydro, u, &r, &vk, &w);
+        let incr = control_increments(veh, u.deflections);
+        let hydro = (veh, &self.table, &self.axes, &incr);
+        let (f_hydro, mut m_kite) = kite_hydro(hydro, u, &r, &vk, &w);
         if jac {
             let base = (&f_hydro, &m_kite);
             let [fv, fw, mv, mw] = kite_hydro_jacobian(hydro, u, &r, &vk, &w, base);
@@ -338,79 +412,66 @@ impl Plant {
         let mut f_kite = f_hydro + Vector3::new(0.0, 0.0, buoy - veh.weight());
         m_kite += veh.buoyancy_centre.cross(&(buoy * up_body));
 
-        // Tether: node forces accumulate in the velocity slots of dy.
+        // Tether: link i+1 joins body i (the winch for i = 0) and body i+1;
+        // node forces accumulate in the velocity slots of dy.
         let r_att = veh.tether_attachment;
-        let attach = (xk + r * r_att, vk + r * w.cross(&r_att));
-        let node = |j: usize| -> (Vector3<f64>, Vector3<f64>) {
-            if j == 0 {
-                (Vector3::zeros(), Vector3::zeros())
-            } else if j == n {
-                attach
-            } else {
-                (v3(y, lay.pos(j)), v3(y, lay.vel(j)))
-            }
-        };
-        for j in 1..=n {
-            put3(dy, lay.vel(j), &Vector3::zeros());
-        }
+        let bridle = bridle(&r, &vec3(&x[n - 1]), &vk, &w, &r_att);
+        let (dx, dv, drest) = split_mut(dy, n);
         let mut diag = Diagnostics {
             max_strain: f64::NEG_INFINITY,
             ..Default::default()
         };
-        let mut lower = node(0);
-        for i in 1..=n {
-            let upper = node(i);
+        let mut lower = (Vector3::zeros(), Vector3::zeros());
+        for i in 0..n {
+            let upper = if i + 1 == n {
+                bridle
+            } else {
+                (vec3(&x[i]), vec3(&v[i]))
+            };
             let l = link_load(
                 &lc,
                 (&lower.0, &lower.1),
                 (&upper.0, &upper.1),
-                &u.flow[5 + i - 1],
+                &u.flow[5 + i],
             );
-            if i > 1 {
-                let k = lay.vel(i - 1);
-                put3(dy, k, &(v3(dy, k) + l.on_lower));
+            if i > 0 {
+                dv[i - 1] = arr3(&(vec3(&dv[i - 1]) + l.on_lower));
             }
-            if i < n {
-                let k = lay.vel(i);
-                put3(dy, k, &(v3(dy, k) + l.on_upper));
+            if i + 1 < n {
+                dv[i] = arr3(&l.on_upper);
             } else {
                 f_kite += l.on_upper;
-                m_kite += r_att.cross(&(r.transpose() * l.on_upper));
+                m_kite += r_att.cross(&r.tr_mul(&l.on_upper));
                 diag.tension_kite = l.tension;
             }
-            if i == 1 {
+            if i == 0 {
                 diag.tension_winch = l.tension;
             }
             diag.max_strain = diag.max_strain.max(l.strain);
             if jac {
-                self.work.stiff[i - 1] = l.stiffness(&lc);
-                self.work.damp[i - 1] = l.damping(&lc);
-                self.work.drag[i - 1] = l.drag_damping();
+                self.work.stiff[i] = l.stiffness(&lc);
+                self.work.damp[i] = l.damping(&lc);
+                self.work.drag[i] = l.drag_damping();
             }
             lower = upper;
         }
         let veh = &self.params.vehicle;
-        put3(dy, lay.vel(n), &f_kite);
-        for j in 1..=n {
-            let m = self.body_mass(j, &lc);
-            let k = lay.vel(j);
-            put3(dy, k, &(v3(dy, k) / m));
-            put3(dy, lay.pos(j), &v3(y, lay.vel(j)));
+        let inv_node = 1.0 / lc.mass;
+        for f in &mut dv[..n - 1] {
+            *f = f.map(|c| c * inv_node);
         }
+        dv[n - 1] = arr3(&(f_kite * (1.0 / self.body_mass(n, &lc))));
+        dx.copy_from_slice(v);
 
         // Rigid-body rotation.
-        let qi = lay.quat();
-        let (qw, qx, qy, qz) = (y[qi], y[qi + 1], y[qi + 2], y[qi + 3]);
-        dy[qi] = 0.5 * (-qx * w.x - qy * w.y - qz * w.z);
-        dy[qi + 1] = 0.5 * (qw * w.x + qy * w.z - qz * w.y);
-        dy[qi + 2] = 0.5 * (qw * w.y + qz * w.x - qx * w.z);
-        dy[qi + 3] = 0.5 * (qw * w.z + qx * w.y - qy * w.x);
+        let (qw, qx, qy, qz) = (rest[0], rest[1], rest[2], rest[3]);
+        drest[0] = 0.5 * (-qx * w.x - qy * w.y - qz * w.z);
+        drest[1] = 0.5 * (qw * w.x + qy * w.z - qz * w.y);
+        drest[2] = 0.5 * (qw * w.y + qz * w.x - qx * w.z);
+        drest[3] = 0.5 * (qw * w.z + qx * w.y - qy * w.x);
         let iw = veh.inertia * w;
-        put3(
-            dy,
-            lay.omega(),
-            &(self.inertia_inv * (m_kite - w.cross(&iw))),
-        );
+        let dw = self.inertia_inv * (m_kite - w.cross(&iw));
+        drest[4..7].copy_from_slice(dw.as_slice());
 
         // Spool: L' = u, u' = (u_cmd - u)/tau with the optional limits.
         let wp = &self.params.winch;
@@ -418,13 +479,13 @@ impl Plant {
         if wp.max_speed > 0.0 {
             cmd = cmd.clamp(-wp.max_speed, wp.max_speed);
         }
-        let spool = y[lay.spool()];
+        let spool = rest[8];
         let mut acc = (cmd - spool) / wp.time_constant;
         if wp.max_accel > 0.0 {
             acc = acc.clamp(-wp.max_accel, wp.max_accel);
         }
-        dy[lay.length()] = spool;
-        dy[lay.spool()] = acc;
+        drest[7] = spool;
+        drest[8] = acc;
         diag
     }
 
@@ -432,26 +493,34 @@ impl Plant {
     pub fn diagnostics(&self) -> Diagnostics {
         let n = self.links();
         let lc = self.link_constants(self.tether_length());
-        let lay = self.layout();
-        let r = self.attitude();
+        let (x, v, rest) = split(&self.y, n);
+        let r = rotation(rest, 0);
+        let w = Vector3::new(rest[4], rest[5], rest[6]);
         let r_att = self.params.vehicle.tether_attachment;
-        let vel = |j: usize| match j {
-            0 => Vector3::zeros(),
-            j if j == n => self.kite_velocity() + r * self.omega().cross(&r_att),
-            j => v3(&self.y, lay.vel(j)),
-        };
+        let bridle = bridle(&r, &vec3(&x[n - 1]), &vec3(&v[n - 1]), &w, &r_att);
         let mut d = Diagnostics {
             max_strain: f64::NEG_INFINITY,
             ..Default::default()
         };
-        for i in 1..=n {
-            let (a, b) = ((self.node(i - 1), vel(i - 1)), (self.node(i), vel(i)));
-            let l = link_load(&lc, (&a.0, &a.1), (&b.0, &b.1), &Vector3::zeros());
-            if i == 1 {
+        let mut lower = (Vector3::zeros(), Vector3::zeros());
+        for i in 0..n {
+            let upper = if i + 1 == n {
+                bridle
+            } else {
+                (vec3(&x[i]), vec3(&v[i]))
+            };
+            let l = link_load(
+                &lc,
+                (&lower.0, &lower.1),
+                (&upper.0, &upper.1),
+                &Vector3::zeros(),
+            );
+            if i == 0 {
                 d.tension_winch = l.tension;
             }
             d.tension_kite = l.tension;
             d.max_strain = d.max_strain.max(l.strain);
+            lower = upper;
         }
         d
     }
@@ -465,7 +534,7 @@ impl Plant {
     }
 
     fn ensure_work(&mut self) {
-        let (size, n) = (self.y.len(), self.links());
+        let (size, n, lay) = (self.y.len(), self.links(), self.layout());
         let s = &mut self.stages;
         if s.k1.len() != size {
             for v in [
@@ -473,21 +542,20 @@ impl Plant {
             ] {
                 *v = vec![0.0; size];
             }
+            s.atol = (0..size).map(|i| lay.atol(i)).collect();
         }
         let w = &mut self.work;
         if w.stiff.len() != n {
             for m in [
                 &mut w.stiff,
                 &mut w.damp,
+                &mut w.drag,
                 &mut w.pivot_inv,
                 &mut w.off,
                 &mut w.elim,
             ] {
                 *m = vec![Matrix3::zeros(); n];
             }
-            w.drag = vec![Matrix3::zeros(); n];
-            w.fwd = vec![Vector3::zeros(); n];
-            w.spring = vec![Vector3::zeros(); n];
         }
     }
 
@@ -537,6 +605,7 @@ impl Plant {
                 self.work.elim[j - 1] = self.work.off[j - 1] * self.work.pivot_inv[j - 1];
             }
         }
+        self.work.build_products(gh, &self.params.vehicle.inertia);
         Ok(())
     }
 
@@ -544,56 +613,61 @@ impl Plant {
     /// `factor`: the translational rows couple along the tether, the body
     /// rates through the rotational damping; the others are copied.
     fn solve(&mut self, gh: f64, r: &[f64], k: &mut [f64]) {
-        let lay = self.layout();
-        let n = lay.n;
-        k[6 * n..].copy_from_slice(&r[6 * n..]);
-        let iw = self.params.vehicle.inertia * v3(r, lay.omega());
-        let w = &mut self.work;
-        // Spring terms t_i = S_i (rx_i - rx_{i-1}) of each link; body j gets
-        // rhs_j = m_j rv_j - gh (t_j - t_{j+1}).
-        let mut prev = Vector3::zeros();
-        for i in 1..=n {
-            let x = v3(r, lay.pos(i));
-            w.spring[i - 1] = w.stiff[i - 1] * (x - prev);
-            prev = x;
+        let n = self.links();
+        if self.work.products.gh != gh {
+            self.work.build_products(gh, &self.params.vehicle.inertia);
         }
-        for j in 1..=n {
-            let m = if j == n { w.kite_mass } else { w.node_mass };
-            let mut s = w.spring[j - 1];
-            if j < n {
-                s -= w.spring[j];
+        let w = &self.work;
+        let p = &w.products;
+        let (rx, rv, r_rest) = split(r, n);
+        let (kx, kv, k_rest) = split_mut(k, n);
+        k_rest.copy_from_slice(r_rest);
+        let rw = Vector3::new(r_rest[4], r_rest[5], r_rest[6]);
+        // Body j (1-based) has the right-hand side m_j rv_j - (t_j -
+        // t_{j+1}), t_i = gh S_i (rx_i - rx_{i-1}) the spring term of link
+        // i; forward elimination leaves the modified sides in kv.
+        let mut t_lower = p.gh_stiff[0] * vec3(&rx[0]);
+        for j in 0..n {
+            let kite = j + 1 == n;
+            let t_upper = if kite {
+                Vector3::zeros()
+            } else {
+                p.gh_stiff[j + 1] * (vec3(&rx[j + 1]) - vec3(&rx[j]))
+            };
+            let m = if kite { w.kite_mass } else { w.node_mass };
+            let mut b = m * vec3(&rv[j]) - t_lower + t_upper;
+            if kite {
+                b += p.fw_rot * rw;
             }
-            let mut rhs = m * v3(r, lay.vel(j)) - gh * s;
-            if j == n {
-                rhs += gh * w.kite_fw * (w.rot_z * iw);
+            if j > 0 {
+                b -= w.elim[j - 1] * vec3(&kv[j - 1]);
             }
-            if j > 1 {
-                rhs -= w.elim[j - 2] * w.fwd[j - 2];
-            }
-            w.fwd[j - 1] = rhs;
+            kv[j] = arr3(&b);
+            t_lower = t_upper;
         }
         let mut next = Vector3::zeros();
-        for j in (1..=n).rev() {
-            let mut y = w.fwd[j - 1];
-            if j < n {
-                y -= w.off[j - 1] * next;
+        for j in (0..n).rev() {
+            let mut b = vec3(&kv[j]);
+            if j + 1 < n {
+                b -= w.off[j] * next;
             }
-            next = w.pivot_inv[j - 1] * y;
-            put3(k, lay.vel(j), &next);
-            put3(k, lay.pos(j), &(v3(r, lay.pos(j)) + gh * next));
+            next = w.pivot_inv[j] * b;
+            kv[j] = arr3(&next);
+            kx[j] = arr3(&(vec3(&rx[j]) + gh * next));
         }
         // `next` is now the kite's kv.
-        put3(k, lay.omega(), &(w.rot_z * (iw - gh * w.kite_mv * next)));
+        let kw = p.rot_inertia * rw - p.rot_mv * next;
+        k_rest[4..7].copy_from_slice(kw.as_slice());
     }
 
     /// One internal step of length `h` with the configured method; the
     /// implicit methods rebuild their matrix W when `refresh` (else they
     /// reuse the last one, built for the same `h`).
     ///
-    /// Returns ROS2's scaled local error estimate (<= 1: accepted; see
-    /// [`Plant::error_estimate`]), 0 for the other methods, and infinity when
-    /// the state became non-finite.
-    pub fn substep(&mut self, u: &Inputs, h: f64, refresh: bool) -> Result<f64, String> {
+    /// Returns whether the step is accepted: the new state is finite and,
+    /// for ROS2, its local error estimate is within the tolerances (see
+    /// [`Plant::error_estimate`]).
+    pub fn substep(&mut self, u: &Inputs, h: f64, refresh: bool) -> Result<bool, String> {
         self.ensure_work();
         // The stage vectors are moved out so that rhs() can borrow self.
         let mut w = std::mem::take(&mut self.stages);
@@ -609,20 +683,22 @@ impl Plant {
                 self.solve(gh, &w.tmp, &mut w.k1);
                 axpy(&mut w.k3, &y, h, &w.k1);
                 self.rhs(&w.k3, u, &mut w.tmp, false);
-                for (t, k) in w.tmp.iter_mut().zip(&w.k1) {
-                    *t -= 2.0 * k;
+                let size = y.len();
+                let (t, k1) = (&mut w.tmp[..size], &w.k1[..size]);
+                for i in 0..size {
+                    t[i] -= 2.0 * k1[i];
                 }
                 self.solve(gh, &w.tmp, &mut w.k2);
-                for ((o, y), (k1, k2)) in self.y.iter_mut().zip(&y).zip(w.k1.iter().zip(&w.k2)) {
-                    *o = y + h * (1.5 * k1 + 0.5 * k2);
-                }
                 // Embedded first-order solution y0 + h k1: the difference
                 // h (k1 + k2) / 2 estimates the local error; filtered by
                 // W^-1 (Shampine), which damps the estimate in the stiff,
                 // L-stably damped tether modes and amplifies it in a mode
                 // near W's singularity.
-                for (e, (k1, k2)) in w.tmp.iter_mut().zip(w.k1.iter().zip(&w.k2)) {
-                    *e = 0.5 * h * (k1 + k2);
+                let (o, e) = (&mut self.y[..size], &mut w.tmp[..size]);
+                let (y, k1, k2) = (&y[..size], &w.k1[..size], &w.k2[..size]);
+                for i in 0..size {
+                    o[i] = y[i] + h * (1.5 * k1[i] + 0.5 * k2[i]);
+                    e[i] = 0.5 * h * (k1[i] + k2[i]);
                 }
                 self.solve(gh, &w.tmp, &mut w.k4);
             }
@@ -658,11 +734,24 @@ impl Plant {
         let ros2 = self.params.solver.method == Method::Ros2;
         self.stages = w;
         self.normalize_quaternion();
-        // NaN and inf propagate into the sum.
-        if !self.y.iter().sum::<f64>().is_finite() {
-            return Ok(f64::INFINITY);
+        Ok(self.state_is_finite() && (!ros2 || self.error_within_tolerance()))
+    }
+
+    fn state_is_finite(&self) -> bool {
+        self.y.iter().fold(true, |ok, v| ok & v.is_finite())
+    }
+
+    /// Whether every ratio of [`Plant::error_estimate`] is <= 1 (false
+    /// for NaN), without dividing: the test of every sub-step.
+    fn error_within_tolerance(&self) -> bool {
+        let s = &self.stages;
+        let size = s.k4.len();
+        let (e, y0, atol) = (&s.k4[..size], &s.y0[..size], &s.atol[..size]);
+        let mut ok = true;
+        for i in 0..size {
+            ok &= e[i].abs() <= atol[i] + RTOL * y0[i].abs();
         }
-        Ok(if ros2 { self.error_estimate().0 } else { 0.0 })
+        ok
     }
 
     /// Largest `|err_i| / (atol_i + RTOL |y_i|)` of the last ROS2 step and
@@ -674,23 +763,9 @@ impl Plant {
     /// the state stays finite. In resolved flight the estimate is far below
     /// these tolerances (see `ATOL_*`).
     fn error_estimate(&self) -> (f64, usize) {
-        let lay = self.layout();
-        let (y0, err) = (&self.stages.y0, &self.stages.k4);
+        let s = &self.stages;
         let mut worst = (0.0, 0);
-        for (i, (e, y)) in err.iter().zip(y0).enumerate() {
-            let atol = if i < lay.vel(1) {
-                ATOL_POSITION
-            } else if i < lay.quat() {
-                ATOL_VELOCITY
-            } else if i < lay.omega() {
-                ATOL_QUATERNION
-            } else if i < lay.length() {
-                ATOL_RATE
-            } else if i == lay.length() {
-                ATOL_POSITION
-            } else {
-                ATOL_VELOCITY
-            };
+        for (i, ((e, y), atol)) in s.k4.iter().zip(&s.y0).zip(&s.atol).enumerate() {
             let r = e.abs() / (atol + RTOL * y.abs());
             if r > worst.0 || r.is_nan() {
                 worst = (r, i);
@@ -766,12 +841,11 @@ impl Plant {
             (w.step, w.age) = (dt, 0.0);
         }
         w.age += dt;
-        let err = self.substep(u, dt, refresh)?;
-        if err <= 1.0 {
+        if self.substep(u, dt, refresh)? {
             return Ok(());
         }
         if halvings == MAX_HALVINGS {
-            return Err(self.divergence_message(u, dt, err));
+            return Err(self.divergence_message(u, dt));
         }
         let y0 = std::mem::take(&mut self.stages.y0);
         self.y.copy_from_slice(&y0);
@@ -783,12 +857,12 @@ impl Plant {
     }
 
     /// What diverged, and the state before the failed sub-step.
-    fn divergence_message(&self, u: &Inputs, dt: f64, err: f64) -> String {
-        let (_, i) = self.error_estimate();
+    fn divergence_message(&self, u: &Inputs, dt: f64) -> String {
+        let (err, i) = self.error_estimate();
         let y0 = &self.stages.y0;
         let lay = self.layout();
         let n = lay.n;
-        let what = if err.is_finite() {
+        let what = if self.state_is_finite() && err.is_finite() {
             format!(
                 "{}: local error estimate {:.3e} times its tolerance",
                 self.component_name(i),
@@ -808,33 +882,47 @@ impl Plant {
     }
 }
 
-/// What the hydrodynamic loads need besides the state.
+/// What the hydrodynamic loads need besides the state: the vehicle, its
+/// table and surface axes, and the control increments of the held
+/// deflections (`control_increments`).
 type Hydro<'a> = (
     &'a kite_vehicle::Vehicle,
     &'a SurfaceTable,
     &'a [SurfaceAxes; 4],
+    &'a [(f64, f64); 4],
 );
 
 /// Hydrodynamic force (ground) and moment (body) on the kite at attitude
 /// `r`, CM velocity `vk` (ground) and body rates `w`.
 fn kite_hydro(
-    (veh, table, axes): Hydro,
+    (veh, table, axes, incr): Hydro,
     u: &Inputs,
     r: &Matrix3<f64>,
     vk: &Vector3<f64>,
     w: &Vector3<f64>,
-) -> (Vector3<f64>, Vector3<f64>, [kite_vehicle::SurfaceLoad; 4]) {
-    let v_app = std::array::from_fn(|s| {
-        let rs = veh.surfaces[s].aero_centre;
-        r.transpose() * (u.flow[1 + s] - vk) - w.cross(&rs)
-    });
-    let per = surface_loads_with_axes(veh, table, axes, &v_app, u.deflections);
+) -> (Vector3<f64>, Vector3<f64>) {
     let (mut f, mut m) = (Vector3::zeros(), Vector3::zeros());
-    for (s, l) in veh.surfaces.iter().zip(&per) {
-        f += l.force;
-        m += s.aero_centre.cross(&l.force);
+    for (s, surface) in veh.surfaces.iter().enumerate() {
+        let rs = surface.aero_centre;
+        let v_app = r.tr_mul(&(u.flow[1 + s] - vk)) - w.cross(&rs);
+        let force = surface_load(veh, table, s, &axes[s], incr[s], &v_app).force;
+        f += force;
+        m += rs.cross(&force);
     }
-    (r * f, m, per)
+    (r * f, m)
+}
+
+/// Position and velocity (ground) of the bridle, the tether's attachment
+/// point `r_att` (body), of a kite at attitude `r`, CM `xk`, CM velocity
+/// `vk` and body rates `w`.
+fn bridle(
+    r: &Matrix3<f64>,
+    xk: &Vector3<f64>,
+    vk: &Vector3<f64>,
+    w: &Vector3<f64>,
+    r_att: &Vector3<f64>,
+) -> (Vector3<f64>, Vector3<f64>) {
+    (xk + r * r_att, vk + r * w.cross(r_att))
 }
 
 /// Jacobian of [`kite_hydro`] in (vk, w): `(-dF/dv, dF/dw, -dM/dv,
@@ -856,12 +944,11 @@ fn kite_hydro_jacobian(
     // sqrt(machine epsilon) relative to the speeds involved.
     let d = 1.5e-8 * (1.0 + vk.norm() + (u.flow[0] - vk).norm());
     let eval = |k: usize, e: Vector3<f64>| {
-        let (f, m, _) = if k < 3 {
+        if k < 3 {
             kite_hydro(hydro, u, r, &(vk + e), w)
         } else {
             kite_hydro(hydro, u, r, vk, &(w + e))
-        };
-        (f, m)
+        }
     };
     for k in 0..6 {
         let mut e = Vector3::zeros();

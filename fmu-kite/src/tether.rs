@@ -32,21 +32,26 @@ pub struct LinkConstants {
     pub net_up: f64,
     /// `0.5*rho_w*Cd*d`, kg/m^2.
     pub drag_factor: f64,
+    /// `1 / rest`, 1/m.
+    pub inv_rest: f64,
 }
 
 impl LinkConstants {
     pub fn new(t: &TetherParams, length: f64, m_kite: f64, rho_w: f64, g: f64) -> Self {
         let n = t.links as f64;
-        let ea = t.youngs_modulus * t.area();
+        let area = t.area();
+        let ea = t.youngs_modulus * area;
         let k_whole = ea / length;
-        let volume = t.area() * length / n;
+        let rest = length / n;
+        let volume = area * rest;
         LinkConstants {
-            rest: length / n,
+            rest,
             k: k_whole * n,
             c: 2.0 * t.damping_ratio * (k_whole * m_kite).sqrt() * n,
             mass: t.density * volume,
             net_up: g * (rho_w - t.density) * volume,
             drag_factor: 0.5 * rho_w * t.cd_normal * t.diameter,
+            inv_rest: n / length,
         }
     }
 }
@@ -104,6 +109,7 @@ impl LinkLoad {
 }
 
 /// Loads of one link between nodes at `xa` (winch side) and `xb`.
+#[inline(always)]
 pub fn link_load(
     lc: &LinkConstants,
     (xa, va): (&Vector3<f64>, &Vector3<f64>),
@@ -113,7 +119,7 @@ pub fn link_load(
     let d = xb - xa;
     let len = d.norm();
     let e = if len > 1e-12 {
-        d / len
+        d * (1.0 / len)
     } else {
         Vector3::zeros()
     };
@@ -129,7 +135,7 @@ pub fn link_load(
     let half = 0.5 * drag + Vector3::new(0.0, 0.0, 0.5 * lc.net_up);
     LinkLoad {
         tension,
-        strain: stretch / lc.rest,
+        strain: stretch * lc.inv_rest,
         on_lower: tension * e + half,
         on_upper: -tension * e + half,
         dir: e,

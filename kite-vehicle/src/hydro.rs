@@ -39,6 +39,19 @@ pub struct SurfaceLoad {
     pub force: Vector3<f64>,
 }
 
+impl SurfaceLoad {
+    /// The load without flow: nothing.
+    const NONE: SurfaceLoad = SurfaceLoad {
+        alpha: 0.0,
+        cl: 0.0,
+        cd: 0.0,
+        dynamic_pressure: 0.0,
+        lift_dir: Vector3::new(0.0, 0.0, 0.0),
+        drag_dir: Vector3::new(0.0, 0.0, 0.0),
+        force: Vector3::new(0.0, 0.0, 0.0),
+    };
+}
+
 /// `M_net = M_o + A delta` at the given apparent flows (paper eq. 21),
 /// linearised about zero deflection.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -92,24 +105,40 @@ pub fn surface_axes(v: &Vehicle) -> [SurfaceAxes; 4] {
 
 #[inline]
 fn flow_geometry(v: &Vehicle, ax: &SurfaceAxes, v_app: &Vector3<f64>) -> Option<FlowGeometry> {
-    let speed = v_app.norm();
-    if speed.is_nan() || speed <= MIN_SPEED {
+    let speed2 = v_app.norm_squared();
+    // Also false for NaN.
+    if !(speed2 > MIN_SPEED * MIN_SPEED) {
         return None;
     }
-    let drag_dir = v_app / speed;
+    // The speed, the lift direction and alpha are computed independently
+    // of each other (the square roots, divisions and atan2 overlap).
+    let speed = speed2.sqrt();
     let (span, normal) = (ax.span, ax.normal);
-    let lift = drag_dir.cross(&span);
+    let lift = v_app.cross(&span);
     let lift_norm = lift.norm();
-    let lift_dir = if lift_norm > 1e-12 {
-        lift / lift_norm
+    let lift_dir = if lift_norm > 1e-12 * speed {
+        lift * (1.0 / lift_norm)
     } else {
         Vector3::zeros()
     };
     Some(FlowGeometry {
         alpha: v_app.dot(&normal).atan2(v_app.x),
-        q: 0.5 * v.fluid_density * speed * speed,
+        q: 0.5 * v.fluid_density * speed2,
         lift_dir,
-        drag_dir,
+        drag_dir: v_app * (1.0 / speed),
+    })
+}
+
+/// Control-surface increments `(dCL, dCD)` of each surface (in
+/// [`SurfaceId`] order) at `deflections` = `[aileron, elevator, rudder]`,
+/// rad, clipped to the vehicle's limits. They depend on the deflections
+/// only, so a caller that evaluates the loads many times with the same
+/// deflections computes them once ([`surface_loads_at`]).
+pub fn control_increments(v: &Vehicle, deflections: [f64; 3]) -> [(f64, f64); 4] {
+    let d = v.clip_deflections(deflections);
+    SurfaceId::ALL.map(|id| {
+        let (ctrl, sign) = id.control();
+        v.controls[ctrl].at(sign * d[ctrl].to_degrees())
     })
 }
 
@@ -136,34 +165,55 @@ pub fn surface_loads_with_axes(
     v_app_body: &[Vector3<f64>; 4],
     deflections: [f64; 3],
 ) -> [SurfaceLoad; 4] {
-    let d = v.clip_deflections(deflections);
-    SurfaceId::ALL.map(|id| {
-        let Some(g) = flow_geometry(v, &axes[id as usize], &v_app_body[id as usize]) else {
-            return SurfaceLoad {
-                alpha: 0.0,
-                cl: 0.0,
-                cd: 0.0,
-                dynamic_pressure: 0.0,
-                lift_dir: Vector3::zeros(),
-                drag_dir: Vector3::zeros(),
-                force: Vector3::zeros(),
-            };
-        };
-        let c = table.lookup(id as usize, g.alpha);
-        let (ctrl, sign) = id.control();
-        let (dcl, dcd) = v.controls[ctrl].at(sign * d[ctrl].to_degrees());
-        let (cl, cd) = (c.cl + dcl, c.cd + dcd);
-        let qa = g.q * v.surfaces[id as usize].area;
-        SurfaceLoad {
-            alpha: g.alpha,
-            cl,
-            cd,
-            dynamic_pressure: g.q,
-            lift_dir: g.lift_dir,
-            drag_dir: g.drag_dir,
-            force: qa * (cl * g.lift_dir + cd * g.drag_dir),
-        }
-    })
+    let incr = control_increments(v, deflections);
+    surface_loads_at(v, table, axes, &incr, v_app_body)
+}
+
+/// [`surface_loads_with_axes`] with the control increments computed once
+/// by the caller (`incr = control_increments(v, deflections)`).
+#[inline]
+pub fn surface_loads_at(
+    v: &Vehicle,
+    table: &SurfaceTable,
+    axes: &[SurfaceAxes; 4],
+    incr: &[(f64, f64); 4],
+    v_app_body: &[Vector3<f64>; 4],
+) -> [SurfaceLoad; 4] {
+    let mut out = [SurfaceLoad::NONE; 4];
+    for (s, o) in out.iter_mut().enumerate() {
+        *o = surface_load(v, table, s, &axes[s], incr[s], &v_app_body[s]);
+    }
+    out
+}
+
+/// Load of surface `s` (index in [`SurfaceId`] order, `ax = axes[s]`) in
+/// the apparent flow `v_app` (body frame) with its control increment
+/// `(dCL, dCD)` (`control_increments(..)[s]`). Always inlined: a caller
+/// that needs only the force lets the compiler drop the rest.
+#[inline(always)]
+pub fn surface_load(
+    v: &Vehicle,
+    table: &SurfaceTable,
+    s: usize,
+    ax: &SurfaceAxes,
+    (dcl, dcd): (f64, f64),
+    v_app: &Vector3<f64>,
+) -> SurfaceLoad {
+    let Some(g) = flow_geometry(v, ax, v_app) else {
+        return SurfaceLoad::NONE;
+    };
+    let c = table.lookup(s, g.alpha);
+    let (cl, cd) = (c.cl + dcl, c.cd + dcd);
+    let qa = g.q * v.surfaces[s].area;
+    SurfaceLoad {
+        alpha: g.alpha,
+        cl,
+        cd,
+        dynamic_pressure: g.q,
+        lift_dir: g.lift_dir,
+        drag_dir: g.drag_dir,
+        force: qa * (cl * g.lift_dir + cd * g.drag_dir),
+    }
 }
 
 /// Net hydrodynamic force and moment about the CM (body frame) from the

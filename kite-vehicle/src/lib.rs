@@ -64,8 +64,9 @@ mod table;
 mod vehicle;
 
 pub use hydro::{
-    flow_angles, hydro_loads, moment_linearization, surface_axes, surface_loads,
-    surface_loads_with_axes, Linearization, Loads, SurfaceAxes, SurfaceLoad,
+    control_increments, flow_angles, hydro_loads, moment_linearization, surface_axes, surface_load,
+    surface_loads, surface_loads_at, surface_loads_with_axes, Linearization, Loads, SurfaceAxes,
+    SurfaceLoad,
 };
 pub use table::{Coefficients, SurfaceTable, TableError};
 pub use vehicle::{

@@ -44,6 +44,7 @@ pub struct Coefficients {
 /// Coefficients of the four surfaces on a strictly increasing alpha grid,
 /// linearly interpolated, alpha clipped to the grid's range.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "TableData", into = "TableData")]
 pub struct SurfaceTable {
     /// Grid, rad, strictly increasing.
     alpha: Vec<f64>,
@@ -51,6 +52,46 @@ pub struct SurfaceTable {
     rows: Vec<[[f64; 2]; 4]>,
     /// Mean grid spacing: first guess of the interval of an alpha.
     mean_step: f64,
+    /// `1 / mean_step` and the intervals in the form the lookup uses (it
+    /// runs for every surface at every stage of the plant's integrator).
+    inv_mean_step: f64,
+    segments: Vec<Segment>,
+}
+
+/// Interval `i` of the grid: `1 / (alpha[i+1] - alpha[i])` and, per
+/// surface, `[CL_i, CL_{i+1} - CL_i, CD_i, CD_{i+1} - CD_i]`.
+#[derive(Clone, Debug, PartialEq)]
+struct Segment {
+    inv_width: f64,
+    coef: [[f64; 4]; 4],
+}
+
+/// The serialised form of [`SurfaceTable`]: the grid; the derived fields
+/// are rebuilt (and the grid checked) when it is read back.
+#[derive(Clone, Serialize, Deserialize)]
+struct TableData {
+    alpha: Vec<f64>,
+    rows: Vec<[[f64; 2]; 4]>,
+}
+
+impl TryFrom<TableData> for SurfaceTable {
+    type Error = String;
+    fn try_from(d: TableData) -> Result<Self, String> {
+        let increasing = d.alpha.windows(2).all(|w| w[0] < w[1]);
+        if d.alpha.len() < 2 || d.rows.len() != d.alpha.len() || !increasing {
+            return Err("surface table: needs >= 2 strictly increasing alpha rows".into());
+        }
+        Ok(SurfaceTable::with_grid(d.alpha, d.rows))
+    }
+}
+
+impl From<SurfaceTable> for TableData {
+    fn from(t: SurfaceTable) -> Self {
+        TableData {
+            alpha: t.alpha,
+            rows: t.rows,
+        }
+    }
 }
 
 impl SurfaceTable {
@@ -121,12 +162,29 @@ impl SurfaceTable {
         if alpha.len() < 2 {
             return Err(err(0, "needs at least two data rows".into()));
         }
+        Ok(SurfaceTable::with_grid(alpha, rows))
+    }
+
+    /// The table of a checked grid (at least two points, strictly
+    /// increasing) and its derived fields.
+    fn with_grid(alpha: Vec<f64>, rows: Vec<[[f64; 2]; 4]>) -> Self {
         let mean_step = (alpha[alpha.len() - 1] - alpha[0]) / (alpha.len() - 1) as f64;
-        Ok(SurfaceTable {
+        let segments = (0..alpha.len() - 1)
+            .map(|i| Segment {
+                inv_width: 1.0 / (alpha[i + 1] - alpha[i]),
+                coef: [0, 1, 2, 3].map(|s| {
+                    let (a, b) = (rows[i][s], rows[i + 1][s]);
+                    [a[0], b[0] - a[0], a[1], b[1] - a[1]]
+                }),
+            })
+            .collect();
+        SurfaceTable {
             alpha,
             rows,
             mean_step,
-        })
+            inv_mean_step: 1.0 / mean_step,
+            segments,
+        }
     }
 
     /// Range of the grid, rad.
@@ -140,10 +198,10 @@ impl SurfaceTable {
     #[inline]
     pub fn lookup(&self, surface: usize, alpha: f64) -> Coefficients {
         let (i, w) = self.locate(alpha);
-        let (a, b) = (self.rows[i][surface], self.rows[i + 1][surface]);
+        let c = &self.segments[i].coef[surface];
         Coefficients {
-            cl: a[0] + w * (b[0] - a[0]),
-            cd: a[1] + w * (b[1] - a[1]),
+            cl: c[0] + w * c[1],
+            cd: c[2] + w * c[3],
         }
     }
 
@@ -155,8 +213,7 @@ impl SurfaceTable {
             return 0.0;
         }
         let (i, _) = self.locate(alpha);
-        (self.rows[i + 1][surface][0] - self.rows[i][surface][0])
-            / (self.alpha[i + 1] - self.alpha[i])
+        self.segments[i].coef[surface][1] * self.segments[i].inv_width
     }
 
     /// Interval index and weight of `alpha`.
@@ -166,14 +223,14 @@ impl SurfaceTable {
         let (lo, hi) = self.alpha_range();
         let a = alpha.clamp(lo, hi);
         // Exact on a uniform grid; walks to the right interval otherwise.
-        let mut i = (((a - lo) / self.mean_step) as usize).min(n - 2);
+        let mut i = (((a - lo) * self.inv_mean_step) as usize).min(n - 2);
         while i > 0 && a < self.alpha[i] {
             i -= 1;
         }
         while i < n - 2 && a > self.alpha[i + 1] {
             i += 1;
         }
-        let w = (a - self.alpha[i]) / (self.alpha[i + 1] - self.alpha[i]);
+        let w = (a - self.alpha[i]) * self.segments[i].inv_width;
         (i, w.clamp(0.0, 1.0))
     }
 }
