@@ -17,8 +17,60 @@
 
 use crate::geometry::V3;
 use kite_vehicle::{
-    hydro_loads, moment_linearization, SurfaceTable, Vehicle, AILERON, ELEVATOR, RUDDER,
+    control_increments, surface_axes, surface_loads_at, SurfaceAxes, SurfaceId, SurfaceTable,
+    Vehicle, AILERON, ELEVATOR, RUDDER,
 };
+use nalgebra::Matrix3;
+use serde::{Deserialize, Serialize};
+
+/// The kite's surfaces as the allocation sees them: the vehicle parameters,
+/// the AVL table and the surface axes (which depend on the geometry only,
+/// so they are computed once).
+#[derive(Clone, Serialize, Deserialize)]
+pub struct SurfaceModel {
+    vehicle: Vehicle,
+    table: SurfaceTable,
+    axes: [SurfaceAxes; 4],
+}
+
+impl SurfaceModel {
+    pub fn new(vehicle: Vehicle, table: SurfaceTable) -> SurfaceModel {
+        let axes = surface_axes(&vehicle);
+        SurfaceModel {
+            vehicle,
+            table,
+            axes,
+        }
+    }
+
+    /// `M_o` at the deflections `[0, elevator, 0]` and
+    /// `A = dM/d[aileron, elevator, rudder]` at zero deflection (N m per
+    /// rad), with the apparent flow `v_app` (body frame) on every surface.
+    /// One evaluation of the surface loads gives both: the flow geometry of
+    /// a surface (lift and drag directions, dynamic pressure) does not
+    /// depend on the deflections, and the control increments are linear in
+    /// them with the slopes at zero. The same numbers as
+    /// `kite_vehicle::moment_linearization` and `hydro_loads` (tested).
+    pub fn linearize(&self, v_app: &V3, elevator: f64) -> (V3, Matrix3<f64>) {
+        let v = &self.vehicle;
+        let incr = control_increments(v, [0.0, elevator, 0.0]);
+        let per = surface_loads_at(v, &self.table, &self.axes, &incr, &[*v_app; 4]);
+        let mut m0 = V3::zeros();
+        let mut a = Matrix3::zeros();
+        for id in SurfaceId::ALL {
+            let (s, l) = (&v.surfaces[id as usize], &per[id as usize]);
+            m0 += s.aero_centre.cross(&l.force);
+            let (ctrl, sign) = id.control();
+            let (dcl, dcd) = v.controls[ctrl].slope(0.0);
+            let qa = l.dynamic_pressure * s.area;
+            // d/d(delta rad) = sign * (180/pi) * d/d(delta deg)
+            let df =
+                sign * 180.0 / std::f64::consts::PI * qa * (dcl * l.lift_dir + dcd * l.drag_dir);
+            a.set_column(ctrl, &(a.column(ctrl) + s.aero_centre.cross(&df)));
+        }
+        (m0, a)
+    }
+}
 
 /// The deflections and what they should achieve.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -36,14 +88,13 @@ pub struct Allocation {
 /// frame, m/s) with the elevator fixed at `elevator` (rad). Below
 /// `min_speed` (m/s) the surfaces have no authority and the answer is 0.
 pub fn allocate(
-    vehicle: &Vehicle,
-    table: &SurfaceTable,
+    model: &SurfaceModel,
     v_app_body: &V3,
     m_des: &V3,
     elevator: f64,
     min_speed: f64,
 ) -> Allocation {
-    let lim = vehicle.deflection_limit;
+    let lim = model.vehicle.deflection_limit;
     let elevator = elevator.clamp(-lim[ELEVATOR], lim[ELEVATOR]);
     let unsolved = Allocation {
         deflections: [0.0, elevator, 0.0],
@@ -53,9 +104,7 @@ pub fn allocate(
     if !(v_app_body.norm() >= min_speed) {
         return unsolved;
     }
-    let flows = [*v_app_body; 4];
-    let a = moment_linearization(vehicle, table, &flows).moment_per_rad;
-    let m0 = hydro_loads(vehicle, table, &flows, [0.0, elevator, 0.0]).moment_body;
+    let (m0, a) = model.linearize(v_app_body, elevator);
     let (a11, a12, a21, a22) = (
         a[(0, AILERON)],
         a[(0, RUDDER)],
@@ -83,10 +132,33 @@ pub fn allocate(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use kite_vehicle::{hydro_loads, moment_linearization};
 
     fn table() -> SurfaceTable {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../data/kite/surfaces_avl.csv");
         SurfaceTable::from_csv_path(path).unwrap()
+    }
+
+    fn model() -> SurfaceModel {
+        SurfaceModel::new(Vehicle::default(), table())
+    }
+
+    #[test]
+    fn one_evaluation_gives_the_vehicle_crates_linearisation() {
+        let (v, t, m) = (Vehicle::default(), table(), model());
+        for (v_app, elevator) in [
+            (V3::new(8.0, 0.3, 0.6), 0.0),
+            (V3::new(6.0, -0.5, -0.2), 23f64.to_radians()),
+            (V3::new(0.5, 0.1, 0.4), -0.1),
+        ] {
+            let (m0, a) = m.linearize(&v_app, elevator);
+            let flows = [v_app; 4];
+            assert_eq!(a, moment_linearization(&v, &t, &flows).moment_per_rad);
+            assert_eq!(
+                m0,
+                hydro_loads(&v, &t, &flows, [0.0, elevator, 0.0]).moment_body
+            );
+        }
     }
 
     /// Largest second-order term the linearisation leaves out at these
@@ -111,7 +183,7 @@ mod tests {
         let q = 0.5 * v.fluid_density * speed * speed;
         for (mx, mz) in [(2.0e5, -5.0e4), (-3.0e5, 1.0e5), (0.0, 0.0), (5.0e4, 2.0e5)] {
             let m_des = V3::new(mx, 0.0, mz);
-            let a = allocate(&v, &t, &v_app, &m_des, 23f64.to_radians(), 0.1);
+            let a = allocate(&model(), &v_app, &m_des, 23f64.to_radians(), 0.1);
             assert!(a.solved && a.saturated == [false; 3], "{a:?}");
             let m = hydro_loads(&v, &t, &[v_app; 4], a.deflections).moment_body;
             let bound = quadratic_bound(&v, q, a.deflections) + 1e-6;
@@ -124,23 +196,20 @@ mod tests {
 
     #[test]
     fn aileron_rolls_and_rudder_yaws_with_the_documented_signs() {
-        let v = Vehicle::default();
-        let t = table();
         let v_app = V3::new(8.0, 0.0, 0.5);
-        let zero = allocate(&v, &t, &v_app, &V3::zeros(), 0.0, 0.1);
-        let roll = allocate(&v, &t, &v_app, &V3::new(1.0e5, 0.0, 0.0), 0.0, 0.1);
-        let yaw = allocate(&v, &t, &v_app, &V3::new(0.0, 0.0, 1.0e5), 0.0, 0.1);
+        let m = model();
+        let zero = allocate(&m, &v_app, &V3::zeros(), 0.0, 0.1);
+        let roll = allocate(&m, &v_app, &V3::new(1.0e5, 0.0, 0.0), 0.0, 0.1);
+        let yaw = allocate(&m, &v_app, &V3::new(0.0, 0.0, 1.0e5), 0.0, 0.1);
         assert!(roll.deflections[AILERON] > zero.deflections[AILERON]);
         assert!(yaw.deflections[RUDDER] > zero.deflections[RUDDER]);
     }
 
     #[test]
     fn huge_demands_saturate_and_slow_flow_gives_neutral_surfaces() {
-        let v = Vehicle::default();
-        let t = table();
+        let (v, m) = (Vehicle::default(), model());
         let a = allocate(
-            &v,
-            &t,
+            &m,
             &V3::new(8.0, 0.0, 0.0),
             &V3::new(1.0e9, 0.0, -1.0e9),
             0.0,
@@ -149,8 +218,7 @@ mod tests {
         assert_eq!(a.saturated, [true, false, true]);
         assert_eq!(a.deflections[AILERON], v.deflection_limit[AILERON]);
         let s = allocate(
-            &v,
-            &t,
+            &m,
             &V3::new(0.01, 0.0, 0.0),
             &V3::new(1.0e5, 0.0, 0.0),
             0.1,
@@ -158,8 +226,7 @@ mod tests {
         );
         assert!(!s.solved && s.deflections == [0.0, 0.1, 0.0]);
         let n = allocate(
-            &v,
-            &t,
+            &m,
             &V3::new(f64::NAN, 0.0, 0.0),
             &V3::new(1.0e5, 0.0, 0.0),
             0.1,

@@ -6,14 +6,13 @@
 //! returns only in `fmi2DoStep`, so that any number of reads before the
 //! step give the same answer (see `lib.rs`).
 
-use crate::allocation::allocate;
+use crate::allocation::{allocate, SurfaceModel};
 use crate::geometry::{body_to_ground, SphereFrame, V3};
 use crate::lap::LapTracker;
 use crate::moment::{MomentInputs, MomentParams, MomentState};
 use crate::path::{follow, PathParams};
 use crate::roll::{desired_tangent_roll, tangent_roll, tangent_roll_rate, RollParams};
 use crate::spool::{SpoolParams, SpoolState};
-use kite_vehicle::{SurfaceTable, Vehicle};
 use serde::{Deserialize, Serialize};
 
 /// Everything the controller reads from the plant at one sample.
@@ -176,8 +175,7 @@ impl Core {
     pub fn sample(
         &mut self,
         p: &Params,
-        vehicle: &Vehicle,
-        table: &SurfaceTable,
+        surfaces: &SurfaceModel,
         i: &Inputs,
         h: Option<f64>,
     ) -> Result<Output, String> {
@@ -244,8 +242,7 @@ impl Core {
         // Level 4.
         let v_app_body = r.transpose() * (i.flow - i.velocity);
         let a = allocate(
-            vehicle,
-            table,
+            surfaces,
             &v_app_body,
             &m_des,
             sc.elevator,
@@ -372,9 +369,9 @@ pub(crate) mod tests {
     #[test]
     fn kinematic_laps_solve_the_width_and_keep_the_tether_length() {
         let p = params();
-        let vehicle = Vehicle::default();
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../data/kite/surfaces_avl.csv");
-        let table = SurfaceTable::from_csv_path(path).unwrap();
+        let table = kite_vehicle::SurfaceTable::from_csv_path(path).unwrap();
+        let surfaces = SurfaceModel::new(kite_vehicle::Vehicle::default(), table);
         let sdot = |s: f64| 0.011 - 0.003 * (4.0 * std::f64::consts::PI * s).cos();
         let (h, mut s, mut length) = (0.01, 0.02, 125.0);
         let mut core = Core::default();
@@ -396,7 +393,7 @@ pub(crate) mod tests {
                 flow: V3::new(1.5, 0.0, 0.0),
                 tether_length: length,
             };
-            let out = core.sample(&p, &vehicle, &table, &i, prev).unwrap();
+            let out = core.sample(&p, &surfaces, &i, prev).unwrap();
             assert!(out.angle_error < 1e-4 && out.safe.is_none());
             if last != Some(out.laps) {
                 starts.push((out.laps, length, out.spool_width));

@@ -51,9 +51,9 @@ pub mod spool;
 mod doc;
 mod vars;
 
+use allocation::SurfaceModel;
 use controller::{Core, Inputs, Output, Params};
 use fmi_export::{Context, Declarations, DefaultExperiment, Model, ModelInfo, StepFailure};
-use kite_vehicle::{SurfaceTable, Vehicle};
 use serde::{Deserialize, Serialize};
 use vars::Vars;
 
@@ -64,8 +64,8 @@ pub const DEFAULT_STEP: f64 = 0.01;
 #[derive(Clone, Serialize, Deserialize)]
 pub struct KiteController {
     vars: Vars,
-    vehicle: Vehicle,
-    table: Option<SurfaceTable>,
+    /// The allocation's surface model (`None` before initialisation).
+    surfaces: Option<SurfaceModel>,
     core: Core,
     /// Time from the last committed sample to the next one (`None` before
     /// the first: a sample with degenerate input is not committed).
@@ -115,8 +115,8 @@ impl Key {
 }
 
 impl KiteController {
-    fn table(&self) -> Result<&SurfaceTable, String> {
-        self.table
+    fn surfaces(&self) -> Result<&SurfaceModel, String> {
+        self.surfaces
             .as_ref()
             .ok_or_else(|| "surface table not loaded (instance not initialised)".to_string())
     }
@@ -132,7 +132,7 @@ impl KiteController {
             matches!((&self.pending, &key), (Some(pd), Some(k)) if pd.key.as_ref() == Some(k));
         if !hit {
             let mut core = self.core.clone();
-            let out = core.sample(&p, &self.vehicle, self.table()?, &inputs, self.h_prev)?;
+            let out = core.sample(&p, self.surfaces()?, &inputs, self.h_prev)?;
             self.pending = Some(Pending { key, core, out });
         }
         Ok(self.pending.as_ref().expect("set above"))
@@ -180,8 +180,7 @@ impl Model for KiteController {
     fn new(d: &mut Declarations) -> Self {
         KiteController {
             vars: Vars::declare(d),
-            vehicle: Vehicle::default(),
-            table: None,
+            surfaces: None,
             core: Core::default(),
             h_prev: None,
             safe_logged: None,
@@ -190,8 +189,8 @@ impl Model for KiteController {
     }
 
     fn initialize(&mut self, ctx: &mut Context) -> Result<(), String> {
-        self.vehicle = self.vars.vehicle(ctx)?;
-        self.table = Some(self.vars.load_table(ctx)?);
+        let vehicle = self.vars.vehicle(ctx)?;
+        self.surfaces = Some(SurfaceModel::new(vehicle, self.vars.load_table(ctx)?));
         self.core = Core::default();
         self.h_prev = None;
         self.safe_logged = None;
