@@ -319,7 +319,73 @@ pub unsafe fn reset<M: Model>(c: *mut c_void) -> c_int {
     })
 }
 
-/// Look up every value reference of a get/set call and check its type.
+/// Whether every value reference of a get/set call exists and is of type
+/// `kind` (the hot path: no allocation, one load per value).
+#[inline]
+fn all_of_kind(decl: &Declarations, vrs: &[c_uint], kind: Kind) -> bool {
+    vrs.iter()
+        .all(|&vr| decl.access(vr).is_some_and(|a| a.kind == kind))
+}
+
+/// Slot of a value reference that [`check_get`] or [`check_set`] accepted.
+#[inline]
+fn slot(decl: &Declarations, vr: c_uint) -> u32 {
+    decl.access(vr).expect("value reference checked").slot
+}
+
+/// Check a get: every value reference exists and has type `kind`; the error
+/// names the first that does not.
+#[inline]
+fn check_get(decl: &Declarations, vrs: &[c_uint], kind: Kind) -> Result<(), String> {
+    if all_of_kind(decl, vrs, kind) {
+        return Ok(());
+    }
+    lookup(decl, vrs, kind).map(drop)
+}
+
+/// The phase rules of `fmi2SetXXX` that apply in `phase`.
+#[inline]
+fn set_phase(phase: Phase) -> SetPhase {
+    match phase {
+        Phase::Instantiated => SetPhase::Instantiated,
+        Phase::InitializationMode => SetPhase::Initialization,
+        _ => SetPhase::Stepping,
+    }
+}
+
+/// Check a set of `kind` values (`value(i)` = value i as f64 for the range
+/// check, `None` for types without one) in one pass; when something fails,
+/// the checks run again in their documented order (every value reference,
+/// then settability, then ranges) to name the first problem. Returns which
+/// flag to raise.
+fn check_set<M: Model>(
+    inst: &Instance<M>,
+    vrs: &[c_uint],
+    kind: Kind,
+    value: impl Fn(usize) -> Option<f64>,
+) -> Result<SetPhase, String> {
+    let phase = set_phase(inst.sim.phase);
+    let decl = &*inst.decl;
+    let fine = vrs.iter().enumerate().all(|(i, &vr)| {
+        decl.access(vr).is_some_and(|a| {
+            a.kind == kind && a.settable_in(phase) && value(i).map_or(true, |x| a.accepts(x))
+        })
+    });
+    if fine {
+        return Ok(phase);
+    }
+    let vars = lookup(decl, vrs, kind)?;
+    check_settable(inst, &vars)?;
+    for (i, v) in vars.iter().enumerate() {
+        if let Some(x) = value(i) {
+            check_range(v, x)?;
+        }
+    }
+    Ok(phase)
+}
+
+/// Look up every value reference of a get/set call and check its type
+/// (the slow path that names what is wrong).
 fn lookup<'d>(
     decl: &'d Declarations,
     vrs: &[c_uint],
@@ -345,11 +411,7 @@ fn lookup<'d>(
 
 /// Check that every variable may be set now; returns which flag to raise.
 fn check_settable<M: Model>(inst: &Instance<M>, vars: &[&Variable]) -> Result<SetPhase, String> {
-    let phase = match inst.sim.phase {
-        Phase::Instantiated => SetPhase::Instantiated,
-        Phase::InitializationMode => SetPhase::Initialization,
-        _ => SetPhase::Stepping,
-    };
+    let phase = set_phase(inst.sim.phase);
     for v in vars {
         if !v.settable_in(phase) {
             let what = match (v.causality, v.variability) {
@@ -403,11 +465,11 @@ pub unsafe fn get_real<M: Model>(
 ) -> c_int {
     call::<M>(c, "fmi2GetReal", allowed::GET, |inst| {
         let (vrs, out) = (slice(vr, n, "vr")?, slice_mut(out, n, "value")?);
-        let decl = inst.decl.clone();
-        let vars = lookup(&decl, vrs, Kind::Real)?;
+        check_get(&inst.decl, vrs, Kind::Real)?;
         inst.refresh()?;
-        for (o, v) in out.iter_mut().zip(vars) {
-            *o = inst.sim.values.real_slot(v.slot);
+        let (decl, values) = (&*inst.decl, &inst.sim.values);
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = values.real_slot(slot(decl, vr));
         }
         Ok(OK)
     })
@@ -421,11 +483,11 @@ pub unsafe fn get_integer<M: Model>(
 ) -> c_int {
     call::<M>(c, "fmi2GetInteger", allowed::GET, |inst| {
         let (vrs, out) = (slice(vr, n, "vr")?, slice_mut(out, n, "value")?);
-        let decl = inst.decl.clone();
-        let vars = lookup(&decl, vrs, Kind::Integer)?;
+        check_get(&inst.decl, vrs, Kind::Integer)?;
         inst.refresh()?;
-        for (o, v) in out.iter_mut().zip(vars) {
-            *o = inst.sim.values.int_slot(v.slot);
+        let (decl, values) = (&*inst.decl, &inst.sim.values);
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = values.int_slot(slot(decl, vr));
         }
         Ok(OK)
     })
@@ -439,11 +501,11 @@ pub unsafe fn get_boolean<M: Model>(
 ) -> c_int {
     call::<M>(c, "fmi2GetBoolean", allowed::GET, |inst| {
         let (vrs, out) = (slice(vr, n, "vr")?, slice_mut(out, n, "value")?);
-        let decl = inst.decl.clone();
-        let vars = lookup(&decl, vrs, Kind::Boolean)?;
+        check_get(&inst.decl, vrs, Kind::Boolean)?;
         inst.refresh()?;
-        for (o, v) in out.iter_mut().zip(vars) {
-            *o = inst.sim.values.bool_slot(v.slot) as c_int;
+        let (decl, values) = (&*inst.decl, &inst.sim.values);
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = values.bool_slot(slot(decl, vr)) as c_int;
         }
         Ok(OK)
     })
@@ -457,12 +519,12 @@ pub unsafe fn get_string<M: Model>(
 ) -> c_int {
     call::<M>(c, "fmi2GetString", allowed::GET, |inst| {
         let (vrs, out) = (slice(vr, n, "vr")?, slice_mut(out, n, "value")?);
-        let decl = inst.decl.clone();
-        let vars = lookup(&decl, vrs, Kind::String)?;
+        check_get(&inst.decl, vrs, Kind::String)?;
         inst.refresh()?;
-        inst.string_out = vars
+        let (decl, values) = (&*inst.decl, &inst.sim.values);
+        inst.string_out = vrs
             .iter()
-            .map(|v| CString::new(inst.sim.values.string_slot(v.slot)).unwrap_or_default())
+            .map(|&vr| CString::new(values.string_slot(slot(decl, vr))).unwrap_or_default())
             .collect();
         for (o, s) in out.iter_mut().zip(&inst.string_out) {
             *o = s.as_ptr();
@@ -479,14 +541,10 @@ pub unsafe fn set_real<M: Model>(
 ) -> c_int {
     call::<M>(c, "fmi2SetReal", allowed::SET, |inst| {
         let (vrs, vals) = (slice(vr, n, "vr")?, slice(val, n, "value")?);
-        let decl = inst.decl.clone();
-        let vars = lookup(&decl, vrs, Kind::Real)?;
-        let phase = check_settable(inst, &vars)?;
-        for (v, x) in vars.iter().zip(vals) {
-            check_range(v, *x)?;
-        }
-        for (v, x) in vars.iter().zip(vals) {
-            inst.sim.values.set_real_slot(v.slot, *x);
+        let phase = check_set(inst, vrs, Kind::Real, |i| Some(vals[i]))?;
+        let (decl, values) = (&*inst.decl, &mut inst.sim.values);
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            values.set_real_slot(slot(decl, vr), x);
         }
         mark_set(inst, phase);
         Ok(OK)
@@ -501,14 +559,10 @@ pub unsafe fn set_integer<M: Model>(
 ) -> c_int {
     call::<M>(c, "fmi2SetInteger", allowed::SET, |inst| {
         let (vrs, vals) = (slice(vr, n, "vr")?, slice(val, n, "value")?);
-        let decl = inst.decl.clone();
-        let vars = lookup(&decl, vrs, Kind::Integer)?;
-        let phase = check_settable(inst, &vars)?;
-        for (v, x) in vars.iter().zip(vals) {
-            check_range(v, *x as f64)?;
-        }
-        for (v, x) in vars.iter().zip(vals) {
-            inst.sim.values.set_int_slot(v.slot, *x);
+        let phase = check_set(inst, vrs, Kind::Integer, |i| Some(vals[i] as f64))?;
+        let (decl, values) = (&*inst.decl, &mut inst.sim.values);
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            values.set_int_slot(slot(decl, vr), x);
         }
         mark_set(inst, phase);
         Ok(OK)
@@ -523,11 +577,10 @@ pub unsafe fn set_boolean<M: Model>(
 ) -> c_int {
     call::<M>(c, "fmi2SetBoolean", allowed::SET, |inst| {
         let (vrs, vals) = (slice(vr, n, "vr")?, slice(val, n, "value")?);
-        let decl = inst.decl.clone();
-        let vars = lookup(&decl, vrs, Kind::Boolean)?;
-        let phase = check_settable(inst, &vars)?;
-        for (v, x) in vars.iter().zip(vals) {
-            inst.sim.values.set_bool_slot(v.slot, *x != 0);
+        let phase = check_set(inst, vrs, Kind::Boolean, |_| None)?;
+        let (decl, values) = (&*inst.decl, &mut inst.sim.values);
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            values.set_bool_slot(slot(decl, vr), x != 0);
         }
         mark_set(inst, phase);
         Ok(OK)
@@ -545,6 +598,7 @@ pub unsafe fn set_string<M: Model>(
         let decl = inst.decl.clone();
         let vars = lookup(&decl, vrs, Kind::String)?;
         let phase = check_settable(inst, &vars)?;
+        // Strings are rare and copied anyway: the plain path is fast enough.
         let strs = vars
             .iter()
             .zip(ptrs)
@@ -718,21 +772,25 @@ pub unsafe fn do_step<M: Model>(c: *mut c_void, t: f64, h: f64, _no_prior: c_int
         }
         inst.sim.time = t;
         inst.sim.inputs_dirty = false;
-        match inst.with_model(|m, ctx| m.do_step(ctx, t, h)) {
-            Ok(()) => {
-                inst.check_outputs()?;
+        match inst.with_model_deferring(|m, ctx| m.do_step(ctx, t, h)) {
+            (Ok(()), deferred) => {
+                // Deferred outputs are computed and checked when read.
+                if !deferred {
+                    inst.check_outputs()?;
+                }
+                inst.sim.inputs_dirty = deferred;
                 inst.sim.time = t + h;
                 inst.sim.last_step_status = OK;
                 Ok(OK)
             }
-            Err(StepFailure::Discard(msg)) => {
+            (Err(StepFailure::Discard(msg)), _) => {
                 inst.log(Category::Discard, &format!("fmi2DoStep at t = {t}: {msg}"));
                 inst.sim.phase = Phase::StepFailed;
                 inst.sim.terminated = true;
                 inst.sim.last_step_status = DISCARD;
                 Ok(DISCARD)
             }
-            Err(StepFailure::Error(msg)) => Err(format!("at t = {t}: {msg}")),
+            (Err(StepFailure::Error(msg)), _) => Err(format!("at t = {t}: {msg}")),
         }
     })
 }

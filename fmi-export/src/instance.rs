@@ -23,6 +23,7 @@ pub enum Phase {
 }
 
 impl Phase {
+    #[inline]
     fn bit(self) -> u16 {
         1 << (self as u16)
     }
@@ -53,6 +54,7 @@ impl Allowed {
         }
         Allowed(bits)
     }
+    #[inline]
     pub fn contains(self, p: Phase) -> bool {
         self.0 & p.bit() != 0
     }
@@ -213,6 +215,15 @@ impl<M: Model> Instance<M> {
     /// Run `f` with a model context. The borrow of the model is split from
     /// the values so the model can read and write both.
     pub(crate) fn with_model<R>(&mut self, f: impl FnOnce(&mut M, &mut Context) -> R) -> R {
+        self.with_model_deferring(f).0
+    }
+
+    /// [`Self::with_model`], also telling whether the model called
+    /// [`Context::defer_outputs`].
+    pub(crate) fn with_model_deferring<R>(
+        &mut self,
+        f: impl FnOnce(&mut M, &mut Context) -> R,
+    ) -> (R, bool) {
         let Sim {
             values,
             model,
@@ -226,8 +237,10 @@ impl<M: Model> Instance<M> {
             stop_time: *stop_time,
             logger: &self.logger,
             resources: self.resources.as_deref(),
+            outputs_deferred: false,
         };
-        f(model, &mut ctx)
+        let r = f(model, &mut ctx);
+        (r, ctx.outputs_deferred)
     }
 
     /// Bring derived values up to date before the master reads them.
@@ -238,7 +251,9 @@ impl<M: Model> Instance<M> {
                 self.check_outputs()?;
                 self.sim.init_dirty = false;
             }
-            StepComplete if self.sim.inputs_dirty => {
+            // Terminated too: after a step whose outputs were deferred, or
+            // inputs set before fmi2Terminate, the values read must be current.
+            StepComplete | Terminated if self.sim.inputs_dirty => {
                 self.with_model(|m, ctx| m.update_outputs(ctx))?;
                 self.check_outputs()?;
                 self.sim.inputs_dirty = false;
@@ -251,14 +266,21 @@ impl<M: Model> Instance<M> {
     /// A Real output the model left NaN or infinite is a model error,
     /// reported instead of being handed to the master.
     pub(crate) fn check_outputs(&self) -> Result<(), String> {
-        for v in self.decl.variables() {
-            if v.kind == Kind::Real && v.causality == Causality::Output {
-                let x = self.sim.values.real_slot(v.slot);
-                if !x.is_finite() {
-                    return Err(format!("the model computed `{}` = {x}", v.name));
-                }
-            }
-        }
-        Ok(())
+        let values = &self.sim.values;
+        let slots = self.decl.real_output_slots();
+        let Some(&bad) = slots.iter().find(|&&s| !values.real_slot(s).is_finite()) else {
+            return Ok(());
+        };
+        let v = self
+            .decl
+            .variables()
+            .iter()
+            .find(|v| v.kind == Kind::Real && v.causality == Causality::Output && v.slot == bad)
+            .expect("every Real output slot belongs to a Real output");
+        Err(format!(
+            "the model computed `{}` = {}",
+            v.name,
+            values.real_slot(bad)
+        ))
     }
 }

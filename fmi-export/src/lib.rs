@@ -94,6 +94,7 @@ pub struct Context<'a> {
     pub stop_time: Option<f64>,
     pub(crate) logger: &'a logging::Logger,
     pub(crate) resources: Option<&'a Path>,
+    pub(crate) outputs_deferred: bool,
 }
 
 impl Context<'_> {
@@ -108,6 +109,16 @@ impl Context<'_> {
     /// The FMU's unpacked `resources/` folder, when the master gave one.
     pub fn resources(&self) -> Option<&Path> {
         self.resources
+    }
+    /// Called in [`Model::do_step`] instead of writing the outputs at
+    /// `t + h`: the layer then calls [`Model::update_outputs`] (with
+    /// `ctx.time = t + h`) when the master next reads a value, or sets an
+    /// input and then reads, so outputs that feed through from inputs are
+    /// computed once per communication point instead of twice. The NaN/inf
+    /// check of the outputs moves with them to that read. No effect outside
+    /// `do_step`.
+    pub fn defer_outputs(&mut self) {
+        self.outputs_deferred = true;
     }
     /// Path of a file in the resources folder, or an error naming it.
     pub fn resource(&self, name: &str) -> Result<PathBuf, String> {
@@ -144,13 +155,15 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
 
     /// Recompute the outputs that depend directly on inputs (those declared
     /// with `depends_on`), called before a `fmi2Get*` that follows a
-    /// `fmi2Set*` of an input at the same communication point.
+    /// `fmi2Set*` of an input at the same communication point, and after a
+    /// step that called [`Context::defer_outputs`] (then every output).
     fn update_outputs(&mut self, _ctx: &mut Context) -> Result<(), String> {
         Ok(())
     }
 
     /// Advance from `t` (= `ctx.time`) to `t + h` with the inputs held, and
-    /// write the outputs at `t + h`.
+    /// write the outputs at `t + h` (or call [`Context::defer_outputs`] to
+    /// have them written by `update_outputs` when they are read).
     fn do_step(&mut self, ctx: &mut Context, t: f64, h: f64) -> Result<(), StepFailure>;
 }
 

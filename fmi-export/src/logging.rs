@@ -64,6 +64,7 @@ impl Category {
         }
     }
 
+    #[inline]
     fn bit(self) -> u32 {
         1 << (self as u32)
     }
@@ -116,15 +117,22 @@ impl Logger {
         }
     }
 
+    #[inline]
     pub(crate) fn enabled(&self, cat: Category) -> bool {
         matches!(cat, Category::Error | Category::Fatal)
             || (self.logging_on && self.enabled & cat.bit() != 0)
     }
 
+    #[inline]
     pub(crate) fn log(&self, cat: Category, msg: &str) {
-        if !self.enabled(cat) {
-            return;
+        // Inlined test: a disabled category (logCalls, normally) costs
+        // one branch per call.
+        if self.enabled(cat) {
+            self.emit(cat, msg);
         }
+    }
+
+    fn emit(&self, cat: Category, msg: &str) {
         if let Some(sink) = &self.sink {
             if let Ok(mut v) = sink.lock() {
                 v.push((cat, msg.to_string()));

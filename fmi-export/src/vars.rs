@@ -157,11 +157,69 @@ pub enum SetPhase {
     Stepping,
 }
 
+impl SetPhase {
+    #[inline]
+    fn bit(self) -> u8 {
+        1 << (self as u8)
+    }
+}
+
+/// What the `fmi2Get*`/`fmi2Set*` hot path needs of one variable, packed
+/// into 24 bytes and indexed by value reference, so that checking a value
+/// reference is one bounds check and one load (the full [`Variable`], with
+/// its name for the messages, is only read when a check fails).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Access {
+    pub(crate) kind: Kind,
+    /// Bit `SetPhase as u8` set: [`Variable::settable_in`] that phase.
+    settable: u8,
+    pub(crate) slot: u32,
+    /// [`Variable::min`] / [`Variable::max`], -inf / inf when absent.
+    min: f64,
+    max: f64,
+}
+
+impl Access {
+    fn of(v: &Variable) -> Self {
+        let phases = [
+            SetPhase::Instantiated,
+            SetPhase::Initialization,
+            SetPhase::Stepping,
+        ];
+        Access {
+            kind: v.kind,
+            settable: phases
+                .iter()
+                .filter(|p| v.settable_in(**p))
+                .fold(0, |acc, p| acc | p.bit()),
+            slot: v.slot,
+            min: v.min.unwrap_or(f64::NEG_INFINITY),
+            max: v.max.unwrap_or(f64::INFINITY),
+        }
+    }
+
+    #[inline]
+    pub(crate) fn settable_in(&self, phase: SetPhase) -> bool {
+        self.settable & phase.bit() != 0
+    }
+
+    /// `x` is finite and inside [min, max] (the range check of a set).
+    #[inline]
+    pub(crate) fn accepts(&self, x: f64) -> bool {
+        x.is_finite() && x >= self.min && x <= self.max
+    }
+}
+
 /// The builder a model declares its variables with.
 #[derive(Clone, Debug, Default)]
 pub struct Declarations {
     vars: Vec<Variable>,
     counts: [u32; 4],
+    /// [`Access`] of every variable, by value reference.
+    access: Vec<Access>,
+    /// Slots of the Real outputs, in value-reference order (the values
+    /// checked for NaN/inf after every step).
+    real_outputs: Vec<u32>,
 }
 
 impl Declarations {
@@ -177,6 +235,18 @@ impl Declarations {
     /// The variable with value reference `vr`, if any.
     pub fn get(&self, vr: u32) -> Option<&Variable> {
         self.vars.get(vr as usize)
+    }
+
+    /// The hot-path view of the variable with value reference `vr`, if any.
+    #[inline]
+    pub(crate) fn access(&self, vr: u32) -> Option<&Access> {
+        self.access.get(vr as usize)
+    }
+
+    /// Slots of the Real outputs, in value-reference order.
+    #[inline]
+    pub(crate) fn real_output_slots(&self) -> &[u32] {
+        &self.real_outputs
     }
 
     /// Look a variable up by name (linear; for tools and tests, not hot paths).
@@ -279,6 +349,10 @@ impl Builder<'_> {
         check_consistency(&var);
         let out = (var.vr, var.slot);
         decl.counts[var.kind as usize] += 1;
+        decl.access.push(Access::of(&var));
+        if var.kind == Kind::Real && var.causality == Causality::Output {
+            decl.real_outputs.push(var.slot);
+        }
         decl.vars.push(var);
         out
     }
@@ -427,21 +501,27 @@ impl Values {
     pub fn set_string(&mut self, h: Str, value: &str) {
         self.strings[h.slot as usize] = value.to_string();
     }
+    #[inline]
     pub(crate) fn real_slot(&self, slot: u32) -> f64 {
         self.reals[slot as usize]
     }
+    #[inline]
     pub(crate) fn set_real_slot(&mut self, slot: u32, x: f64) {
         self.reals[slot as usize] = x;
     }
+    #[inline]
     pub(crate) fn int_slot(&self, slot: u32) -> i32 {
         self.ints[slot as usize]
     }
+    #[inline]
     pub(crate) fn set_int_slot(&mut self, slot: u32, x: i32) {
         self.ints[slot as usize] = x;
     }
+    #[inline]
     pub(crate) fn bool_slot(&self, slot: u32) -> bool {
         self.bools[slot as usize]
     }
+    #[inline]
     pub(crate) fn set_bool_slot(&mut self, slot: u32, x: bool) {
         self.bools[slot as usize] = x;
     }
@@ -463,33 +543,39 @@ impl Values {
 
 impl Index<Real> for Values {
     type Output = f64;
+    #[inline]
     fn index(&self, h: Real) -> &f64 {
         &self.reals[h.slot as usize]
     }
 }
 impl IndexMut<Real> for Values {
+    #[inline]
     fn index_mut(&mut self, h: Real) -> &mut f64 {
         &mut self.reals[h.slot as usize]
     }
 }
 impl Index<Int> for Values {
     type Output = i32;
+    #[inline]
     fn index(&self, h: Int) -> &i32 {
         &self.ints[h.slot as usize]
     }
 }
 impl IndexMut<Int> for Values {
+    #[inline]
     fn index_mut(&mut self, h: Int) -> &mut i32 {
         &mut self.ints[h.slot as usize]
     }
 }
 impl Index<Bool> for Values {
     type Output = bool;
+    #[inline]
     fn index(&self, h: Bool) -> &bool {
         &self.bools[h.slot as usize]
     }
 }
 impl IndexMut<Bool> for Values {
+    #[inline]
     fn index_mut(&mut self, h: Bool) -> &mut bool {
         &mut self.bools[h.slot as usize]
     }
