@@ -54,15 +54,23 @@ pub struct Diagnostics {
 /// Stage vectors of the integrators (scratch, not part of the FMU state).
 #[derive(Clone, Debug, Default)]
 struct Stages {
-    k1: Vec<f64>,
-    k2: Vec<f64>,
-    k3: Vec<f64>,
-    k4: Vec<f64>,
-    tmp: Vec<f64>,
-    /// State at the start of the step.
-    y0: Vec<f64>,
+    /// k1, k2, k3, k4, tmp and y0 (the state at the start of the step),
+    /// each a state long, in one vector that `substep` moves out of `self`
+    /// (so that `rhs` can borrow it) and back.
+    buf: Vec<f64>,
     /// Absolute tolerance of each state component (`ATOL_*`).
     atol: Vec<f64>,
+}
+
+/// Index of the vectors in [`Stages::buf`].
+const K4: usize = 3;
+const Y0: usize = 5;
+
+impl Stages {
+    fn get(&self, i: usize) -> &[f64] {
+        let size = self.atol.len();
+        &self.buf[i * size..(i + 1) * size]
+    }
 }
 
 /// Tether-link Jacobian blocks and the factorisation of W. Part of the FMU
@@ -536,12 +544,8 @@ impl Plant {
     fn ensure_work(&mut self) {
         let (size, n, lay) = (self.y.len(), self.links(), self.layout());
         let s = &mut self.stages;
-        if s.k1.len() != size {
-            for v in [
-                &mut s.k1, &mut s.k2, &mut s.k3, &mut s.k4, &mut s.tmp, &mut s.y0,
-            ] {
-                *v = vec![0.0; size];
-            }
+        if s.atol.len() != size {
+            s.buf = vec![0.0; 6 * size];
             s.atol = (0..size).map(|i| lay.atol(i)).collect();
         }
         let w = &mut self.work;
@@ -669,70 +673,65 @@ impl Plant {
     /// [`Plant::error_estimate`]).
     pub fn substep(&mut self, u: &Inputs, h: f64, refresh: bool) -> Result<bool, String> {
         self.ensure_work();
-        // The stage vectors are moved out so that rhs() can borrow self.
-        let mut w = std::mem::take(&mut self.stages);
-        let mut y = std::mem::take(&mut w.y0);
+        let size = self.y.len();
+        let mut buf = std::mem::take(&mut self.stages.buf);
+        let (k1, rest) = buf.split_at_mut(size);
+        let (k2, rest) = rest.split_at_mut(size);
+        let (k3, rest) = rest.split_at_mut(size);
+        let (k4, rest) = rest.split_at_mut(size);
+        let (tmp, y) = rest.split_at_mut(size);
         y.copy_from_slice(&self.y);
-        match self.params.solver.method {
+        let method = self.params.solver.method;
+        match method {
             Method::Ros2 => {
                 let gh = ROS2_GAMMA * h;
-                self.rhs(&y, u, &mut w.tmp, refresh);
+                self.rhs(y, u, tmp, refresh);
                 if refresh {
                     self.factor(gh)?;
                 }
-                self.solve(gh, &w.tmp, &mut w.k1);
-                axpy(&mut w.k3, &y, h, &w.k1);
-                self.rhs(&w.k3, u, &mut w.tmp, false);
-                let size = y.len();
-                let (t, k1) = (&mut w.tmp[..size], &w.k1[..size]);
+                self.solve(gh, tmp, k1);
+                axpy(k3, y, h, k1);
+                self.rhs(k3, u, tmp, false);
                 for i in 0..size {
-                    t[i] -= 2.0 * k1[i];
+                    tmp[i] -= 2.0 * k1[i];
                 }
-                self.solve(gh, &w.tmp, &mut w.k2);
+                self.solve(gh, tmp, k2);
                 // Embedded first-order solution y0 + h k1: the difference
                 // h (k1 + k2) / 2 estimates the local error; filtered by
                 // W^-1 (Shampine), which damps the estimate in the stiff,
                 // L-stably damped tether modes and amplifies it in a mode
                 // near W's singularity.
-                let (o, e) = (&mut self.y[..size], &mut w.tmp[..size]);
-                let (y, k1, k2) = (&y[..size], &w.k1[..size], &w.k2[..size]);
+                let o = &mut self.y[..size];
                 for i in 0..size {
                     o[i] = y[i] + h * (1.5 * k1[i] + 0.5 * k2[i]);
-                    e[i] = 0.5 * h * (k1[i] + k2[i]);
+                    tmp[i] = 0.5 * h * (k1[i] + k2[i]);
                 }
-                self.solve(gh, &w.tmp, &mut w.k4);
+                self.solve(gh, tmp, k4);
             }
             Method::ImplicitEuler => {
-                self.rhs(&y, u, &mut w.tmp, refresh);
+                self.rhs(y, u, tmp, refresh);
                 if refresh {
                     self.factor(h)?;
                 }
-                self.solve(h, &w.tmp, &mut w.k1);
-                axpy(&mut self.y, &y, h, &w.k1);
+                self.solve(h, tmp, k1);
+                axpy(&mut self.y, y, h, k1);
             }
             Method::Rk4 => {
-                self.rhs(&y, u, &mut w.k1, false);
-                axpy(&mut w.tmp, &y, 0.5 * h, &w.k1);
-                let t = std::mem::take(&mut w.tmp);
-                self.rhs(&t, u, &mut w.k2, false);
-                w.tmp = t;
-                axpy(&mut w.tmp, &y, 0.5 * h, &w.k2);
-                let t = std::mem::take(&mut w.tmp);
-                self.rhs(&t, u, &mut w.k3, false);
-                w.tmp = t;
-                axpy(&mut w.tmp, &y, h, &w.k3);
-                let t = std::mem::take(&mut w.tmp);
-                self.rhs(&t, u, &mut w.k4, false);
-                w.tmp = t;
-                let ks = w.k1.iter().zip(&w.k2).zip(w.k3.iter().zip(&w.k4));
-                for ((o, y), ((k1, k2), (k3, k4))) in self.y.iter_mut().zip(&y).zip(ks) {
-                    *o = y + h / 6.0 * (k1 + 2.0 * (k2 + k3) + k4);
+                self.rhs(y, u, k1, false);
+                axpy(tmp, y, 0.5 * h, k1);
+                self.rhs(tmp, u, k2, false);
+                axpy(tmp, y, 0.5 * h, k2);
+                self.rhs(tmp, u, k3, false);
+                axpy(tmp, y, h, k3);
+                self.rhs(tmp, u, k4, false);
+                for i in 0..size {
+                    let k = k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i];
+                    self.y[i] = y[i] + h / 6.0 * k;
                 }
             }
         }
-        w.y0 = y;
-        let ros2 = self.params.solver.method == Method::Ros2;
-        self.stages = w;
+        self.stages.buf = buf;
+        let ros2 = method == Method::Ros2;
         self.normalize_quaternion();
         Ok(self.state_is_finite() && (!ros2 || self.error_within_tolerance()))
     }
@@ -745,8 +744,9 @@ impl Plant {
     /// for NaN), without dividing: the test of every sub-step.
     fn error_within_tolerance(&self) -> bool {
         let s = &self.stages;
-        let size = s.k4.len();
-        let (e, y0, atol) = (&s.k4[..size], &s.y0[..size], &s.atol[..size]);
+        let (e, y0, atol) = (s.get(K4), s.get(Y0), &s.atol[..]);
+        let size = atol.len();
+        let (e, y0) = (&e[..size], &y0[..size]);
         let mut ok = true;
         for i in 0..size {
             ok &= e[i].abs() <= atol[i] + RTOL * y0[i].abs();
@@ -765,7 +765,7 @@ impl Plant {
     fn error_estimate(&self) -> (f64, usize) {
         let s = &self.stages;
         let mut worst = (0.0, 0);
-        for (i, ((e, y), atol)) in s.k4.iter().zip(&s.y0).zip(&s.atol).enumerate() {
+        for (i, ((e, y), atol)) in s.get(K4).iter().zip(s.get(Y0)).zip(&s.atol).enumerate() {
             let r = e.abs() / (atol + RTOL * y.abs());
             if r > worst.0 || r.is_nan() {
                 worst = (r, i);
@@ -847,9 +847,7 @@ impl Plant {
         if halvings == MAX_HALVINGS {
             return Err(self.divergence_message(u, dt));
         }
-        let y0 = std::mem::take(&mut self.stages.y0);
-        self.y.copy_from_slice(&y0);
-        self.stages.y0 = y0;
+        self.y.copy_from_slice(self.stages.get(Y0));
         for _ in 0..2 {
             self.checked_substep(u, 0.5 * dt, halvings + 1)?;
         }
@@ -859,7 +857,7 @@ impl Plant {
     /// What diverged, and the state before the failed sub-step.
     fn divergence_message(&self, u: &Inputs, dt: f64) -> String {
         let (err, i) = self.error_estimate();
-        let y0 = &self.stages.y0;
+        let y0 = self.stages.get(Y0);
         let lay = self.layout();
         let n = lay.n;
         let what = if self.state_is_finite() && err.is_finite() {

@@ -79,12 +79,15 @@ pub fn flow_angles(v_app_body: &Vector3<f64>) -> (f64, f64) {
     )
 }
 
-/// Geometry of one surface's flow: angle of attack and unit directions.
+/// Geometry of one surface's flow: angle of attack, speed, dynamic
+/// pressure and the lift direction `lift / |lift|` (zero when the flow runs
+/// along the span) as the vector and the factor.
 struct FlowGeometry {
     alpha: f64,
+    speed: f64,
     q: f64,
-    lift_dir: Vector3<f64>,
-    drag_dir: Vector3<f64>,
+    lift: Vector3<f64>,
+    inv_lift_norm: f64,
 }
 
 /// Span axis and normal of a surface in body axes (`Surface::span_axis`,
@@ -116,16 +119,16 @@ fn flow_geometry(v: &Vehicle, ax: &SurfaceAxes, v_app: &Vector3<f64>) -> Option<
     let (span, normal) = (ax.span, ax.normal);
     let lift = v_app.cross(&span);
     let lift_norm = lift.norm();
-    let lift_dir = if lift_norm > 1e-12 * speed {
-        lift * (1.0 / lift_norm)
-    } else {
-        Vector3::zeros()
-    };
     Some(FlowGeometry {
-        alpha: v_app.dot(&normal).atan2(v_app.x),
+        alpha: crate::angle::atan2(v_app.dot(&normal), v_app.x),
+        speed,
         q: 0.5 * v.fluid_density * speed2,
-        lift_dir,
-        drag_dir: v_app * (1.0 / speed),
+        lift,
+        inv_lift_norm: if lift_norm > 1e-12 * speed {
+            1.0 / lift_norm
+        } else {
+            0.0
+        },
     })
 }
 
@@ -205,14 +208,19 @@ pub fn surface_load(
     let c = table.lookup(s, g.alpha);
     let (cl, cd) = (c.cl + dcl, c.cd + dcd);
     let qa = g.q * v.surfaces[s].area;
+    // q A (CL lift_dir + CD v/|v|), with q / |v| = rho |v| / 2: the drag
+    // needs no division (a caller that uses only the force skips the
+    // directions).
+    let half_rho_area = 0.5 * v.fluid_density * v.surfaces[s].area;
+    let force = (qa * cl * g.inv_lift_norm) * g.lift + (half_rho_area * cd * g.speed) * v_app;
     SurfaceLoad {
         alpha: g.alpha,
         cl,
         cd,
         dynamic_pressure: g.q,
-        lift_dir: g.lift_dir,
-        drag_dir: g.drag_dir,
-        force: qa * (cl * g.lift_dir + cd * g.drag_dir),
+        lift_dir: g.inv_lift_norm * g.lift,
+        drag_dir: v_app * (1.0 / g.speed),
+        force,
     }
 }
 

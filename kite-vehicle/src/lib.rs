@@ -59,6 +59,7 @@
 //!
 //! Everything else (gravity, buoyancy, tether) belongs to the plant.
 
+mod angle;
 mod hydro;
 mod table;
 mod vehicle;
