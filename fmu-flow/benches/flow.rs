@@ -6,6 +6,16 @@
 //! - `*/setup/nodes/*`, `*/setup/lines/*`, `*/eval_lines/*`: how the costs grow
 //!   with grid nodes and spectral lines.
 //!
+//! - `*/fmu_step/msr-125`: one whole communication step of the FMU as the
+//!   `msr-125` scenario drives it (CNAPS profile with turbulence, surface
+//!   platform): `fmi2SetReal` of the 96 query inputs, `fmi2GetReal` of the
+//!   96 flow outputs, `fmi2DoStep` (with the layer's checks), through the
+//!   layer's entry points (`fmi_export::local::Local`, the code path of the
+//!   C ABI); target <= 2 us per step. The points follow the plant's layout at
+//!   N = 5 links: centre of mass, 4 surface aerodynamic centres, 5 link
+//!   midpoints, the centre of mass again in the 22 unused slots, on a kite
+//!   flying a figure-8 at 125 m.
+//!
 //! Each benchmark runs twice: `wall/...` (wall-clock time) and `cpu/...`
 //! (the thread's CPU time, `CLOCK_THREAD_CPUTIME_ID`): on a shared machine
 //! the wall time also counts the other jobs, the CPU time is the cost on
@@ -14,8 +24,11 @@
 //! `cargo bench -p fmu-flow --bench flow`
 use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
+use fmi_export::local::Local;
+use fmi_export::Kind;
 use fmu_flow::field::{Field, Scratch};
-use fmu_flow::{build_field, default_turbulence, grid, spectrum, Params, N_QUERY};
+use fmu_flow::{build_field, default_turbulence, grid, spectrum, OceanFlow, Params, N_QUERY};
+use std::path::Path;
 use std::time::Duration;
 
 fn field_with(settings: fmu_flow::turbulence::Settings) -> Field {
@@ -116,6 +129,74 @@ fn eval_lines<M: Measurement + 'static>(c: &mut Criterion<M>, pre: &str) {
     g.finish();
 }
 
+/// The plant's 32 query points (N = 5 links) at time `t` of a figure-8 at
+/// 125 m below a surface platform (elevation -0.3 rad, azimuth +-0.5 rad).
+fn msr125_points(t: f64) -> [f64; 3 * N_QUERY] {
+    let w = std::f64::consts::TAU / 30.0;
+    let (az, el) = (0.5 * (w * t).sin(), -0.3 + 0.1 * (2.0 * w * t).sin());
+    let cm = [
+        125.0 * el.cos() * az.cos(),
+        125.0 * el.cos() * az.sin(),
+        125.0 * el.sin(),
+    ];
+    // Aerodynamic centres of REFERENCE_KITE.md (body x aft, y starboard, z
+    // up), with the body axes taken along the ground axes.
+    let acs = [
+        [0.44372, -2.5, 0.0873],
+        [0.44372, 2.5, 0.0873],
+        [6.125, 0.0, 0.0],
+        [6.40295, 0.0, 1.0],
+    ];
+    let mut p = [[0.0; 3]; N_QUERY];
+    p.iter_mut().for_each(|q| *q = cm);
+    for (q, a) in p[1..5].iter_mut().zip(&acs) {
+        *q = [cm[0] + a[0], cm[1] + a[1], cm[2] + a[2]];
+    }
+    for (i, q) in p[5..10].iter_mut().enumerate() {
+        let f = (i as f64 + 0.5) / 5.0;
+        *q = cm.map(|c| c * f);
+    }
+    let mut flat = [0.0; 3 * N_QUERY];
+    for (f, q) in flat.chunks_exact_mut(3).zip(&p) {
+        f.copy_from_slice(q);
+    }
+    flat
+}
+
+fn fmu_step<M: Measurement + 'static>(c: &mut Criterion<M>, pre: &str) {
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("../data/flow");
+    let mut f = Local::<OceanFlow>::new("flow", Some(&data));
+    // The flow parameters of scenarios/msr-125.toml.
+    f.set_string("profile", "cnaps").unwrap();
+    f.set_real("profile.time_offset", 868570.0).unwrap();
+    f.set_boolean("turbulence.enabled", true).unwrap();
+    f.set_real("turbulence.z_min", -70.1).unwrap();
+    f.set_real("turbulence.z_max", 0.0).unwrap();
+    f.set_real("origin_depth", 0.0).unwrap();
+    f.init(0.0).unwrap();
+    let vrs = |pattern: &str, comps: [&str; 3]| -> Vec<u32> {
+        (1..=N_QUERY)
+            .flat_map(|i| comps.map(|c| format!("{pattern}[{i}].{c}")))
+            .map(|name| f.vr(&name, Kind::Real).unwrap())
+            .collect()
+    };
+    let (query, flow) = (vrs("query", ["x", "y", "z"]), vrs("flow", ["u", "v", "w"]));
+    let h = 0.01;
+    // One minute of points, replayed (the field is evaluated at new times).
+    let points: Vec<_> = (0..6000).map(|k| msr125_points(k as f64 * h)).collect();
+    let mut out = [0.0; 3 * N_QUERY];
+    let mut k = 0usize;
+    c.bench_function(&format!("{pre}/fmu_step/msr-125"), |b| {
+        b.iter(|| {
+            f.set_reals(&query, &points[k % points.len()]).unwrap();
+            f.get_reals(&flow, &mut out).unwrap();
+            f.step(k as f64 * h, h).unwrap();
+            black_box(&out);
+            k += 1;
+        })
+    });
+}
+
 fn setup<M: Measurement + 'static>(c: &mut Criterion<M>, pre: &str) {
     let mut g = c.benchmark_group(format!("{pre}/setup"));
     g.sample_size(10).measurement_time(Duration::from_secs(4));
@@ -197,6 +278,7 @@ fn cpu(_: &mut Criterion) {
 }
 
 fn all<M: Measurement + 'static>(c: &mut Criterion<M>, pre: &str) {
+    fmu_step(c, pre);
     eval(c, pre);
     eval_lines(c, pre);
     setup(c, pre);

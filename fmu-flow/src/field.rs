@@ -84,6 +84,10 @@ impl Field {
     }
 
     /// Flow velocity (ground frame) at simulation time `t` at each point.
+    ///
+    /// A point equal to the one before it or to the first point takes that
+    /// point's value without a second evaluation (the plant repeats its
+    /// centre of mass in every unused query slot).
     pub fn evaluate(
         &self,
         t: f64,
@@ -99,7 +103,15 @@ impl Field {
         if let Some(turb) = &self.turbulence {
             scratch.prepare(turb, t);
         }
-        for (p, o) in points.iter().zip(out.iter_mut()) {
+        for (i, p) in points.iter().enumerate() {
+            if let Some(same) = [i.wrapping_sub(1), 0]
+                .into_iter()
+                .find(|&k| k < i && points[k] == *p)
+            {
+                out[i] = out[same];
+                continue;
+            }
+            let o = &mut out[i];
             let (mean, clamp) = self.mean(slice.as_ref(), p[2]);
             notes.add(clamp);
             *o = [mean[0], mean[1], 0.0];

@@ -239,15 +239,24 @@ impl OceanFlow {
         Ok(f)
     }
 
+    /// The field built at initialisation (or rebuilt after a state was
+    /// deserialised). Every parameter is fixed, so after initialisation the
+    /// parameters cannot differ from the ones it was built from.
+    fn current_field(&mut self, ctx: &Context) -> Result<Arc<Field>, String> {
+        match &self.built {
+            Some((_, f)) => Ok(f.clone()),
+            None => self.field(ctx),
+        }
+    }
+
     /// Write `flow[i]` at time `t` for the current `query[i]`.
     fn write_outputs(&mut self, ctx: &mut Context, t: f64) -> Result<(), String> {
-        let field = self.field(ctx)?;
-        let points: Vec<[f64; 3]> = self
-            .query
-            .iter()
-            .map(|q| [ctx.v[q[0]], ctx.v[q[1]], ctx.v[q[2]]])
-            .collect();
-        let mut out = vec![[0.0; 3]; N_QUERY];
+        let field = self.current_field(ctx)?;
+        let mut points = [[0.0; 3]; N_QUERY];
+        for (p, q) in points.iter_mut().zip(&self.query) {
+            *p = [ctx.v[q[0]], ctx.v[q[1]], ctx.v[q[2]]];
+        }
+        let mut out = [[0.0; 3]; N_QUERY];
         let notes = field.evaluate(t, &points, &mut out, &mut self.scratch)?;
         for (h, o) in self.flow.iter().zip(&out) {
             for c in 0..3 {
@@ -441,8 +450,15 @@ impl Model for OceanFlow {
         self.write_outputs(ctx, t)
     }
 
+    /// Nothing is integrated: the step only checks that `t + h` lies inside
+    /// the profile data and leaves the outputs to `update_outputs`, which
+    /// the layer calls at `t + h` when they are read, i.e. once per
+    /// communication point, after the master has set the new query points.
     fn do_step(&mut self, ctx: &mut Context, t: f64, h: f64) -> Result<(), StepFailure> {
-        self.write_outputs(ctx, t + h).map_err(StepFailure::Error)
+        let field = self.current_field(ctx).map_err(StepFailure::Error)?;
+        field.check_time(t + h).map_err(StepFailure::Error)?;
+        ctx.defer_outputs();
+        Ok(())
     }
 }
 

@@ -18,7 +18,12 @@
 //!   it, the sum over `l <= j` needs `H_jl`.) The authors' code took w's
 //!   phases from v's; here every component has its own;
 //! - eq. 13: `m_j(t) = sum_k |m*_kj| sin(2 pi f_k t + arg m*_kj)`, evaluated
-//!   as `sum_k Re(m*_kj) sin(2 pi f_k t) + Im(m*_kj) cos(2 pi f_k t)`.
+//!   as `sum_k Re(m*_kj) sin(2 pi f_k t) + Im(m*_kj) cos(2 pi f_k t)`: the
+//!   phase rotation of every node and line (`Re`, `Im`) is fixed at set-up,
+//!   so one time costs one sine/cosine pair per line (shared by all nodes)
+//!   and three dot products per node. The lines are equally spaced, so the
+//!   pairs come from a few direct sines and a rotation by `2 pi df t`
+//!   between them ([`Turbulence::phasors`]).
 //!
 //! With random phases, `E|m*_kj|^2 = S_jj = 2 G_j(f_k) df`, so node j's
 //! variance is `sum_k G_j(f_k) df` (the band variance `sigma_m^2` up to the
@@ -70,6 +75,8 @@ pub struct Turbulence {
     pub grid: Grid,
     /// Line frequencies, Hz.
     pub freqs: Vec<f64>,
+    /// Their spacing (the bin width), Hz.
+    df: f64,
     /// Per node, per component, per line: the coefficients of
     /// `sin(2 pi f_k t)` and `cos(2 pi f_k t)`, in m/s per m/s of mean speed.
     coef: Vec<f64>,
@@ -135,6 +142,7 @@ impl Turbulence {
         Ok(Turbulence {
             grid: s.grid.clone(),
             freqs,
+            df: s.band.df(),
             coef,
         })
     }
@@ -145,14 +153,31 @@ impl Turbulence {
     }
 
     /// `[sin(2 pi f_k t), cos(2 pi f_k t)]` for every line, interleaved, into
-    /// `out` (length `2 * lines`). The phase is reduced to one period before
-    /// the sine so that large times keep their accuracy.
+    /// `out` (length `2 * lines`).
+    ///
+    /// Every [`PHASOR_BLOCK`]-th line gets a direct `libm::sincos`; the lines
+    /// after it are rotated on by `exp(i 2 pi df t)` (the lines are `df`
+    /// apart), one complex product each instead of a sine and a cosine. Both
+    /// phases are reduced to one period before the sine so that large times
+    /// keep their accuracy. The rotation recurs over lines at one fixed t,
+    /// never over time, so the result is a function of t alone: the same bits
+    /// for every master and step size. Each product adds a few roundings to
+    /// the pair, so after up to 15 rotations the pairs are within ~1e-14 of
+    /// the direct sines, plus the rounding of `f t` itself, which limits the
+    /// direct sines as much (tested; the field's values are ~0.1 m/s).
     pub fn phasors(&self, t: f64, out: &mut [f64]) {
-        for (k, &f) in self.freqs.iter().enumerate() {
+        let turn = |f: f64| {
             let cycles = f * t;
-            let (s, c) = libm::sincos(TAU * (cycles - cycles.floor()));
-            out[2 * k] = s;
-            out[2 * k + 1] = c;
+            libm::sincos(TAU * (cycles - cycles.floor()))
+        };
+        let (ds, dc) = turn(self.df);
+        for (block, pairs) in out.chunks_mut(2 * PHASOR_BLOCK).enumerate() {
+            let (mut s, mut c) = turn(self.freqs[block * PHASOR_BLOCK]);
+            for pair in pairs.chunks_exact_mut(2) {
+                pair[0] = s;
+                pair[1] = c;
+                (s, c) = (s * dc + c * ds, c * dc - s * ds);
+            }
         }
     }
 
@@ -161,11 +186,9 @@ impl Turbulence {
     pub fn node(&self, j: usize, phasors: &[f64]) -> [f64; 3] {
         let w = 2 * self.lines();
         let c = &self.coef[j * 3 * w..(j + 1) * 3 * w];
-        [
-            dot(&c[..w], phasors),
-            dot(&c[w..2 * w], phasors),
-            dot(&c[2 * w..], phasors),
-        ]
+        let (u, vw) = c.split_at(w);
+        let (v, w_) = vw.split_at(w);
+        dot3([u, v, w_], phasors)
     }
 
     /// The field at every node at times `i dt`, i = 0..m, as
@@ -357,20 +380,108 @@ fn store_line(
     }
 }
 
-/// Dot product with four independent partial sums (a fixed order, so the
-/// result is reproducible, and one that the compiler can vectorise).
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let mut s = [0.0; 4];
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let (ra, rb) = (ca.remainder(), cb.remainder());
-    for (x, y) in ca.zip(cb) {
-        for i in 0..4 {
-            s[i] += x[i] * y[i];
+/// Lines per direct sine in [`Turbulence::phasors`].
+pub const PHASOR_BLOCK: usize = 16;
+
+/// Partial sums per dot product in [`dot3`].
+const LANES: usize = 8;
+
+/// The dot products of `a[0]`, `a[1]`, `a[2]` with `b` in one pass (b is
+/// loaded once for the three). Each uses [`LANES`] partial sums, lane `l`
+/// summing the products at indices `l mod LANES` in order, then
+/// `((s0 + s1) + (s2 + s3)) + ((s4 + s5) + (s6 + s7))`, then the tail in
+/// order: a fixed order, so the result is reproducible, with 24 independent
+/// accumulators so that the adds do not wait on each other. The AVX path
+/// computes exactly these sums (lane l of its vectors is partial sum l; no
+/// fused multiply-add), so every x86-64 CPU gets the same bits.
+fn dot3(a: [&[f64]; 3], b: &[f64]) -> [f64; 3] {
+    assert!(a.iter().all(|x| x.len() == b.len()));
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx") {
+        // SAFETY: the CPU has AVX, and all four slices have b's length.
+        return unsafe { dot3_avx(a, b) };
+    }
+    dot3_portable(a, b)
+}
+
+/// [`dot3`] in plain Rust (what the compiler makes of it for the CPU).
+fn dot3_portable(a: [&[f64]; 3], b: &[f64]) -> [f64; 3] {
+    let mut s = [[0.0; LANES]; 3];
+    for (c, y) in b.chunks_exact(LANES).enumerate() {
+        for (sm, am) in s.iter_mut().zip(&a) {
+            for (l, (acc, x)) in sm.iter_mut().zip(&am[c * LANES..]).enumerate() {
+                *acc += x * y[l];
+            }
         }
     }
-    let mut r = 0.0;
-    for (x, y) in ra.iter().zip(rb) {
-        r += x * y;
+    finish(s, a, b)
+}
+
+/// Reduce the partial sums of [`dot3`] and add the tail.
+fn finish(s: [[f64; LANES]; 3], a: [&[f64]; 3], b: &[f64]) -> [f64; 3] {
+    let n = b.len() / LANES * LANES;
+    let mut out = [0.0; 3];
+    for ((o, p), am) in out.iter_mut().zip(&s).zip(&a) {
+        let tail = am[n..].iter().zip(&b[n..]).fold(0.0, |r, (x, y)| r + x * y);
+        *o = (((p[0] + p[1]) + (p[2] + p[3])) + ((p[4] + p[5]) + (p[6] + p[7]))) + tail;
     }
-    (s[0] + s[1]) + (s[2] + s[3]) + r
+    out
+}
+
+/// [`dot3`] with 256-bit vectors: partial sums 0-3 in one register, 4-7 in
+/// another, per dot product.
+///
+/// # Safety
+/// The CPU must support AVX and every `a[m]` must have `b`'s length.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+unsafe fn dot3_avx(a: [&[f64]; 3], b: &[f64]) -> [f64; 3] {
+    use std::arch::x86_64::*;
+    let chunks = b.len() / LANES;
+    let mut acc = [[_mm256_setzero_pd(); 2]; 3];
+    for c in 0..chunks {
+        let i = c * LANES;
+        let (p0, p1) = (
+            _mm256_loadu_pd(b.as_ptr().add(i)),
+            _mm256_loadu_pd(b.as_ptr().add(i + 4)),
+        );
+        for (am, acc) in a.iter().zip(acc.iter_mut()) {
+            let x0 = _mm256_loadu_pd(am.as_ptr().add(i));
+            let x1 = _mm256_loadu_pd(am.as_ptr().add(i + 4));
+            acc[0] = _mm256_add_pd(acc[0], _mm256_mul_pd(x0, p0));
+            acc[1] = _mm256_add_pd(acc[1], _mm256_mul_pd(x1, p1));
+        }
+    }
+    let mut s = [[0.0; LANES]; 3];
+    for (sm, acc) in s.iter_mut().zip(&acc) {
+        _mm256_storeu_pd(sm.as_mut_ptr(), acc[0]);
+        _mm256_storeu_pd(sm.as_mut_ptr().add(4), acc[1]);
+    }
+    finish(s, a, b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The AVX path must give the portable path's bits (same sums, same
+    /// order), or results would depend on the CPU.
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn avx_and_portable_dot_products_agree_bit_for_bit() {
+        if !std::arch::is_x86_feature_detected!("avx") {
+            return;
+        }
+        let mut rng = ChaCha20Rng::seed_from_u64(3);
+        let mut r = || (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+        for n in 0..45 {
+            let v: Vec<Vec<f64>> = (0..4).map(|_| (0..n).map(|_| r()).collect()).collect();
+            let a = [&v[0][..], &v[1][..], &v[2][..]];
+            let fast = unsafe { dot3_avx(a, &v[3]) };
+            let plain = dot3_portable(a, &v[3]);
+            assert_eq!(fast.map(f64::to_bits), plain.map(f64::to_bits), "n = {n}");
+            let exact: f64 = v[0].iter().zip(&v[3]).map(|(x, y)| x * y).sum();
+            assert!((plain[0] - exact).abs() < 1e-14, "n = {n}");
+        }
+    }
 }

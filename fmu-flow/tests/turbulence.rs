@@ -423,3 +423,28 @@ fn bad_grids_are_errors_not_panics() {
         .unwrap_err()
         .contains("turbulence.f_min"));
 }
+
+#[test]
+fn phasors_by_rotation_match_direct_sines() {
+    // 300 lines: 19 blocks of up to 16, so every position in a block occurs.
+    let mut s = settings(
+        300,
+        Axis::new("y", 0.0, 30.0, 3).unwrap(),
+        Axis::new("z", 0.0, 20.0, 2).unwrap(),
+        5,
+    );
+    s.band = Band::new(0.1, 1.0, 300).unwrap();
+    let turb = field(&s).turbulence.unwrap();
+    let mut ph = vec![0.0; 2 * turb.lines()];
+    for t in [0.0, 0.01, 1.234, 77.7, 599.99, 3600.0, 86400.5] {
+        turb.phasors(t, &mut ph);
+        // The direct sines round f t (f <= 1 Hz) to ~eps t cycles themselves.
+        let tol = 1e-14 + 4.0 * std::f64::consts::TAU * f64::EPSILON * t;
+        for (k, &f) in turb.freqs.iter().enumerate() {
+            let cycles = f * t;
+            let (sd, cd) = libm::sincos(std::f64::consts::TAU * (cycles - cycles.floor()));
+            let err = (ph[2 * k] - sd).abs().max((ph[2 * k + 1] - cd).abs());
+            assert!(err < tol, "t = {t}, line {k}: {err} >= {tol}");
+        }
+    }
+}
