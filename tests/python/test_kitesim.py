@@ -181,3 +181,36 @@ def test_defaults_libcosimpy_mean_power_within_half_a_percent(defaults):
         samples.append(obs.last_real_values(index["plant"], [vr["power"]])[0])
     ours = sampled_power(h, rows).mean()
     assert abs(np.mean(samples) / ours - 1) < 0.005, (np.mean(samples), ours)
+
+
+def test_table2_runs_the_paper_and_the_converged_model(tmp_path):
+    """30 s of each of the 16 runs (8 cases x 2 models): both CSVs with
+    every case, the paper's model with the scenario files' [paper.*]
+    settings, the converged one at the FMU defaults for them."""
+    out = tmp_path / "t2"
+    kitesim("table2", "--out", out, "--stop", "30", "--threads", "2")
+    cases = ["msr,50", "msr,125", "const-msr,125", "msr,200",
+             "adcp,50", "adcp,125", "const-adcp,125", "adcp,200"]
+    tables = {}
+    for name in ("table2.csv", "table2_converged.csv"):
+        header, rows = read_csv(out / name)
+        assert header == ["case", "tether_m", "mean_flow_mps", "mean_power_kw"]
+        assert [f"{r[0]},{r[1]}" for r in rows] == cases
+        tables[name] = {f"{r[0]},{r[1]}": float(r[3]) for r in rows}
+    # Different models, different results.
+    assert tables["table2.csv"]["msr,125"] != tables["table2_converged.csv"]["msr,125"]
+    md = (out / "table2.md").read_text()
+    assert "### Paper's model" in md and "### Converged model" in md
+    paper = json.loads((out / "msr-125" / "summary.json").read_text())["parameters"]
+    conv = json.loads((out / "converged" / "msr-125" / "summary.json").read_text())["parameters"]
+    assert paper["plant"]["tether.links"] == 1
+    assert paper["flow"]["turbulence.n_frequencies"] == 4
+    assert "tether.links" not in conv["plant"]
+    assert "turbulence.n_frequencies" not in conv["flow"]
+    # The rest of the scenario is the same in both.
+    assert paper["plant"]["init.speed"] == conv["plant"]["init.speed"]
+    # The constant twin flies at its partner's mean flow, in each model.
+    for name in ("table2.csv", "table2_converged.csv"):
+        _, rows = read_csv(out / name)
+        flow = {f"{r[0]},{r[1]}": float(r[2]) for r in rows}
+        assert abs(flow["const-msr,125"] - flow["msr,125"]) < 1e-9
