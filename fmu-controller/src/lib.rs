@@ -23,9 +23,12 @@
 //! that point and of the memory of the previous samples, so the command
 //! outputs declare a direct dependency on the inputs: a master that sets
 //! the inputs at `t_k` and reads the outputs gets the commands for `t_k`
-//! with no delay (`update_outputs`), however often it reads. `fmi2DoStep`
-//! commits that sample (integrators, filters, lap statistics, the last
-//! `s*`) and holds the commands over the step.
+//! with no delay (`update_outputs`), however often it reads. The sample is
+//! computed once per communication point and inputs: `fmi2DoStep` commits
+//! it (integrators, filters, lap statistics, the last `s*`) if the inputs
+//! and parameters are still those it was computed from, and computes it
+//! otherwise; the outputs after the step (the commands for the held inputs
+//! at `t_k + h`) are computed when the master reads them.
 //!
 //! ## Defaults, gains and communication step
 //! Defaults are the reference code's (REFERENCE_KITE.md) except the yaw
@@ -75,7 +78,7 @@ pub struct KiteController {
     /// The sample at the current communication point, not yet committed
     /// (see [`Pending`]). Not part of the FMU state: recomputed on demand.
     #[serde(skip)]
-    pending: Option<Pending>,
+    pending: Pending,
 }
 
 /// A sample taken on a copy of the memory: computed once for the
@@ -84,74 +87,73 @@ pub struct KiteController {
 /// (a master may set inputs or tunable parameters after reading). It
 /// always belongs to the current `core`: committing or resetting the
 /// memory drops it.
-#[derive(Clone)]
+#[derive(Clone, Default)]
 struct Pending {
-    key: Option<Key>,
-    /// The memory after the sample.
-    core: Core,
-    out: Output,
+    /// The memory after the sample, and its outputs.
+    sample: Option<(Core, Output)>,
+    /// What it was computed from ([`sample_key`]).
+    key: Option<Vec<u8>>,
+    /// A spare buffer for the next key (no allocation per sample).
+    spare: Vec<u8>,
 }
-
-/// Capacity of a [`Key`]: the parameters and inputs take ~300 bytes.
-const KEY_BYTES: usize = 512;
 
 /// What a sample depends on besides the memory: the tuning, the inputs and
 /// the time since the last committed sample, as the exact bytes of their
 /// values (postcard: an f64 by its bits, so that 0.0 and -0.0, which can
-/// take different branches of atan2, are different keys).
-#[derive(Clone, PartialEq)]
-struct Key {
-    len: usize,
-    bytes: [u8; KEY_BYTES],
-}
-
-impl Key {
-    /// `None` if it does not fit (then nothing is reused).
-    fn of(p: &Params, i: &Inputs, h: Option<f64>) -> Option<Key> {
-        let mut bytes = [0; KEY_BYTES];
-        let len = postcard::to_slice(&(p, i, h), &mut bytes).ok()?.len();
-        Some(Key { len, bytes })
-    }
+/// take different branches of atan2, are different keys), written into
+/// `buf`. `None` if they cannot be serialised (then nothing is reused).
+fn sample_key(mut buf: Vec<u8>, p: &Params, i: &Inputs, h: Option<f64>) -> Option<Vec<u8>> {
+    buf.clear();
+    postcard::to_extend(&(p, i, h), buf).ok()
 }
 
 impl KiteController {
-    fn surfaces(&self) -> Result<&SurfaceModel, String> {
-        self.surfaces
-            .as_ref()
-            .ok_or_else(|| "surface table not loaded (instance not initialised)".to_string())
-    }
-
-    /// The sample at the current inputs and parameters, `h_prev` after the
-    /// last committed one, on a copy of the memory: the pending one if its
-    /// key matches, else computed and kept as pending.
-    fn sample(&mut self, ctx: &Context) -> Result<&Pending, String> {
+    /// The outputs of the sample at the current inputs and parameters,
+    /// `h_prev` after the last committed one, on a copy of the memory: the
+    /// pending one if its key matches, else computed and kept as pending.
+    fn sample(&mut self, ctx: &Context) -> Result<Output, String> {
         let p = self.vars.params(ctx)?;
         let inputs = self.vars.inputs(ctx);
-        let key = Key::of(&p, &inputs, self.h_prev);
-        let hit =
-            matches!((&self.pending, &key), (Some(pd), Some(k)) if pd.key.as_ref() == Some(k));
-        if !hit {
-            let mut core = self.core.clone();
-            let out = core.sample(&p, self.surfaces()?, &inputs, self.h_prev)?;
-            self.pending = Some(Pending { key, core, out });
+        let pd = &mut self.pending;
+        let mut key = sample_key(std::mem::take(&mut pd.spare), &p, &inputs, self.h_prev);
+        match &pd.sample {
+            Some((_, out)) if key.is_some() && key == pd.key => {
+                pd.spare = key.unwrap_or_default();
+                Ok(*out)
+            }
+            _ => {
+                let surfaces = self.surfaces.as_ref().ok_or_else(|| {
+                    "surface table not loaded (instance not initialised)".to_string()
+                })?;
+                let mut core = self.core.clone();
+                let out = core.sample(&p, surfaces, &inputs, self.h_prev)?;
+                pd.sample = Some((core, out));
+                std::mem::swap(&mut pd.key, &mut key);
+                pd.spare = key.unwrap_or_default();
+                Ok(out)
+            }
         }
-        Ok(self.pending.as_ref().expect("set above"))
     }
 
     /// Write the outputs of the sample at the current inputs.
     fn publish_sample(&mut self, ctx: &mut Context) -> Result<(), String> {
-        let out = self.sample(ctx)?.out;
+        let out = self.sample(ctx)?;
         self.publish(ctx, &out);
         Ok(())
     }
 
     fn publish(&mut self, ctx: &mut Context, out: &Output) {
+        self.log_safe_mode(ctx, out);
+        self.vars.write_outputs(ctx, out);
+    }
+
+    /// Announce the safe command, once per entry into it.
+    fn log_safe_mode(&mut self, ctx: &Context, out: &Output) {
         let input = out.safe.map(|w| w.input().to_string());
         if let Some(why) = out.safe.filter(|_| input != self.safe_logged) {
             ctx.warn(&format!("t = {} s: {}", ctx.time, why.message()));
         }
         self.safe_logged = input;
-        self.vars.write_outputs(ctx, out);
     }
 }
 
@@ -184,7 +186,7 @@ impl Model for KiteController {
             core: Core::default(),
             h_prev: None,
             safe_logged: None,
-            pending: None,
+            pending: Pending::default(),
         }
     }
 
@@ -194,7 +196,7 @@ impl Model for KiteController {
         self.core = Core::default();
         self.h_prev = None;
         self.safe_logged = None;
-        self.pending = None;
+        self.pending.sample = None;
         self.publish_sample(ctx)
     }
 
@@ -205,19 +207,23 @@ impl Model for KiteController {
     fn do_step(&mut self, ctx: &mut Context, _t: f64, h: f64) -> Result<(), StepFailure> {
         let run = |m: &mut Self, ctx: &mut Context| -> Result<(), String> {
             let now = m.sample(ctx)?;
-            let (core, safe) = (now.core.clone(), now.out.safe);
-            // An ignored sample leaves the memory as it was (`core` is that
-            // memory): the next one is `h` further from the last committed
-            // sample.
-            m.h_prev = match safe {
+            m.log_safe_mode(ctx, &now);
+            // Commit: the memory after the sample (after an ignored sample
+            // the memory as it was) ...
+            if let Some((core, _)) = m.pending.sample.take() {
+                m.core = core;
+            }
+            // ... and the next sample is `h` after this one, or after an
+            // ignored one `h` further from the last committed sample.
+            m.h_prev = match now.safe {
                 Some(why) if why.ignored() => m.h_prev.map(|h_prev| h_prev + h),
                 _ => Some(h),
             };
-            m.core = core;
-            m.pending = None;
-            // The commands held over the next step are those of the inputs
-            // held now, until the master sets new ones.
-            m.publish_sample(ctx)
+            // The outputs at t + h are those of the inputs held now until
+            // the master sets new ones: computed when read (once, however
+            // often; a master that sets the inputs first gets those).
+            ctx.defer_outputs();
+            Ok(())
         };
         run(self, ctx).map_err(StepFailure::Error)
     }
