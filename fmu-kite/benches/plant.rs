@@ -1,13 +1,19 @@
 //! Cost of one simulated second of the plant alone (10 ms communication
 //! steps, inputs held), at the default settings and against N and the
 //! integration method. Real-time factor = 1 s / (time per iteration).
+//!
+//! Measured in the thread's CPU time (`CLOCK_THREAD_CPUTIME_ID`), not the
+//! wall clock: on a shared machine the wall clock counts the time the
+//! thread waits for a core (measured: 270 to 980 us per simulated second
+//! at N = 5 in the same run under a load of 4).
+use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use fmi_export::local::Local;
 use fmu_kite::study::reference_table;
 use fmu_kite::{Inputs, KitePlant, Method, Params, Plant, DEFAULT_COMM_STEP};
 use nalgebra::Vector3;
 use std::path::Path;
-use std::time::Instant;
+use std::time::Duration;
 
 /// A plant flying open-loop loops (see `study::OpenLoop`) after 20 s.
 fn flying(links: usize, method: Method, step: f64) -> (Plant, Inputs) {
@@ -30,7 +36,7 @@ fn one_second(plant: &mut Plant, u: &Inputs) {
     }
 }
 
-fn bench(c: &mut Criterion) {
+fn bench(c: &mut Criterion<ThreadCpu>) {
     let mut g = c.benchmark_group("plant_1s");
     let default_step = fmu_kite::DEFAULT_INTERNAL_STEP;
     for links in [1, 2, 5, 10, 20, 27] {
@@ -48,7 +54,7 @@ fn bench(c: &mut Criterion) {
     // 4e-4 s diverges, 2e-4 s runs).
     for (name, method, step) in [
         ("rk4_2e-4", Method::Rk4, 2e-4),
-        ("implicit_euler_2.5e-3", Method::ImplicitEuler, default_step),
+        ("implicit_euler_3.3e-3", Method::ImplicitEuler, default_step),
     ] {
         let (plant, u) = flying(n, method, step);
         g.bench_function(name, |b| {
@@ -88,21 +94,69 @@ fn bench(c: &mut Criterion) {
             k.init(0.0).unwrap();
             let mut out = vec![0.0; outs.len()];
             let mut t = 0.0;
-            let start = Instant::now();
+            let start = thread_cpu();
             for _ in 0..seconds * 100 {
                 k.set_reals(&flow, &values).unwrap();
                 k.step(t, DEFAULT_COMM_STEP).unwrap();
                 k.get_reals(&outs, &mut out).unwrap();
                 t += DEFAULT_COMM_STEP;
             }
-            start.elapsed()
+            thread_cpu() - start
         })
     });
 }
 
+/// Thread CPU time (Linux `clock_gettime`).
+struct ThreadCpu;
+
+#[repr(C)]
+struct Timespec {
+    sec: i64,
+    nsec: i64,
+}
+extern "C" {
+    fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
+}
+const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
+
+fn thread_cpu() -> Duration {
+    let mut ts = Timespec { sec: 0, nsec: 0 };
+    // SAFETY: a valid pointer to a timespec; the clock id exists on Linux.
+    let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    assert_eq!(rc, 0, "clock_gettime(CLOCK_THREAD_CPUTIME_ID)");
+    Duration::new(ts.sec as u64, ts.nsec as u32)
+}
+
+impl Measurement for ThreadCpu {
+    type Intermediate = Duration;
+    type Value = Duration;
+    fn start(&self) -> Duration {
+        thread_cpu()
+    }
+    fn end(&self, start: Duration) -> Duration {
+        thread_cpu() - start
+    }
+    fn add(&self, a: &Duration, b: &Duration) -> Duration {
+        *a + *b
+    }
+    fn zero(&self) -> Duration {
+        Duration::ZERO
+    }
+    fn to_f64(&self, v: &Duration) -> f64 {
+        v.as_nanos() as f64
+    }
+    fn formatter(&self) -> &dyn ValueFormatter {
+        // Nanoseconds, like the wall clock.
+        WallTime.formatter()
+    }
+}
+
 criterion_group! {
     name = benches;
-    config = Criterion::default().sample_size(20).measurement_time(std::time::Duration::from_secs(3));
+    config = Criterion::default()
+        .with_measurement(ThreadCpu)
+        .sample_size(20)
+        .measurement_time(Duration::from_secs(3));
     targets = bench
 }
 criterion_main!(benches);

@@ -5,7 +5,7 @@ use crate::plant::{Inputs, Plant};
 use fmi_export::{
     Context, Declarations, DefaultExperiment, Int, Model, ModelInfo, Real, StepFailure, Str,
 };
-use kite_vehicle::{flow_angles, SurfaceId, SurfaceTable, CONTROL_NAMES};
+use kite_vehicle::{atan2, flow_angles, SurfaceId, SurfaceTable, CONTROL_NAMES};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -296,8 +296,13 @@ impl KitePlant {
         for (s, surf) in veh.surfaces.iter().enumerate() {
             points[1 + s] = x + r * surf.aero_centre;
         }
-        for i in 1..=plant.links() {
-            points[4 + i] = 0.5 * (plant.node(i - 1) + plant.node(i));
+        let n = plant.links();
+        let bridle = x + r * veh.tether_attachment;
+        let mut lower = Vector3::zeros();
+        for i in 1..=n {
+            let upper = if i == n { bridle } else { plant.node(i) };
+            points[4 + i] = 0.5 * (lower + upper);
+            lower = upper;
         }
         for (h, p) in o.query.iter().zip(&points) {
             for k in 0..3 {
@@ -309,16 +314,16 @@ impl KitePlant {
             ctx.v[o.vel[k]] = v[k];
             ctx.v[o.rates[k]] = plant.omega()[k];
         }
-        ctx.v[o.euler[0]] = r[(2, 1)].atan2(r[(2, 2)]);
+        ctx.v[o.euler[0]] = atan2(r[(2, 1)], r[(2, 2)]);
         ctx.v[o.euler[1]] = (-r[(2, 0)]).clamp(-1.0, 1.0).asin();
-        ctx.v[o.euler[2]] = r[(1, 0)].atan2(r[(0, 0)]);
+        ctx.v[o.euler[2]] = atan2(r[(1, 0)], r[(0, 0)]);
         for (h, q) in o.quat.iter().zip(plant.quaternion()) {
             ctx.v[*h] = q;
         }
         ctx.v[o.speed] = v.norm();
-        let b = plant.node(plant.links());
-        ctx.v[o.elevation] = b.z.atan2(b.x.hypot(b.y));
-        ctx.v[o.azimuth] = b.y.atan2(b.x);
+        let b = bridle;
+        ctx.v[o.elevation] = atan2(b.z, (b.x * b.x + b.y * b.y).sqrt());
+        ctx.v[o.azimuth] = atan2(b.y, b.x);
         let site = &plant.params.site;
         ctx.v[o.depth] = site.origin_depth - x.z;
         ctx.v[o.length] = plant.tether_length();

@@ -1,5 +1,6 @@
 //! `atan2` for the angle of attack of every surface at every integrator
-//! stage of the plant (8 per internal step): the platform's libm spends
+//! stage of the plant (8 per internal step) and the angles the plant
+//! reports every communication step: the platform's libm spends
 //! about 140 instructions on it (it rounds correctly, with a slow path),
 //! this one about 40 and a division, at most a few units in the last place
 //! off (test below against `f64::atan2`), far below anything the linear
@@ -61,7 +62,7 @@ fn atan_unit(t: f64) -> f64 {
 /// `y.atan2(x)`, within a few ulp; the signed-zero and non-finite cases
 /// are `f64::atan2`'s.
 #[inline]
-pub(crate) fn atan2(y: f64, x: f64) -> f64 {
+pub fn atan2(y: f64, x: f64) -> f64 {
     let (ax, ay) = (x.abs(), y.abs());
     let (num, den) = if ay > ax { (ax, ay) } else { (ay, ax) };
     // Also false for NaN and for infinite den.

@@ -2,6 +2,7 @@
 //! flow (crate doc), summed into a force and a moment about the CM, and
 //! their linearisation in the deflections (paper eq. 21).
 
+use crate::angle::atan2;
 use crate::table::SurfaceTable;
 use crate::vehicle::{SurfaceId, Vehicle};
 use nalgebra::{Matrix3, Vector3};
@@ -74,7 +75,7 @@ pub fn flow_angles(v_app_body: &Vector3<f64>) -> (f64, f64) {
         return (0.0, 0.0);
     }
     (
-        v_app_body.z.atan2(v_app_body.x),
+        atan2(v_app_body.z, v_app_body.x),
         (v_app_body.y / speed).clamp(-1.0, 1.0).asin(),
     )
 }
@@ -120,7 +121,7 @@ fn flow_geometry(v: &Vehicle, ax: &SurfaceAxes, v_app: &Vector3<f64>) -> Option<
     let lift = v_app.cross(&span);
     let lift_norm = lift.norm();
     Some(FlowGeometry {
-        alpha: crate::angle::atan2(v_app.dot(&normal), v_app.x),
+        alpha: atan2(v_app.dot(&normal), v_app.x),
         speed,
         q: 0.5 * v.fluid_density * speed2,
         lift,

@@ -64,6 +64,7 @@ mod hydro;
 mod table;
 mod vehicle;
 
+pub use angle::atan2;
 pub use hydro::{
     control_increments, flow_angles, hydro_loads, moment_linearization, surface_axes, surface_load,
     surface_loads, surface_loads_at, surface_loads_with_axes, Linearization, Loads, SurfaceAxes,
