@@ -22,23 +22,33 @@ pub type V3 = Vector3<f64>;
 pub struct SphereFrame {
     /// |x|, m.
     pub radius: f64,
-    pub azimuth: f64,
-    pub elevation: f64,
     pub u_r: V3,
     pub u_lambda: V3,
     pub u_phi: V3,
 }
 
 impl SphereFrame {
-    /// Frame at `x`; `None` at the origin, where it is undefined.
+    /// Frame at `x`; `None` at the origin, where it is undefined. Built
+    /// from the components (no trigonometry): `u_r = x / |x|`, `u_lambda =
+    /// (-y, x, 0) / rho`, `u_phi = u_r x u_lambda` with `rho = hypot(x, y)`;
+    /// on the vertical axis (`rho = 0`) at azimuth 0, like `atan2(0, 0)`.
     pub fn at(x: &V3) -> Option<SphereFrame> {
         let radius = x.norm();
         if !(radius > 0.0) || !radius.is_finite() {
             return None;
         }
-        let azimuth = x.y.atan2(x.x);
-        let elevation = x.z.atan2(x.x.hypot(x.y));
-        Some(Self::from_angles(radius, azimuth, elevation))
+        let rho = x.x.hypot(x.y);
+        if !(rho > 0.0) {
+            return Some(Self::from_angles(radius, 0.0, x.z.atan2(0.0)));
+        }
+        let (cl, sl) = (x.x / rho, x.y / rho);
+        let (cp, sp) = (rho / radius, x.z / radius);
+        Some(SphereFrame {
+            radius,
+            u_r: x / radius,
+            u_lambda: V3::new(-sl, cl, 0.0),
+            u_phi: V3::new(-cl * sp, -sl * sp, cp),
+        })
     }
 
     /// Frame at the point of spherical angles (`lambda`, `phi`).
@@ -47,12 +57,20 @@ impl SphereFrame {
         let (sp, cp) = phi.sin_cos();
         SphereFrame {
             radius,
-            azimuth: lambda,
-            elevation: phi,
             u_r: V3::new(cl * cp, sl * cp, sp),
             u_lambda: V3::new(-sl, cl, 0.0),
             u_phi: V3::new(-cl * sp, -sl * sp, cp),
         }
+    }
+
+    /// Azimuth `lambda = atan2(y, x)`, rad.
+    pub fn azimuth(&self) -> f64 {
+        self.u_r.y.atan2(self.u_r.x)
+    }
+
+    /// Elevation `phi = atan2(z, hypot(x, y))`, rad.
+    pub fn elevation(&self) -> f64 {
+        self.u_r.z.atan2(self.u_r.x.hypot(self.u_r.y))
     }
 
     /// Component of `v` in the tangent plane.
@@ -131,11 +149,20 @@ mod tests {
         // and phi (normalised).
         let e = 1e-6;
         let p = |l: f64, ph: f64| SphereFrame::from_angles(1.0, l, ph).u_r;
-        let dl = (p(f.azimuth + e, f.elevation) - p(f.azimuth - e, f.elevation)) / (2.0 * e);
-        let dp = (p(f.azimuth, f.elevation + e) - p(f.azimuth, f.elevation - e)) / (2.0 * e);
+        let (az, el) = (f.azimuth(), f.elevation());
+        let dl = (p(az + e, el) - p(az - e, el)) / (2.0 * e);
+        let dp = (p(az, el + e) - p(az, el - e)) / (2.0 * e);
         assert!((dl.normalize() - f.u_lambda).norm() < 1e-8);
         assert!((dp.normalize() - f.u_phi).norm() < 1e-8);
         assert!(SphereFrame::at(&V3::zeros()).is_none());
+        // The frame of the components is the frame of the angles.
+        let g = SphereFrame::from_angles(f.radius, az, el);
+        for (a, b) in [(f.u_r, g.u_r), (f.u_lambda, g.u_lambda), (f.u_phi, g.u_phi)] {
+            assert!((a - b).norm() < 1e-15);
+        }
+        // On the vertical axis: azimuth 0.
+        let up = SphereFrame::at(&V3::new(0.0, 0.0, 2.0)).unwrap();
+        assert_eq!(up, SphereFrame::from_angles(2.0, 0.0, PI / 2.0));
     }
 
     #[test]

@@ -364,8 +364,9 @@ pub fn follow(
 ) -> PathCommand {
     let (s, angle_error, relocated) = closest_point(p, x, velocity, last);
     let r = frame.radius;
-    let p_par = p.shape.tangent(s, r).normalize();
-    let towards = frame.tangential(&(p.shape.point(s, r) - x));
+    let gamma = p.shape.jet(s);
+    let p_par = gamma.dg.normalize();
+    let towards = frame.tangential(&(r * gamma.g - x));
     // On the path the perpendicular direction is undefined, and its weight
     // in eq. 17 is zero anyway.
     let p_perp = if towards.norm() > 1e-9 * r {
@@ -410,13 +411,13 @@ mod tests {
         let f = |s: f64| SphereFrame::at(&p.direction(s)).unwrap();
         // Crossing point at s = 0 and 0.5, lobe ends at 0.25 and 0.75.
         for s in [0.0, 0.5] {
-            assert!((f(s).azimuth - 0.1).abs() < 1e-12 && (f(s).elevation - 0.3).abs() < 1e-12);
+            assert!((f(s).azimuth() - 0.1).abs() < 1e-12 && (f(s).elevation() - 0.3).abs() < 1e-12);
         }
-        let ends = [f(0.25).azimuth - 0.1, f(0.75).azimuth - 0.1];
+        let ends = [f(0.25).azimuth() - 0.1, f(0.75).azimuth() - 0.1];
         assert!((ends[0].abs() - 0.8).abs() < 1e-12 && (ends[0] + ends[1]).abs() < 1e-12);
         // Elevation extent: k sin cos / (1 + k cos^2), max over st.
         let max_phi = (0..10_000)
-            .map(|i| f(i as f64 / 10_000.0).elevation - 0.3)
+            .map(|i| f(i as f64 / 10_000.0).elevation() - 0.3)
             .fold(0.0, f64::max);
         assert!((max_phi - 0.1118).abs() < 1e-3, "{max_phi}");
     }
