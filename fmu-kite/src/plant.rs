@@ -469,7 +469,9 @@ impl Plant {
             *f = f.map(|c| c * inv_node);
         }
         dv[n - 1] = arr3(&(f_kite * (1.0 / self.body_mass(n, &lc))));
-        dx.copy_from_slice(v);
+        for (d, v) in dx.iter_mut().zip(v) {
+            *d = *v;
+        }
 
         // Rigid-body rotation.
         let (qw, qx, qy, qz) = (rest[0], rest[1], rest[2], rest[3]);
@@ -625,7 +627,10 @@ impl Plant {
         let p = &w.products;
         let (rx, rv, r_rest) = split(r, n);
         let (kx, kv, k_rest) = split_mut(k, n);
-        k_rest.copy_from_slice(r_rest);
+        // Quaternion, length and spool speed (fixed-size copies: no memcpy
+        // call for nine numbers).
+        k_rest[..4].copy_from_slice(&r_rest[..4]);
+        k_rest[7..9].copy_from_slice(&r_rest[7..9]);
         let rw = Vector3::new(r_rest[4], r_rest[5], r_rest[6]);
         // Body j (1-based) has the right-hand side m_j rv_j - (t_j -
         // t_{j+1}), t_i = gh S_i (rx_i - rx_{i-1}) the spring term of link
