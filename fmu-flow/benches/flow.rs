@@ -23,7 +23,7 @@
 //!
 //! `cargo bench -p fmu-flow --bench flow`
 use criterion::measurement::{Measurement, ValueFormatter, WallTime};
-use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{black_box, criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion};
 use fmi_export::local::Local;
 use fmi_export::Kind;
 use fmu_flow::field::{Field, Scratch};
@@ -182,18 +182,23 @@ fn fmu_step<M: Measurement + 'static>(c: &mut Criterion<M>, pre: &str) {
     };
     let (query, flow) = (vrs("query", ["x", "y", "z"]), vrs("flow", ["u", "v", "w"]));
     let h = 0.01;
-    // One minute of points, replayed (the field is evaluated at new times).
-    let points: Vec<_> = (0..6000).map(|k| msr125_points(k as f64 * h)).collect();
     let mut out = [0.0; 3 * N_QUERY];
-    let mut k = 0usize;
+    let mut k = 0u64;
     c.bench_function(&format!("{pre}/fmu_step/msr-125"), |b| {
-        b.iter(|| {
-            f.set_reals(&query, &points[k % points.len()]).unwrap();
-            f.get_reals(&flow, &mut out).unwrap();
-            f.step(k as f64 * h, h).unwrap();
-            black_box(&out);
-            k += 1;
-        })
+        b.iter_batched_ref(
+            // The points of step k, untimed (the master's buffer).
+            || {
+                k += 1;
+                (k - 1, msr125_points((k - 1) as f64 * h))
+            },
+            |(k, points)| {
+                f.set_reals(&query, &points[..]).unwrap();
+                f.get_reals(&flow, &mut out).unwrap();
+                f.step(*k as f64 * h, h).unwrap();
+                black_box(&out);
+            },
+            BatchSize::SmallInput,
+        )
     });
 }
 

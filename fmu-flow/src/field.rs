@@ -143,7 +143,12 @@ impl Field {
 
 /// `out += U (u' e + v' (z x e) + w' z)` with e the mean flow direction.
 fn add_fluctuation(out: &mut [f64; 3], mean: [f64; 2], f: [f64; 3]) {
-    let speed = libm::hypot(mean[0], mean[1]);
+    // hypot(u, 0) is |u| exactly: skip the call for the usual mean along x.
+    let speed = if mean[1] == 0.0 {
+        mean[0].abs()
+    } else {
+        libm::hypot(mean[0], mean[1])
+    };
     if speed == 0.0 {
         return;
     }

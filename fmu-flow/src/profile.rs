@@ -77,6 +77,31 @@ pub struct ProfileTable {
     depth: Vec<f64>,
     /// Velocity of each valid bin.
     vel: Vec<Horizontal>,
+    /// `p1` of the last [`ProfileTable::slice`], tried first.
+    #[serde(skip)]
+    hint: Hint,
+}
+
+/// A search hint: simulation time moves forward in small steps, so the
+/// profile interval of the last look-up nearly always holds the next time.
+/// It only saves the binary search; the result never depends on it. Atomic
+/// (relaxed) so that a shared table stays `Sync`.
+#[derive(Debug, Default)]
+struct Hint(std::sync::atomic::AtomicUsize);
+
+impl Clone for Hint {
+    fn clone(&self) -> Self {
+        Hint(self.get().into())
+    }
+}
+
+impl Hint {
+    fn get(&self) -> usize {
+        self.0.load(std::sync::atomic::Ordering::Relaxed)
+    }
+    fn set(&self, i: usize) {
+        self.0.store(i, std::sync::atomic::Ordering::Relaxed)
+    }
 }
 
 /// The low-frequency profile.
@@ -149,10 +174,14 @@ impl ProfileTable {
             ));
         }
         // First profile strictly after `time`, kept inside 1..len-1.
-        let p1 = self
-            .times
-            .partition_point(|&x| x <= time)
-            .clamp(1, self.times.len() - 1);
+        let last = self.times.len() - 1;
+        let h = self.hint.get();
+        let p1 = if (1..=last).contains(&h) && self.times[h - 1] <= time && time < self.times[h] {
+            h
+        } else {
+            self.times.partition_point(|&x| x <= time).clamp(1, last)
+        };
+        self.hint.set(p1);
         let p0 = p1 - 1;
         let w = (time - self.times[p0]) / (self.times[p1] - self.times[p0]);
         Ok(TimeSlice { p0, p1, w })
@@ -206,6 +235,7 @@ impl ProfileTable {
             start: vec![0],
             depth: Vec::new(),
             vel: Vec::new(),
+            hint: Hint::default(),
         };
         let mut header_seen = false;
         // Line of the first row of the current profile, for messages.

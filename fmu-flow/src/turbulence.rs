@@ -155,28 +155,40 @@ impl Turbulence {
     /// `[sin(2 pi f_k t), cos(2 pi f_k t)]` for every line, interleaved, into
     /// `out` (length `2 * lines`).
     ///
-    /// Every [`PHASOR_BLOCK`]-th line gets a direct `libm::sincos`; the lines
-    /// after it are rotated on by `exp(i 2 pi df t)` (the lines are `df`
-    /// apart), one complex product each instead of a sine and a cosine. Both
-    /// phases are reduced to one period before the sine so that large times
-    /// keep their accuracy. The rotation recurs over lines at one fixed t,
-    /// never over time, so the result is a function of t alone: the same bits
-    /// for every master and step size. Each product adds a few roundings to
-    /// the pair, so after up to 15 rotations the pairs are within ~1e-14 of
-    /// the direct sines, plus the rounding of `f t` itself, which limits the
-    /// direct sines as much (tested; the field's values are ~0.1 m/s).
+    /// Every [`PHASOR_BLOCK`]-th line gets a direct `libm::sincos`; the other
+    /// lines of its block are rotated from it by powers of `r = exp(i 2 pi df
+    /// t)` (the lines are `df` apart): lines 1-3 of the block by `r`, `r^2`,
+    /// `r^3` in turn, then four independent chains (lines j, j + 4, j + 8,
+    /// j + 12) by `r^4`, one complex product per line instead of a sine and a
+    /// cosine, without one long chain of dependent products. Both phases are
+    /// reduced to one period before the sine so that large times keep their
+    /// accuracy. The rotation recurs over lines at one fixed t, never over
+    /// time, so the result is a function of t alone: the same bits for every
+    /// master and step size. A line is at most 6 products (and `r^4` two
+    /// squarings) from its direct sine, each a few roundings: the pairs are
+    /// within ~1e-14 of direct sines, plus the rounding of `f t` itself,
+    /// which limits the direct sines as much (tested; the field's values are
+    /// ~0.1 m/s).
     pub fn phasors(&self, t: f64, out: &mut [f64]) {
         let turn = |f: f64| {
             let cycles = f * t;
-            libm::sincos(TAU * (cycles - cycles.floor()))
+            let (s, c) = libm::sincos(TAU * (cycles - cycles.floor()));
+            Rot { c, s }
         };
-        let (ds, dc) = turn(self.df);
+        let r = turn(self.df);
+        let r2 = r.then(r);
+        let r4 = r2.then(r2);
         for (block, pairs) in out.chunks_mut(2 * PHASOR_BLOCK).enumerate() {
-            let (mut s, mut c) = turn(self.freqs[block * PHASOR_BLOCK]);
-            for pair in pairs.chunks_exact_mut(2) {
-                pair[0] = s;
-                pair[1] = c;
-                (s, c) = (s * dc + c * ds, c * dc - s * ds);
+            let z0 = turn(self.freqs[block * PHASOR_BLOCK]);
+            let z1 = z0.then(r);
+            let z2 = z1.then(r);
+            let mut z = [z0, z1, z2, z2.then(r)];
+            for quad in pairs.chunks_mut(8) {
+                for (pair, zj) in quad.chunks_exact_mut(2).zip(z.iter_mut()) {
+                    pair[0] = zj.s;
+                    pair[1] = zj.c;
+                    *zj = zj.then(r4);
+                }
             }
         }
     }
@@ -383,6 +395,23 @@ fn store_line(
 /// Lines per direct sine in [`Turbulence::phasors`].
 pub const PHASOR_BLOCK: usize = 16;
 
+/// A rotation `c + i s` (a unit complex number).
+#[derive(Clone, Copy)]
+struct Rot {
+    c: f64,
+    s: f64,
+}
+
+impl Rot {
+    /// This rotation followed by `r` (the complex product).
+    fn then(self, r: Rot) -> Rot {
+        Rot {
+            c: self.c * r.c - self.s * r.s,
+            s: self.s * r.c + self.c * r.s,
+        }
+    }
+}
+
 /// Partial sums per dot product in [`dot3`].
 const LANES: usize = 8;
 
@@ -452,12 +481,24 @@ unsafe fn dot3_avx(a: [&[f64]; 3], b: &[f64]) -> [f64; 3] {
             acc[1] = _mm256_add_pd(acc[1], _mm256_mul_pd(x1, p1));
         }
     }
-    let mut s = [[0.0; LANES]; 3];
-    for (sm, acc) in s.iter_mut().zip(&acc) {
-        _mm256_storeu_pd(sm.as_mut_ptr(), acc[0]);
-        _mm256_storeu_pd(sm.as_mut_ptr().add(4), acc[1]);
+    // [finish]'s reduction in registers: hadd gives (s0+s1, s4+s5, s2+s3,
+    // s6+s7); adding its halves gives (s0+s1)+(s2+s3) and (s4+s5)+(s6+s7).
+    let n = chunks * LANES;
+    let mut out = [0.0; 3];
+    for ((o, acc), am) in out.iter_mut().zip(&acc).zip(&a) {
+        let pairs = _mm256_hadd_pd(acc[0], acc[1]);
+        let quads = _mm_add_pd(
+            _mm256_castpd256_pd128(pairs),
+            _mm256_extractf128_pd(pairs, 1),
+        );
+        let halves = [
+            _mm_cvtsd_f64(quads),
+            _mm_cvtsd_f64(_mm_unpackhi_pd(quads, quads)),
+        ];
+        let tail = am[n..].iter().zip(&b[n..]).fold(0.0, |r, (x, y)| r + x * y);
+        *o = (halves[0] + halves[1]) + tail;
     }
-    finish(s, a, b)
+    out
 }
 
 #[cfg(test)]
