@@ -22,9 +22,10 @@ elevation), <code>u_r = u_lambda x u_phi</code> outward.</p>
 <code>phi = phi0 + (a/b)^2 sin(st) cos(st)/(1 + (a/b)^2 cos^2 st)</code>, <code>st = 2 pi s</code>
 for <code>path.mean_elevation &lt; 0</code>, else <code>2 pi (1 - s)</code>; <code>s</code> in [0, 1),
 one lap per unit, flown towards increasing <code>s</code>. <code>s*</code> (eq. 16) minimises the angle
-between the kite and <code>Gamma(s)</code>: sampled then golden-section search over
-<code>path.search_window</code> around the previous <code>s*</code> (so that the kite keeps its branch
-at the crossing), global search at the start and whenever that angle exceeds
+between the kite and <code>Gamma(s)</code>: Newton's iteration on the cosine of that angle started
+at the previous <code>s*</code> and kept within &plusmn;0.01 of it (so that the kite keeps its branch
+at the crossing), falling back to a golden-section search on that bracket and a sampled search over
+<code>path.search_window</code>; global search at the start and whenever that angle exceeds
 <code>path.relocate_angle</code>. <code>v_des = (1 - w) p_par + w p_perp</code>, <code>w =
 min(alpha, alpha0)/alpha0</code> (eq. 14, 15, 17); its velocity angle (eq. 18) is
 <code>path.gamma_des</code>.</li>
