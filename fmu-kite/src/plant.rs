@@ -675,7 +675,7 @@ impl Plant {
     ///
     /// Returns whether the step is accepted: the new state is finite and,
     /// for ROS2, its local error estimate is within the tolerances (see
-    /// [`Plant::error_estimate`]).
+    /// `Plant::error_estimate`).
     pub fn substep(&mut self, u: &Inputs, h: f64, refresh: bool) -> Result<bool, String> {
         self.ensure_work();
         let size = self.y.len();

@@ -11,13 +11,13 @@
 //! Inc. business. Permission to use, copy, modify, and distribute this
 //! software is freely granted, provided that this notice is preserved.").
 
-use std::f64::consts::{FRAC_PI_2, PI};
+// The coefficients are quoted with fdlibm's digits.
+#![allow(clippy::excessive_precision)]
+
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
 /// atan(0.5) and atan(1), split into a double and its remainder.
-const ATAN_HI: [f64; 2] = [
-    4.636_476_090_008_060_935_15e-1,
-    7.853_981_633_974_482_789_99e-1,
-];
+const ATAN_HI: [f64; 2] = [4.636_476_090_008_060_935_15e-1, FRAC_PI_4];
 const ATAN_LO: [f64; 2] = [
     2.269_877_745_296_168_709_24e-17,
     3.061_616_997_868_383_017_93e-17,

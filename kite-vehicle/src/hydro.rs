@@ -110,8 +110,7 @@ pub fn surface_axes(v: &Vehicle) -> [SurfaceAxes; 4] {
 #[inline]
 fn flow_geometry(v: &Vehicle, ax: &SurfaceAxes, v_app: &Vector3<f64>) -> Option<FlowGeometry> {
     let speed2 = v_app.norm_squared();
-    // Also false for NaN.
-    if !(speed2 > MIN_SPEED * MIN_SPEED) {
+    if speed2.is_nan() || speed2 <= MIN_SPEED * MIN_SPEED {
         return None;
     }
     // The speed, the lift direction and alpha are computed independently
