@@ -39,20 +39,25 @@ def points(t, a, b, phi0, radius=1.0, rapp_form=False):
     )
 
 
-def turn_radius(a, b, phi0, radius, n=20000, rapp_form=False):
-    """Radius of geodesic curvature 1/|kappa_g| (m) at n points of one lap.
+def geodesic_turn_radius(r):
+    """1/|kappa_g| (m) at each point of a closed curve on a sphere centred at
+    the origin, sampled at n equally spaced parameter values (rows of r).
 
     Derivatives by central differences on the periodic parameter (error
-    O((2 pi / n)^2), far below a millimetre here). Returns (t, R)."""
-    t = np.linspace(0.0, 2.0 * np.pi, n, endpoint=False)
-    h = 2.0 * np.pi / n
-    r = points(t, a, b, phi0, radius, rapp_form)
+    O((2 pi / n)^2)); kappa_g does not depend on the parametrisation."""
+    h = 2.0 * np.pi / len(r)
     d1 = (np.roll(r, -1, axis=0) - np.roll(r, 1, axis=0)) / (2.0 * h)
     d2 = (np.roll(r, -1, axis=0) - 2.0 * r + np.roll(r, 1, axis=0)) / h**2
     nrm = r / np.linalg.norm(r, axis=1, keepdims=True)
     kg = np.einsum("ij,ij->i", np.cross(d1, d2), nrm) / np.linalg.norm(d1, axis=1) ** 3
     with np.errstate(divide="ignore"):
-        return t, 1.0 / np.abs(kg)
+        return 1.0 / np.abs(kg)
+
+
+def turn_radius(a, b, phi0, radius, n=20000, rapp_form=False):
+    """The path's turn radius (m) at n points of one lap. Returns (t, R)."""
+    t = np.linspace(0.0, 2.0 * np.pi, n, endpoint=False)
+    return t, geodesic_turn_radius(points(t, a, b, phi0, radius, rapp_form))
 
 
 def min_turn_radius(a, b, phi0, radius, rapp_form=False):

@@ -214,3 +214,25 @@ def test_table2_runs_the_paper_and_the_converged_model(tmp_path):
         _, rows = read_csv(out / name)
         flow = {f"{r[0]},{r[1]}": float(r[2]) for r in rows}
         assert abs(flow["const-msr,125"] - flow["msr,125"]) < 1e-9
+
+
+def test_50m_cases_fly_to_the_end_in_the_papers_model(tmp_path):
+    """msr-50 and adcp-50 (scenario files as written: the paper's model)
+    fly the whole 1200 s; with the paper's settings they stopped in the
+    launch lap (34.9 s at the surface, 36.4 s at the seabed), and with only
+    one of the two 50 m settings msr-50 stops later (151 s) or still early
+    (88 s; kitesim/README.md, "Table 2"). A full run each (about 5 s)
+    rather than a short one, since a kite lost late ends the run too."""
+    runs = {name: subprocess.Popen(
+                [str(KITESIM), "run", name, "--out", str(tmp_path / name), "--no-plots",
+                 "--interval", "1"],
+                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                env={**os.environ, "KITE_FMU_DIR": str(FMU_DIR)})
+            for name in ("msr-50", "adcp-50")}
+    for name, p in runs.items():
+        _, err = p.communicate()
+        summary = json.loads((tmp_path / name / "summary.json").read_text())
+        assert p.returncode == 0 and summary["status"] == "completed", (name, err)
+        assert summary["end_time"] == summary["stop_time"] == 1200.0
+        # Laps of 44-48 s: about 25 flown, none lost to the statistics.
+        assert summary["laps"] >= 20, summary["laps"]
