@@ -94,6 +94,11 @@ if __name__ == "__main__":
     for L in (50.0, 125.0, 200.0):
         print(f"paper path a=0.8 b=1.6 at L={L:5.0f} m: R_min = {min_turn_radius(0.8, 1.6, 0.3, L):6.3f} m")
     print("extent (half-width, half-height) rad:", extent(0.8, 1.6, 0.3))
+    r125 = min_turn_radius(0.8, 1.6, 0.3, 125.0)
+    b = b_for_radius(0.8, 0.3, 50.0, r125)
+    print(f"a=0.8 with the 125 m radius at 50 m: b = {b:.4f}, extent {extent(0.8, b, 0.3)}")
+    print("a=0.5 b=0.845 at 50 m: R_min", min_turn_radius(0.5, 0.845, 0.3, 50.0),
+          "extent", extent(0.5, 0.845, 0.3))
     print("Rapp reading (lambda = b sin t / D, phi = a sin t cos t / D):",
           "extent", extent(0.8, 1.6, 0.3, rapp_form=True),
           "R_min at 50 m", min_turn_radius(0.8, 1.6, 0.3, 50.0, rapp_form=True))

@@ -3,7 +3,7 @@ scenarios/msr-50.toml, adcp-50.toml and kitesim/README.md ("Table 2")."""
 import numpy as np
 import pytest
 
-from lemniscate import (extent, flat_lobe_end_radius, geodesic_turn_radius, min_turn_radius,
+from lemniscate import (b_for_radius, extent, flat_lobe_end_radius, geodesic_turn_radius, min_turn_radius,
                         turn_radius)
 
 
@@ -44,3 +44,13 @@ def test_rapp_reading_of_table_1_sweeps_past_the_cross_flow_plane():
     # +-pi/2, where the kite would fly against the flow.
     half_width, _ = extent(0.8, 1.6, 0.3, rapp_form=True)
     assert half_width > np.pi / 2
+
+
+def test_b_giving_the_125m_radius_at_50m():
+    # The lobe-radius criterion with a = 0.8 held: b = 1.20, a taller path
+    # (half-height 0.185 rad against 0.112), as quoted in kitesim/README.md.
+    target = min_turn_radius(0.8, 1.6, 0.3, 125.0)
+    b = b_for_radius(0.8, 0.3, 50.0, target)
+    assert b == pytest.approx(1.1994, abs=1e-3)
+    assert min_turn_radius(0.8, b, 0.3, 50.0) == pytest.approx(target, rel=1e-6)
+    assert extent(0.8, b, 0.3)[1] == pytest.approx(0.185, abs=1e-3)
