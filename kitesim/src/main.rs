@@ -152,9 +152,10 @@ fn dispatch(cmd: Command) -> Result<ExitCode, String> {
             let t = &f.summary["timing"];
             say!("{}: {}", p.scenario.name, run::describe(&f));
             say!(
-                "  {} steps of {} s in {:.3} s: {:.0}x real time, {:.2} us/step, master share {:.1} %",
+                "  {} steps of {} s in {:.3} s: {:.0}x real time, {:.2} us/step, master share {:.1} % (recording {:.1} %)",
                 t["steps"], p.settings.step, t["wall_s"].as_f64().unwrap_or(0.0), t["real_time_factor"].as_f64().unwrap_or(0.0),
-                t["us_per_step"].as_f64().unwrap_or(0.0), 100.0 * t["master_share"].as_f64().unwrap_or(0.0)
+                t["us_per_step"].as_f64().unwrap_or(0.0), 100.0 * t["master_share"].as_f64().unwrap_or(0.0),
+                100.0 * t["recording_share"].as_f64().unwrap_or(0.0)
             );
             say!("  results in {}", out.display());
             Ok(match f.outcome {

@@ -280,6 +280,9 @@ fn summary_json(
             "fmu_s": fmu_s,
             "recording_s": r.timing.observer.as_secs_f64(),
             "master_share": r.timing.master_share(),
+            // The part of master_share spent writing results.csv rows and
+            // series (set by output_interval), apart from the coupling.
+            "recording_share": if wall > 0.0 { r.timing.observer.as_secs_f64() / wall } else { 0.0 },
         },
     })
 }

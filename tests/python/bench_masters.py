@@ -28,7 +28,7 @@ def main():
     t = s["timing"]
     print(f"kitesim {scenario}: {t['steps']} steps of {s['step']} s, wall {t['wall_s']:.3f} s, "
           f"{t['real_time_factor']:.0f}x real time, {t['us_per_step']:.2f} us/step, "
-          f"master share {100 * t['master_share']:.2f} %, in FMUs {t['fmu_s']}")
+          f"master share {100 * t['master_share']:.2f} % (recording {100 * t.get('recording_share', 0):.2f} %), in FMUs {t['fmu_s']}")
     fmus = [(role, f["path"]) for role, f in s["fmus"].items()]
     times, _, wall = System(fmus, s["parameters"]).run(fmpy_stop, s["step"], [])
     steps = len(times) - 1
