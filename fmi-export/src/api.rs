@@ -368,7 +368,7 @@ fn check_set<M: Model>(
     let decl = &*inst.decl;
     let fine = vrs.iter().enumerate().all(|(i, &vr)| {
         decl.access(vr).is_some_and(|a| {
-            a.kind == kind && a.settable_in(phase) && value(i).map_or(true, |x| a.accepts(x))
+            a.kind == kind && a.settable_in(phase) && value(i).into_iter().all(|x| a.accepts(x))
         })
     });
     if fine {
