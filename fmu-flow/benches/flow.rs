@@ -14,7 +14,8 @@
 //!   C ABI); target <= 2 us per step. The points follow the plant's layout at
 //!   N = 5 links: centre of mass, 4 surface aerodynamic centres, 5 link
 //!   midpoints, the centre of mass again in the 22 unused slots, on a kite
-//!   flying a figure-8 at 125 m.
+//!   flying a figure-8 at 125 m. `cpu/fmu_step_cold/msr-125`: the same
+//!   step with the caches flushed before it.
 //!
 //! Each benchmark runs twice: `wall/...` (wall-clock time) and `cpu/...`
 //! (the thread's CPU time, `CLOCK_THREAD_CPUTIME_ID`): on a shared machine
@@ -163,7 +164,9 @@ fn msr125_points(t: f64) -> [f64; 3 * N_QUERY] {
     flat
 }
 
-fn fmu_step<M: Measurement + 'static>(c: &mut Criterion<M>, pre: &str) {
+/// An instance with msr-125's flow parameters, initialised at t = 0, and
+/// the value references of `query[..]` and `flow[..]`.
+fn msr125_instance() -> (Local<OceanFlow>, Vec<u32>, Vec<u32>) {
     let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("../data/flow");
     let mut f = Local::<OceanFlow>::new("flow", Some(&data));
     // The flow parameters of scenarios/msr-125.toml.
@@ -181,6 +184,11 @@ fn fmu_step<M: Measurement + 'static>(c: &mut Criterion<M>, pre: &str) {
             .collect()
     };
     let (query, flow) = (vrs("query", ["x", "y", "z"]), vrs("flow", ["u", "v", "w"]));
+    (f, query, flow)
+}
+
+fn fmu_step<M: Measurement + 'static>(c: &mut Criterion<M>, pre: &str) {
+    let (mut f, query, flow) = msr125_instance();
     let h = 0.01;
     let mut out = [0.0; 3 * N_QUERY];
     let mut k = 0u64;
@@ -275,10 +283,52 @@ fn wall(c: &mut Criterion) {
     all(c, "wall");
 }
 
+/// `cpu/fmu_step_cold/msr-125`: the step of `fmu_step` with the caches
+/// flushed before it (an 8 MiB write, untimed), as in a master where the
+/// plant and the controller run between two calls of the flow. Thread CPU
+/// time of the step alone, less the cost of reading the clock.
+fn fmu_step_cold(c: &mut Criterion<ThreadCpu>) {
+    let (mut f, query, flow) = msr125_instance();
+    let h = 0.01;
+    let mut out = [0.0; 3 * N_QUERY];
+    let mut junk = vec![0u8; 8 << 20];
+    let clock = (0..1000)
+        .map(|_| {
+            let t0 = thread_cpu_ns();
+            thread_cpu_ns() - t0
+        })
+        .min()
+        .unwrap();
+    let mut k = 0u64;
+    let mut g = c.benchmark_group("cpu/fmu_step_cold");
+    g.sample_size(20);
+    g.bench_function("msr-125", |b| {
+        b.iter_custom(|iters| {
+            let mut total = 0;
+            for _ in 0..iters {
+                junk.iter_mut()
+                    .step_by(64)
+                    .for_each(|x| *x = x.wrapping_add(1));
+                let points = msr125_points(k as f64 * h);
+                let t0 = thread_cpu_ns();
+                f.set_reals(&query, &points).unwrap();
+                f.get_reals(&flow, &mut out).unwrap();
+                f.step(k as f64 * h, h).unwrap();
+                total += (thread_cpu_ns() - t0).saturating_sub(clock);
+                black_box(&out);
+                k += 1;
+            }
+            total
+        })
+    });
+    g.finish();
+}
+
 fn cpu(_: &mut Criterion) {
     let mut c = Criterion::default()
         .configure_from_args()
         .with_measurement(ThreadCpu);
+    fmu_step_cold(&mut c);
     all(&mut c, "cpu");
 }
 
