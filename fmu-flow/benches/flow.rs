@@ -23,7 +23,8 @@
 //! one core.
 //!
 //! `cargo bench -p fmu-flow --bench flow`
-use criterion::measurement::{Measurement, ValueFormatter, WallTime};
+use bench_clock::{thread_cpu, ThreadCpu};
+use criterion::measurement::Measurement;
 use criterion::{black_box, criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion};
 use fmi_export::local::Local;
 use fmi_export::Kind;
@@ -234,51 +235,6 @@ fn setup<M: Measurement + 'static>(c: &mut Criterion<M>, pre: &str) {
     g.finish();
 }
 
-/// Thread CPU time in nanoseconds (Linux `clock_gettime`).
-struct ThreadCpu;
-
-#[repr(C)]
-struct Timespec {
-    sec: i64,
-    nsec: i64,
-}
-extern "C" {
-    fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
-}
-const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
-
-fn thread_cpu_ns() -> u64 {
-    let mut ts = Timespec { sec: 0, nsec: 0 };
-    // SAFETY: a valid pointer to a timespec; the clock id exists on Linux.
-    let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
-    assert_eq!(rc, 0, "clock_gettime(CLOCK_THREAD_CPUTIME_ID)");
-    ts.sec as u64 * 1_000_000_000 + ts.nsec as u64
-}
-
-impl Measurement for ThreadCpu {
-    type Intermediate = u64;
-    type Value = u64;
-    fn start(&self) -> u64 {
-        thread_cpu_ns()
-    }
-    fn end(&self, start: u64) -> u64 {
-        thread_cpu_ns() - start
-    }
-    fn add(&self, a: &u64, b: &u64) -> u64 {
-        a + b
-    }
-    fn zero(&self) -> u64 {
-        0
-    }
-    fn to_f64(&self, v: &u64) -> f64 {
-        *v as f64
-    }
-    fn formatter(&self) -> &dyn ValueFormatter {
-        // Nanoseconds, like the wall clock.
-        WallTime.formatter()
-    }
-}
-
 fn wall(c: &mut Criterion) {
     all(c, "wall");
 }
@@ -294,8 +250,8 @@ fn fmu_step_cold(c: &mut Criterion<ThreadCpu>) {
     let mut junk = vec![0u8; 8 << 20];
     let clock = (0..1000)
         .map(|_| {
-            let t0 = thread_cpu_ns();
-            thread_cpu_ns() - t0
+            let t0 = thread_cpu();
+            thread_cpu() - t0
         })
         .min()
         .unwrap();
@@ -304,17 +260,17 @@ fn fmu_step_cold(c: &mut Criterion<ThreadCpu>) {
     g.sample_size(20);
     g.bench_function("msr-125", |b| {
         b.iter_custom(|iters| {
-            let mut total = 0;
+            let mut total = Duration::ZERO;
             for _ in 0..iters {
                 junk.iter_mut()
                     .step_by(64)
                     .for_each(|x| *x = x.wrapping_add(1));
                 let points = msr125_points(k as f64 * h);
-                let t0 = thread_cpu_ns();
+                let t0 = thread_cpu();
                 f.set_reals(&query, &points).unwrap();
                 f.get_reals(&flow, &mut out).unwrap();
                 f.step(k as f64 * h, h).unwrap();
-                total += (thread_cpu_ns() - t0).saturating_sub(clock);
+                total += (thread_cpu() - t0).saturating_sub(clock);
                 black_box(&out);
                 k += 1;
             }

@@ -6,7 +6,7 @@
 //! wall clock: on a shared machine the wall clock counts the time the
 //! thread waits for a core (measured: 270 to 980 us per simulated second
 //! at N = 5 in the same run under a load of 4).
-use criterion::measurement::{Measurement, ValueFormatter, WallTime};
+use bench_clock::{thread_cpu, ThreadCpu};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use fmi_export::local::Local;
 use fmu_kite::study::reference_table;
@@ -104,51 +104,6 @@ fn bench(c: &mut Criterion<ThreadCpu>) {
             thread_cpu() - start
         })
     });
-}
-
-/// Thread CPU time (Linux `clock_gettime`).
-struct ThreadCpu;
-
-#[repr(C)]
-struct Timespec {
-    sec: i64,
-    nsec: i64,
-}
-extern "C" {
-    fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
-}
-const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
-
-fn thread_cpu() -> Duration {
-    let mut ts = Timespec { sec: 0, nsec: 0 };
-    // SAFETY: a valid pointer to a timespec; the clock id exists on Linux.
-    let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
-    assert_eq!(rc, 0, "clock_gettime(CLOCK_THREAD_CPUTIME_ID)");
-    Duration::new(ts.sec as u64, ts.nsec as u32)
-}
-
-impl Measurement for ThreadCpu {
-    type Intermediate = Duration;
-    type Value = Duration;
-    fn start(&self) -> Duration {
-        thread_cpu()
-    }
-    fn end(&self, start: Duration) -> Duration {
-        thread_cpu() - start
-    }
-    fn add(&self, a: &Duration, b: &Duration) -> Duration {
-        *a + *b
-    }
-    fn zero(&self) -> Duration {
-        Duration::ZERO
-    }
-    fn to_f64(&self, v: &Duration) -> f64 {
-        v.as_nanos() as f64
-    }
-    fn formatter(&self) -> &dyn ValueFormatter {
-        // Nanoseconds, like the wall clock.
-        WallTime.formatter()
-    }
 }
 
 criterion_group! {

@@ -9,7 +9,8 @@
 //! machine does not count the other jobs).
 //!
 //! `cargo bench -p fmu-testmodel --bench getset`
-use criterion::measurement::{Measurement, ValueFormatter, WallTime};
+use bench_clock::ThreadCpu;
+use criterion::measurement::Measurement;
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
 use fmi_export::api::CallbackFunctions;
 use fmi_export::{Declarations, Model};
@@ -116,51 +117,6 @@ fn do_step<M: Measurement + 'static>(c: &mut Criterion<M>, pre: &str) {
             k += 1;
         })
     });
-}
-
-/// Thread CPU time in nanoseconds (Linux `clock_gettime`).
-struct ThreadCpu;
-
-#[repr(C)]
-struct Timespec {
-    sec: i64,
-    nsec: i64,
-}
-extern "C" {
-    fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
-}
-const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
-
-fn thread_cpu_ns() -> u64 {
-    let mut ts = Timespec { sec: 0, nsec: 0 };
-    // SAFETY: a valid pointer to a timespec; the clock id exists on Linux.
-    let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
-    assert_eq!(rc, 0, "clock_gettime(CLOCK_THREAD_CPUTIME_ID)");
-    ts.sec as u64 * 1_000_000_000 + ts.nsec as u64
-}
-
-impl Measurement for ThreadCpu {
-    type Intermediate = u64;
-    type Value = u64;
-    fn start(&self) -> u64 {
-        thread_cpu_ns()
-    }
-    fn end(&self, start: u64) -> u64 {
-        thread_cpu_ns() - start
-    }
-    fn add(&self, a: &u64, b: &u64) -> u64 {
-        a + b
-    }
-    fn zero(&self) -> u64 {
-        0
-    }
-    fn to_f64(&self, v: &u64) -> f64 {
-        *v as f64
-    }
-    fn formatter(&self) -> &dyn ValueFormatter {
-        // Nanoseconds, like the wall clock.
-        WallTime.formatter()
-    }
 }
 
 fn all<M: Measurement + 'static>(c: &mut Criterion<M>, pre: &str) {
