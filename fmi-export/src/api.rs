@@ -771,8 +771,9 @@ pub unsafe fn do_step<M: Model>(c: *mut c_void, t: f64, h: f64, _no_prior: c_int
             }
         }
         inst.sim.time = t;
+        let current = !inst.sim.inputs_dirty;
         inst.sim.inputs_dirty = false;
-        match inst.with_model_deferring(|m, ctx| m.do_step(ctx, t, h)) {
+        match inst.with_model_deferring(current, |m, ctx| m.do_step(ctx, t, h)) {
             (Ok(()), deferred) => {
                 // Deferred outputs are computed and checked when read.
                 if !deferred {

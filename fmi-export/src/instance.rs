@@ -215,13 +215,15 @@ impl<M: Model> Instance<M> {
     /// Run `f` with a model context. The borrow of the model is split from
     /// the values so the model can read and write both.
     pub(crate) fn with_model<R>(&mut self, f: impl FnOnce(&mut M, &mut Context) -> R) -> R {
-        self.with_model_deferring(f).0
+        self.with_model_deferring(false, f).0
     }
 
-    /// [`Self::with_model`], also telling whether the model called
-    /// [`Context::defer_outputs`].
+    /// [`Self::with_model`] for a step: tells the model whether its last
+    /// outputs are current ([`Context::outputs_current`]) and returns
+    /// whether it called [`Context::defer_outputs`].
     pub(crate) fn with_model_deferring<R>(
         &mut self,
+        outputs_current: bool,
         f: impl FnOnce(&mut M, &mut Context) -> R,
     ) -> (R, bool) {
         let Sim {
@@ -238,6 +240,7 @@ impl<M: Model> Instance<M> {
             logger: &self.logger,
             resources: self.resources.as_deref(),
             outputs_deferred: false,
+            outputs_current,
         };
         let r = f(model, &mut ctx);
         (r, ctx.outputs_deferred)

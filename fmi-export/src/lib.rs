@@ -95,6 +95,7 @@ pub struct Context<'a> {
     pub(crate) logger: &'a logging::Logger,
     pub(crate) resources: Option<&'a Path>,
     pub(crate) outputs_deferred: bool,
+    pub(crate) outputs_current: bool,
 }
 
 impl Context<'_> {
@@ -119,6 +120,15 @@ impl Context<'_> {
     /// `do_step`.
     pub fn defer_outputs(&mut self) {
         self.outputs_deferred = true;
+    }
+    /// In [`Model::do_step`]: true when no value has been set since the
+    /// model last computed its outputs (in `initialize`, `update_outputs`
+    /// or the previous `do_step`), so whatever it derived from the inputs
+    /// and parameters then still holds. A model whose outputs feed through
+    /// from its inputs can then reuse that work in the step instead of
+    /// repeating it. False everywhere else.
+    pub fn outputs_current(&self) -> bool {
+        self.outputs_current
     }
     /// Path of a file in the resources folder, or an error naming it.
     pub fn resource(&self, name: &str) -> Result<PathBuf, String> {

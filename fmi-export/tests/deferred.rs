@@ -9,13 +9,15 @@ use fmi_export::{
 use serde::{Deserialize, Serialize};
 
 /// `y = gain u + t`, computed only in `update_outputs` after a step;
-/// `updates` counts the evaluations.
+/// `updates` counts the evaluations; `current` is what the last step
+/// saw of `Context::outputs_current` (1 or 0).
 #[derive(Clone, Serialize, Deserialize)]
 struct Algebraic {
     u: Real,
     gain: Real,
     y: Real,
     updates: Int,
+    current: Int,
 }
 
 impl Algebraic {
@@ -50,6 +52,7 @@ impl Model for Algebraic {
             gain: d.real("gain").parameter(2.0).tunable().build(),
             y: d.real("y").output().depends_on(&[&u]).build(),
             updates: d.integer("updates").output().depends_on(&[]).build(),
+            current: d.integer("current").output().depends_on(&[]).build(),
         }
     }
     fn initialize(&mut self, ctx: &mut Context) -> Result<(), String> {
@@ -62,6 +65,7 @@ impl Model for Algebraic {
         Ok(())
     }
     fn do_step(&mut self, ctx: &mut Context, _t: f64, _h: f64) -> Result<(), StepFailure> {
+        ctx.v[self.current] = ctx.outputs_current() as i32;
         ctx.defer_outputs();
         Ok(())
     }
@@ -121,4 +125,32 @@ fn a_state_saved_after_a_deferred_step_gives_the_same_outputs() {
     m.step(0.5, 0.5).unwrap();
     m.restore_state(&state).unwrap();
     assert_eq!(m.get_real("y").unwrap().to_bits(), y.to_bits());
+}
+
+#[test]
+fn a_step_is_told_whether_the_outputs_it_left_are_current() {
+    let mut m = started();
+    // Each read of `current` also brings the outputs up to date (it is a
+    // read), so it comes only after the step it reports on.
+    let current = |m: &mut Local<Algebraic>| m.get_integer("current").unwrap();
+    // Straight after initialisation: the outputs of `initialize` hold.
+    m.step(0.0, 0.25).unwrap();
+    assert_eq!(current(&mut m), 1);
+    // The read above computed this point's outputs.
+    m.step(0.25, 0.25).unwrap();
+    assert_eq!(current(&mut m), 1);
+    // Two steps with no read between: the second one's were never computed.
+    m.step(0.5, 0.25).unwrap();
+    m.step(0.75, 0.25).unwrap();
+    assert_eq!(current(&mut m), 0);
+    // Read, then an input set: not current.
+    m.set_real("u", 2.0).unwrap();
+    m.step(1.0, 0.25).unwrap();
+    assert_eq!(current(&mut m), 0);
+    // A tunable parameter set after the read counts too.
+    m.set_real("gain", 3.0).unwrap();
+    m.step(1.25, 0.25).unwrap();
+    assert_eq!(current(&mut m), 0);
+    m.step(1.5, 0.25).unwrap();
+    assert_eq!(current(&mut m), 1);
 }

@@ -16,7 +16,7 @@ use crate::spool::{SpoolParams, SpoolState};
 use serde::{Deserialize, Serialize};
 
 /// Everything the controller reads from the plant at one sample.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Inputs {
     /// Centre of mass, ground frame, m.
     pub position: V3,

@@ -55,7 +55,7 @@ mod doc;
 mod vars;
 
 use allocation::SurfaceModel;
-use controller::{Core, Inputs, Output, Params};
+use controller::{Core, Output};
 use fmi_export::{Context, Declarations, DefaultExperiment, Model, ModelInfo, StepFailure};
 use serde::{Deserialize, Serialize};
 use vars::Vars;
@@ -75,64 +75,32 @@ pub struct KiteController {
     h_prev: Option<f64>,
     /// The input whose safe mode was announced in the log (once per entry).
     safe_logged: Option<String>,
-    /// The sample at the current communication point, not yet committed
-    /// (see [`Pending`]). Not part of the FMU state: recomputed on demand.
+    /// The sample at the current communication point (memory after it, and
+    /// its outputs), not yet committed: computed once for the feed-through
+    /// outputs, however often the master reads them, and committed by
+    /// `fmi2DoStep` when no value has been set since
+    /// ([`Context::outputs_current`]; a master may set inputs or tunable
+    /// parameters after reading). Committing or resetting the memory drops
+    /// it. Not part of the FMU state: recomputed on demand.
     #[serde(skip)]
-    pending: Pending,
-}
-
-/// A sample taken on a copy of the memory: computed once for the
-/// feed-through outputs, however often the master reads them, and
-/// committed by `fmi2DoStep` when nothing it depends on has changed since
-/// (a master may set inputs or tunable parameters after reading). It
-/// always belongs to the current `core`: committing or resetting the
-/// memory drops it.
-#[derive(Clone, Default)]
-struct Pending {
-    /// The memory after the sample, and its outputs.
-    sample: Option<(Core, Output)>,
-    /// What it was computed from ([`sample_key`]).
-    key: Option<Vec<u8>>,
-    /// A spare buffer for the next key (no allocation per sample).
-    spare: Vec<u8>,
-}
-
-/// What a sample depends on besides the memory: the tuning, the inputs and
-/// the time since the last committed sample, as the exact bytes of their
-/// values (postcard: an f64 by its bits, so that 0.0 and -0.0, which can
-/// take different branches of atan2, are different keys), written into
-/// `buf`. `None` if they cannot be serialised (then nothing is reused).
-fn sample_key(mut buf: Vec<u8>, p: &Params, i: &Inputs, h: Option<f64>) -> Option<Vec<u8>> {
-    buf.clear();
-    postcard::to_extend(&(p, i, h), buf).ok()
+    pending: Option<(Core, Output)>,
 }
 
 impl KiteController {
     /// The outputs of the sample at the current inputs and parameters,
-    /// `h_prev` after the last committed one, on a copy of the memory: the
-    /// pending one if its key matches, else computed and kept as pending.
+    /// `h_prev` after the last committed one, on a copy of the memory, kept
+    /// as pending.
     fn sample(&mut self, ctx: &Context) -> Result<Output, String> {
         let p = self.vars.params(ctx)?;
         let inputs = self.vars.inputs(ctx);
-        let pd = &mut self.pending;
-        let mut key = sample_key(std::mem::take(&mut pd.spare), &p, &inputs, self.h_prev);
-        match &pd.sample {
-            Some((_, out)) if key.is_some() && key == pd.key => {
-                pd.spare = key.unwrap_or_default();
-                Ok(*out)
-            }
-            _ => {
-                let surfaces = self.surfaces.as_ref().ok_or_else(|| {
-                    "surface table not loaded (instance not initialised)".to_string()
-                })?;
-                let mut core = self.core.clone();
-                let out = core.sample(&p, surfaces, &inputs, self.h_prev)?;
-                pd.sample = Some((core, out));
-                std::mem::swap(&mut pd.key, &mut key);
-                pd.spare = key.unwrap_or_default();
-                Ok(out)
-            }
-        }
+        let surfaces = self
+            .surfaces
+            .as_ref()
+            .ok_or_else(|| "surface table not loaded (instance not initialised)".to_string())?;
+        let mut core = self.core.clone();
+        let out = core.sample(&p, surfaces, &inputs, self.h_prev)?;
+        self.pending = Some((core, out));
+        Ok(out)
     }
 
     /// Write the outputs of the sample at the current inputs.
@@ -186,7 +154,7 @@ impl Model for KiteController {
             core: Core::default(),
             h_prev: None,
             safe_logged: None,
-            pending: Pending::default(),
+            pending: None,
         }
     }
 
@@ -196,7 +164,7 @@ impl Model for KiteController {
         self.core = Core::default();
         self.h_prev = None;
         self.safe_logged = None;
-        self.pending.sample = None;
+        self.pending = None;
         self.publish_sample(ctx)
     }
 
@@ -206,11 +174,16 @@ impl Model for KiteController {
 
     fn do_step(&mut self, ctx: &mut Context, _t: f64, h: f64) -> Result<(), StepFailure> {
         let run = |m: &mut Self, ctx: &mut Context| -> Result<(), String> {
-            let now = m.sample(ctx)?;
+            // The pending sample is this point's if nothing was set since
+            // the outputs were computed from it.
+            let now = match &m.pending {
+                Some((_, out)) if ctx.outputs_current() => *out,
+                _ => m.sample(ctx)?,
+            };
             m.log_safe_mode(ctx, &now);
             // Commit: the memory after the sample (after an ignored sample
             // the memory as it was) ...
-            if let Some((core, _)) = m.pending.sample.take() {
+            if let Some((core, _)) = m.pending.take() {
                 m.core = core;
             }
             // ... and the next sample is `h` after this one, or after an
