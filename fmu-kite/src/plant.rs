@@ -429,19 +429,8 @@ impl Plant {
             max_strain: f64::NEG_INFINITY,
             ..Default::default()
         };
-        let mut lower = (Vector3::zeros(), Vector3::zeros());
-        for i in 0..n {
-            let upper = if i + 1 == n {
-                bridle
-            } else {
-                (vec3(&x[i]), vec3(&v[i]))
-            };
-            let l = link_load(
-                &lc,
-                (&lower.0, &lower.1),
-                (&upper.0, &upper.1),
-                &u.flow[5 + i],
-            );
+        for_each_link(x, v, bridle, |i, lower, upper| {
+            let l = link_load(&lc, lower, upper, &u.flow[5 + i]);
             if i > 0 {
                 dv[i - 1] = arr3(&(vec3(&dv[i - 1]) + l.on_lower));
             }
@@ -461,8 +450,7 @@ impl Plant {
                 self.work.damp[i] = l.damping(&lc);
                 self.work.drag[i] = l.drag_damping();
             }
-            lower = upper;
-        }
+        });
         let veh = &self.params.vehicle;
         let inv_node = 1.0 / lc.mass;
         for f in &mut dv[..n - 1] {
@@ -512,26 +500,15 @@ impl Plant {
             max_strain: f64::NEG_INFINITY,
             ..Default::default()
         };
-        let mut lower = (Vector3::zeros(), Vector3::zeros());
-        for i in 0..n {
-            let upper = if i + 1 == n {
-                bridle
-            } else {
-                (vec3(&x[i]), vec3(&v[i]))
-            };
-            let l = link_load(
-                &lc,
-                (&lower.0, &lower.1),
-                (&upper.0, &upper.1),
-                &Vector3::zeros(),
-            );
+        // Tension and strain do not depend on the flow (only the drag does).
+        for_each_link(x, v, bridle, |i, lower, upper| {
+            let l = link_load(&lc, lower, upper, &Vector3::zeros());
             if i == 0 {
                 d.tension_winch = l.tension;
             }
             d.tension_kite = l.tension;
             d.max_strain = d.max_strain.max(l.strain);
-            lower = upper;
-        }
+        });
         d
     }
 
@@ -913,6 +890,30 @@ fn kite_hydro(
         m += rs.cross(&force);
     }
     (r * f, m)
+}
+
+/// Walk the tether from the winch to the kite: `f(i, lower, upper)` for
+/// link i, whose ends are (position, velocity) of node i - 1 (the winch, at
+/// rest at the origin, for i = 0) and node i (the bridle for the last
+/// link). `x`, `v` are the tether nodes' states, the kite's CM last.
+#[inline(always)]
+fn for_each_link(
+    x: &[[f64; 3]],
+    v: &[[f64; 3]],
+    bridle: (Vector3<f64>, Vector3<f64>),
+    mut f: impl FnMut(usize, (&Vector3<f64>, &Vector3<f64>), (&Vector3<f64>, &Vector3<f64>)),
+) {
+    let n = x.len();
+    let mut lower = (Vector3::zeros(), Vector3::zeros());
+    for i in 0..n {
+        let upper = if i + 1 == n {
+            bridle
+        } else {
+            (vec3(&x[i]), vec3(&v[i]))
+        };
+        f(i, (&lower.0, &lower.1), (&upper.0, &upper.1));
+        lower = upper;
+    }
 }
 
 /// Position and velocity (ground) of the bridle, the tether's attachment
