@@ -63,16 +63,23 @@ pub struct PathJet {
 }
 
 impl Lemniscate {
+    /// The Lemniscate's own parameter `st` at path variable `s` and
+    /// `dst/ds`: `st = 2 pi s` below a surface platform (mean elevation < 0),
+    /// else `2 pi (1 - s)` (the reference's direction of travel).
+    fn st(&self, s: f64) -> (f64, f64) {
+        if self.mean_elevation < 0.0 {
+            (2.0 * PI * s, 2.0 * PI)
+        } else {
+            (2.0 * PI * (1.0 - s), -2.0 * PI)
+        }
+    }
+
     /// `Gamma(s)/|x|`, `dGamma/ds /|x|` and `d^2Gamma/ds^2 /|x|`: with
     /// `D = 1 + k cos^2 st`, the angles' derivatives in `st` by the
     /// quotient rule, then `g(lambda, phi)` differentiated twice by the
     /// chain rule (`g_phiphi = -g`).
     pub fn jet(&self, s: f64) -> PathJet {
-        let (st, dst) = if self.mean_elevation < 0.0 {
-            (2.0 * PI * s, 2.0 * PI)
-        } else {
-            (2.0 * PI * (1.0 - s), -2.0 * PI)
-        };
+        let (st, dst) = self.st(s);
         let k = (self.a / self.b).powi(2);
         let (sn, cs) = st.sin_cos();
         let d = 1.0 + k * cs * cs;
@@ -104,11 +111,7 @@ impl Lemniscate {
     }
 
     fn angles(&self, s: f64) -> Angles {
-        let (st, dst) = if self.mean_elevation < 0.0 {
-            (2.0 * PI * s, 2.0 * PI)
-        } else {
-            (2.0 * PI * (1.0 - s), -2.0 * PI)
-        };
+        let (st, dst) = self.st(s);
         let k = (self.a / self.b).powi(2);
         let (sn, cs) = st.sin_cos();
         let d = 1.0 + k * cs * cs;
