@@ -344,8 +344,12 @@ pub(crate) mod tests {
                 xi_max: 0.35,
             },
             moment: MomentParams {
-                roll: pid(630_254.0, 630_254.0),
+                roll: PidGains {
+                    tau: crate::vars::ROLL_TAU,
+                    ..pid(630_254.0, 630_254.0)
+                },
                 yaw: pid(2e5, 0.0),
+                roll_derivative_of_error: true,
             },
             spool: SpoolParams {
                 enabled: true,

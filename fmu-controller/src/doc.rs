@@ -34,8 +34,10 @@ min(alpha, alpha0)/alpha0</code> (eq. 14, 15, 17); its velocity angle (eq. 18) i
 outward, <code>xi &gt; 0</code> turns the kite to port, i.e. increases <code>gamma</code>: this fixes
 the sign of eq. 20, which the paper writes for its own orientation of <code>xi</code>.</li>
 <li><b>Desired moments.</b> Roll: <code>M_x = -(kp e + ki &int;e + kd de/dt)</code>,
-<code>e = xi - xi_des</code>, the derivative taken on the measurement (<code>d xi/dt</code> from the
-body rates, no differencing delay) through a first-order filter (<code>tau</code>); yaw:
+<code>e = xi - xi_des</code>; its derivative is the paper's <code>de/dt = d xi/dt - d xi_des/dt</code>,
+<code>d xi/dt</code> from the body rates (no differencing delay) and <code>d xi_des/dt</code> the backward
+difference of the command, both through a first-order filter (<code>tau</code>, 50 ms: see the study
+below); <code>moment.roll.derivative_of_error = false</code> differentiates <code>xi</code> alone; yaw:
 <code>M_z = kp beta + ki &int;beta + kd d beta/dt</code> (backward difference, filtered). Integrals by
 conditional integration (frozen while the surface is saturated and the error would push it
 further) and clamped to <code>i_limit</code>. No pitch demand: the spooling mode sets the elevator.</li>
@@ -72,20 +74,25 @@ FMUs at their defaults (constant 1.43 m/s, 125 m, seabed), 600 s, with
 (numbers after the first lap):</p>
 <table>
 <tr><th>communication step h</th><th>result</th></tr>
-<tr><td>0.1, 0.05, 0.04 s</td><td>fails: the roll loop is unstable (aileron at its limit within
-2 s), the kite stops flying cross-current, no lap in 300 s</td></tr>
-<tr><td>0.03 s</td><td>flies, degraded: 18.6 kW (-9 %), tether drift 4.3 m per lap; an earlier version of
-the controller made the plant diverge at this step</td></tr>
-<tr><td>0.025, 0.02 s</td><td>20.39, 20.40 kW, RMS path angle 1.78 deg</td></tr>
-<tr><td><b>0.01 s (default)</b></td><td>20.41 kW, 1.78 deg</td></tr>
-<tr><td>0.005, 0.002, 0.001 s</td><td>20.42, 20.42, 20.42 kW, 1.78 deg</td></tr>
+<tr><td>0.1, 0.08, 0.07 s</td><td>fails or degrades: 2-3 laps in 600 s, -3.0 / 2.2 / 7.9 kW</td></tr>
+<tr><td>0.06, 0.05, 0.04, 0.03, 0.02 s</td><td>20.78-20.83 kW, RMS path angle 1.75 deg</td></tr>
+<tr><td><b>0.01 s (default)</b></td><td>20.84 kW, 1.75 deg</td></tr>
+<tr><td>0.002 s</td><td>20.85 kW, 1.74 deg</td></tr>
 </table>
-<p>The limit is the roll derivative loop: with the reference <code>kd = 630,254 N m s/rad</code>
-and <code>Ixx = 6303 kg m^2</code>, <code>kd h / Ixx</code> is 1 at 10 ms and 2 at 20 ms, where a
-sampled rate loop without damping would lose stability (the kite's own roll damping moves the
-limit to about 30 ms). At h = 10 ms, doubling <code>kd</code> still flies (19.5 kW), tripling it
-fails (no lap in 600 s): a gain margin of 2 to 3 on <code>kd</code> and of 2.5 on the step, and the
-results agree with 1 ms to 0.1 %. The default communication step is therefore 10 ms.</p>
+<p>The roll derivative: the paper differentiates the error, so <code>-kd d xi_des/dt</code> feeds the
+command's rate forward. Without it the tangent roll lags a moving command by <code>(c + kd)/kp</code>,
+c the half-wings' own roll damping (about 0.8-1.4 MN m s at 7-9 m/s against
+<code>kp = kd = 630,254</code>), i.e. 2.3-3.2 s, longer than the 1.2 s the kite takes through a lobe
+end at 50 m; with it by <code>c/kp</code>. Sampled at 10 ms, the backward difference of
+<code>xi_des</code> needs a filter over several steps: <code>xi_des</code> follows the course angle,
+which the roll itself turns, and unfiltered (the reference's continuous-time 1 ms) that loop is
+unstable: 2 laps and 6.5 kW in 600 s here, no Table 2 case flies. <code>tau</code> = 20 ms gives
+20.83 kW, 50 ms (the default, 5 steps; its pole at 20 rad/s far above the roll loop's) 20.84 kW.
+The derivative of <code>xi</code> alone gives 20.40 kW (1.78 deg) and loses the 50 m cases (msr-50
+reaches the surface at t = 151 s; <code>kitesim/README.md</code>, Table 2). With the filter the
+sampled loop also tolerates 6 times the default step and 3 times the reference <code>kd</code>
+(21.04 kW); the results agree with 2 ms to 0.05 %. The default communication step stays 10 ms,
+that of the plant.</p>
 <p>Yaw: the allocation (eq. 21) cancels the kite's own static yaw moment (about 8e5 N m per rad of
 side-slip at 8 m/s), so <code>moment.yaw.kp</code> is the whole directional stiffness. The reference
 5,729.6 N m/rad lets the side-slip drift (laps of 104-110 s instead of 92 s, RMS path angle

@@ -1,9 +1,15 @@
 //! Level 3, desired moments (the equation after paper eq. 20).
 //!
-//! - Roll: PID on the tangent-roll error `e_xi = xi - xi_des`, its
-//!   derivative taken on the measurement (`d xi / dt` from the body rates,
-//!   [`crate::roll::tangent_roll_rate`]), so that a step of `xi_des` gives
-//!   no derivative kick and the sampled loop has no differencing delay.
+//! - Roll: PID on the tangent-roll error `e_xi = xi - xi_des`. Its
+//!   derivative is the paper's `de_xi/dt = d xi/dt - d xi_des/dt`:
+//!   `d xi/dt` from the body rates ([`crate::roll::tangent_roll_rate`], no
+//!   differencing delay) and `d xi_des/dt` as the backward difference of
+//!   the commanded roll, both through the PID's first-order filter `tau`.
+//!   The `- kd d xi_des/dt` part feeds the command's rate forward: without
+//!   it the tangent roll lags a moving command by `(c + kd) / kp` (c the
+//!   wing's own roll damping, ~0.8-1.4 MN m s at 7-9 m/s), with it by
+//!   `c / kp`. `moment.roll.derivative_of_error = false` takes the
+//!   derivative of `xi` alone (no kick from steps of `xi_des`, slower).
 //! - Pitch: no moment demand; the spooling mode sets the elevator
 //!   ([`crate::spool`]).
 //! - Yaw: PID on the side-slip angle `beta` with set-point 0.
@@ -23,6 +29,9 @@ use serde::{Deserialize, Serialize};
 pub struct MomentParams {
     pub roll: PidGains,
     pub yaw: PidGains,
+    /// The roll derivative is that of the error `e_xi` (the paper's
+    /// `k_dL de_xi/dt`, which includes `-d xi_des/dt`), else of `xi` alone.
+    pub roll_derivative_of_error: bool,
 }
 
 /// Memory of level 3.
@@ -30,6 +39,8 @@ pub struct MomentParams {
 pub struct MomentState {
     pub roll: PidState,
     pub yaw: PidState,
+    /// xi_des at the previous sample (for its backward difference).
+    pub last_xi_des: Option<f64>,
 }
 
 /// What level 3 reads at one sample.
@@ -50,9 +61,18 @@ impl MomentState {
     /// Desired moment about the CM, body frame, N m (`y` component 0).
     pub fn update(&mut self, p: &MomentParams, i: &MomentInputs) -> V3 {
         let e_xi = i.xi - i.xi_des;
-        let roll = self
-            .roll
-            .update(&p.roll, e_xi, Some(i.xi_rate), i.h, i.roll_saturated);
+        let xi_des_rate = match (i.h, self.last_xi_des) {
+            (Some(h), Some(last)) if p.roll_derivative_of_error && h > 0.0 => (i.xi_des - last) / h,
+            _ => 0.0,
+        };
+        self.last_xi_des = Some(i.xi_des);
+        let roll = self.roll.update(
+            &p.roll,
+            e_xi,
+            Some(i.xi_rate - xi_des_rate),
+            i.h,
+            i.roll_saturated,
+        );
         let yaw = self.yaw.update(&p.yaw, i.beta, None, i.h, i.yaw_saturated);
         V3::new(-roll, 0.0, yaw)
     }
@@ -73,6 +93,36 @@ mod tests {
         MomentParams {
             roll: g(630_254.0, 630_254.0),
             yaw: g(5_729.6, 0.0),
+            roll_derivative_of_error: false,
+        }
+    }
+
+    #[test]
+    fn the_roll_derivative_of_the_error_feeds_the_command_rate_forward() {
+        let p = MomentParams {
+            roll_derivative_of_error: true,
+            ..params()
+        };
+        let at = |xi_des: f64, h| MomentInputs {
+            xi: 0.0,
+            xi_des,
+            xi_rate: 0.0,
+            beta: 0.0,
+            h,
+            roll_saturated: false,
+            yaw_saturated: false,
+        };
+        let (mut with, mut without) = (MomentState::default(), MomentState::default());
+        // A command ramping at 0.5 rad/s, sampled every 10 ms.
+        for k in 0..3 {
+            let h = (k > 0).then_some(0.01);
+            let xi_des = 0.005 * k as f64;
+            let m = with.update(&p, &at(xi_des, h));
+            let m0 = without.update(&params(), &at(xi_des, h));
+            // e = -xi_des; de/dt = -0.5 rad/s once two samples are known.
+            let rate = if k == 0 { 0.0 } else { -0.5 };
+            assert!((m.x + 630_254.0 * (-xi_des + rate)).abs() < 1e-6, "k = {k}: {}", m.x);
+            assert!((m0.x - 630_254.0 * xi_des).abs() < 1e-6);
         }
     }
 

@@ -18,6 +18,16 @@ pub const TABLE_RESOURCE: &str = "surfaces_avl.csv";
 /// Default yaw stiffness, N m per rad of side-slip (see `Vars::declare`).
 pub const YAW_KP: f64 = 2.0e5;
 
+/// Roll derivative filter, s. The reference's 1 ms is a continuous-time
+/// filter; sampled every 10 ms, the backward difference of `xi_des` in the
+/// derivative of the error needs one over several steps: unfiltered it
+/// closes a loop through the kite's turn rate (`xi_des` follows the course
+/// angle, which the roll turns) with gain `kd k_gamma` per course rate that
+/// is unstable at 10 ms (no lap in any Table 2 case). 50 ms = 5 steps keeps
+/// the filter's pole (20 rad/s) far above the roll loop's (~0.5 rad/s);
+/// 20 ms and 200 ms give the same power to 0.5 % on msr-50.
+pub const ROLL_TAU: f64 = 0.05;
+
 fn deg(x: f64) -> f64 {
     x.to_radians()
 }
@@ -97,6 +107,7 @@ pub struct Vars {
     xi_min: Real,
     xi_max: Real,
     roll: PidVars,
+    roll_d_error: Bool,
     yaw: PidVars,
     spool_enabled: Bool,
     mean_length: Real,
@@ -133,6 +144,7 @@ fn declare_pid(
     what: &str,
     kp: f64,
     kd: f64,
+    tau: f64,
     i_limit: f64,
 ) -> PidVars {
     let n = |s: &str| format!("moment.{ch}.{s}");
@@ -161,7 +173,7 @@ fn declare_pid(
         tau: param(
             d,
             &n("tau"),
-            0.001,
+            tau,
             "s",
             "time constant of the derivative's first-order filter (0 = none)",
         ),
@@ -257,6 +269,7 @@ impl Vars {
             "the tangent-roll error xi - xi_des",
             630_254.0,
             630_254.0,
+            ROLL_TAU,
             1.0e6,
         );
         // Yaw stiffness 2e5 N m/rad, not the reference code's 5,729.6: the
@@ -265,7 +278,13 @@ impl Vars {
         // whole stiffness. 5,729.6 lets beta drift (slower laps, 45 % more
         // path error, 17 % less power), 8e5 drives the rudder into its limits
         // at 10 ms (study in the documentation).
-        let yaw = declare_pid(d, "yaw", "the side-slip angle beta", YAW_KP, 0.0, 1.0e5);
+        let yaw = declare_pid(d, "yaw", "the side-slip angle beta", YAW_KP, 0.0, 0.001, 1.0e5);
+        let roll_d_error = d
+            .boolean("moment.roll.derivative_of_error")
+            .parameter(true)
+            .tunable()
+            .description("roll derivative of the error xi - xi_des (the paper's), else of xi alone")
+            .build();
         let spool_enabled = d
             .boolean("spool.enabled")
             .parameter(true)
@@ -518,6 +537,7 @@ impl Vars {
             xi_min,
             xi_max,
             roll,
+            roll_d_error,
             yaw,
             spool_enabled,
             mean_length,
@@ -569,6 +589,7 @@ impl Vars {
             moment: MomentParams {
                 roll: pid(&self.roll),
                 yaw: pid(&self.yaw),
+                roll_derivative_of_error: ctx.v[self.roll_d_error],
             },
             spool: SpoolParams {
                 enabled: ctx.v[self.spool_enabled],

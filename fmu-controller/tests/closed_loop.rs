@@ -68,9 +68,9 @@ fn defaults_wired_by_name_fly_twenty_laps_on_the_path() {
 
 #[test]
 fn twice_the_default_step_still_flies() {
-    // Margin of the sampled loop: the roll derivative loop is at
-    // kd h / Ixx = 1 at the default step and reaches the stability limit 2
-    // at twice that step (the study in the FMU documentation).
+    // Margin of the sampled loop: with the roll derivative filtered over
+    // 5 default steps it flies up to about 6 times the default step (the
+    // study in the FMU documentation); twice is checked here.
     let mut sys = System::new(&Setup::default(), 2.0 * default_step()).unwrap();
     let s = fly(&mut sys, 600.0, 1, usize::MAX);
     report("constant flow, twice the default step", &s);
@@ -82,7 +82,12 @@ fn twice_the_default_step_still_flies() {
 fn a_gauss_seidel_master_flies_the_same() {
     // The commands feed through from the inputs and the memory is committed
     // only by fmi2DoStep, so the order plant -> flow -> controller gives the
-    // controller the same samples: in constant flow, the same flight.
+    // controller the same samples from the second on: in constant flow, the
+    // same flight but for the start. The first differs: the plant's first
+    // step runs on the command the controller gives before it has seen the
+    // plant, and its t = 0 sample is never committed (its inputs change
+    // before its first doStep). That transient leaves 0.11 % in the mean
+    // power over these 400 s (2 laps): hence 3e-3, not rounding.
     let fly_with = |gauss_seidel: bool| {
         let mut sys = System::new(&Setup::default(), default_step()).unwrap();
         sys.gauss_seidel = gauss_seidel;
@@ -91,7 +96,7 @@ fn a_gauss_seidel_master_flies_the_same() {
     let (jacobi, gs) = (fly_with(false), fly_with(true));
     report("constant flow, Gauss-Seidel master", &gs);
     assert!(gs.lost.is_none() && gs.laps == jacobi.laps);
-    assert!((gs.mean_power - jacobi.mean_power).abs() <= 1e-3 * jacobi.mean_power);
+    assert!((gs.mean_power - jacobi.mean_power).abs() <= 3e-3 * jacobi.mean_power);
 }
 
 /// The paper's MSR configuration: CNAPS profile with turbulence, kite

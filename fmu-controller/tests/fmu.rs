@@ -332,7 +332,7 @@ enum Pattern {
 
 /// 600 samples along the path through `pattern`; the outputs after every
 /// step. From sample 300 on, the roll channel's derivative filter
-/// `moment.roll.tau` is 0.05 s in the Tune* patterns (a parameter that
+/// `moment.roll.tau` is 0.1 s (default 0.05) in the Tune* patterns (a parameter that
 /// enters the memory, the filter state, at the very sample).
 fn drive(pattern: Pattern) -> Vec<Vec<f64>> {
     let mut c = controller();
@@ -363,12 +363,12 @@ fn drive(pattern: Pattern) -> Vec<Vec<f64>> {
                     set_on_path(&mut c, s);
                     commands(&mut c);
                     if tune {
-                        c.set_real("moment.roll.tau", 0.05).unwrap();
+                        c.set_real("moment.roll.tau", 0.1).unwrap();
                     }
                 }
                 Pattern::TuneBeforeGet => {
                     if tune {
-                        c.set_real("moment.roll.tau", 0.05).unwrap();
+                        c.set_real("moment.roll.tau", 0.1).unwrap();
                     }
                     set_on_path(&mut c, s);
                     commands(&mut c);
