@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KiteController" guid="{969d2a85-eb51-2c01-0c8f-305744b49212}" description="Hierarchical flight controller (path following, tangent roll, desired moments, control allocation) and intra-cycle spooling controller of the ocean kite (Reed et al., section 4, eq. 14-31)" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KiteController" guid="{98aa3d4b-cd81-684c-beab-55b999d944b6}" description="Hierarchical flight controller (path following, tangent roll, desired moments, control allocation) and intra-cycle spooling controller of the ocean kite (Reed et al., section 4, eq. 14-31)" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KiteController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -112,371 +112,374 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- 23 -->
-    <ScalarVariable name="spool.enabled" valueReference="22" description="intra-cycle spooling on (off: winch speed 0, reel-out elevator)" causality="parameter" variability="tunable" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="moment.roll.command_rate_tau" valueReference="22" description="time constant of the first-order filter on d xi_des/dt in the roll derivative (0 = none)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0.2"/>
     </ScalarVariable>
     <!-- 24 -->
-    <ScalarVariable name="spool.mean_length" valueReference="23" description="l_T0 of eq. 31: mean tether length set-point" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="125.0"/>
+    <ScalarVariable name="spool.enabled" valueReference="23" description="intra-cycle spooling on (off: winch speed 0, reel-out elevator)" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- 25 -->
-    <ScalarVariable name="spool.centre" valueReference="24" description="sc: centre of the first reel-in window in s (the second is at 0.5 + sc); 0 &lt; sc &lt; 0.5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.25"/>
+    <ScalarVariable name="spool.mean_length" valueReference="24" description="l_T0 of eq. 31: mean tether length set-point" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="125.0"/>
     </ScalarVariable>
     <!-- 26 -->
-    <ScalarVariable name="spool.initial_width" valueReference="25" description="s_w of the first laps, before a valid lap has been measured" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.125"/>
-    </ScalarVariable>
-    <!-- 27 -->
-    <ScalarVariable name="spool.width_min" valueReference="26" description="lower clip of the solved s_w" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.0"/>
-    </ScalarVariable>
-    <!-- 28 -->
-    <ScalarVariable name="spool.width_max" valueReference="27" description="upper clip of the solved s_w (at most min(sc, 0.5 - sc))" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="spool.centre" valueReference="25" description="sc: centre of the first reel-in window in s (the second is at 0.5 + sc); 0 &lt; sc &lt; 0.5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.25"/>
     </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="spool.initial_width" valueReference="26" description="s_w of the first laps, before a valid lap has been measured" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.125"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="spool.width_min" valueReference="27" description="lower clip of the solved s_w" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
     <!-- 29 -->
-    <ScalarVariable name="spool.speed_fraction" valueReference="28" description="u_spool / lap-mean flow speed at the kite (eq. 24: one third)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.3333333333333333"/>
+    <ScalarVariable name="spool.width_max" valueReference="28" description="upper clip of the solved s_w (at most min(sc, 0.5 - sc))" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.25"/>
     </ScalarVariable>
     <!-- 30 -->
-    <ScalarVariable name="spool.length_gain" valueReference="29" description="k_l: winch speed per metre of tether-length error, 1/s" causality="parameter" variability="tunable" initial="exact">
-      <Real start="0.1"/>
+    <ScalarVariable name="spool.speed_fraction" valueReference="29" description="u_spool / lap-mean flow speed at the kite (eq. 24: one third)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.3333333333333333"/>
     </ScalarVariable>
     <!-- 31 -->
-    <ScalarVariable name="spool.elevator_in" valueReference="30" description="elevator while reeling in (low angle of attack)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad" start="0.4014257279586958"/>
+    <ScalarVariable name="spool.length_gain" valueReference="30" description="k_l: winch speed per metre of tether-length error, 1/s" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.1"/>
     </ScalarVariable>
     <!-- 32 -->
-    <ScalarVariable name="spool.elevator_out" valueReference="31" description="elevator while reeling out (high angle of attack)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="spool.elevator_in" valueReference="31" description="elevator while reeling in (low angle of attack)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" start="0.4014257279586958"/>
     </ScalarVariable>
     <!-- 33 -->
-    <ScalarVariable name="alloc.min_speed" valueReference="32" description="apparent speed below which the surfaces are left neutral (no authority)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m/s" start="0.1"/>
+    <ScalarVariable name="spool.elevator_out" valueReference="32" description="elevator while reeling out (high angle of attack)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 34 -->
-    <ScalarVariable name="vehicle.fluid_density" valueReference="33" description="water density of the allocation&apos;s surface model" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="1000.0"/>
+    <ScalarVariable name="alloc.min_speed" valueReference="33" description="apparent speed below which the surfaces are left neutral (no authority)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0.1"/>
     </ScalarVariable>
     <!-- 35 -->
-    <ScalarVariable name="vehicle.portWing.ac_x" valueReference="34" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.44372"/>
+    <ScalarVariable name="vehicle.fluid_density" valueReference="34" description="water density of the allocation&apos;s surface model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="1000.0"/>
     </ScalarVariable>
     <!-- 36 -->
-    <ScalarVariable name="vehicle.portWing.ac_y" valueReference="35" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-2.5"/>
-    </ScalarVariable>
-    <!-- 37 -->
-    <ScalarVariable name="vehicle.portWing.ac_z" valueReference="36" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0873"/>
-    </ScalarVariable>
-    <!-- 38 -->
-    <ScalarVariable name="vehicle.portWing.roll" valueReference="37" description="rotation of the surface frame about body x (dihedral; -90 deg for the fin)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="-0.03490658503988659"/>
-    </ScalarVariable>
-    <!-- 39 -->
-    <ScalarVariable name="vehicle.portWing.area" valueReference="38" description="reference area of its table coefficients" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" start="10.0"/>
-    </ScalarVariable>
-    <!-- 40 -->
-    <ScalarVariable name="vehicle.stbdWing.ac_x" valueReference="39" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.portWing.ac_x" valueReference="35" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.44372"/>
     </ScalarVariable>
-    <!-- 41 -->
-    <ScalarVariable name="vehicle.stbdWing.ac_y" valueReference="40" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="2.5"/>
+    <!-- 37 -->
+    <ScalarVariable name="vehicle.portWing.ac_y" valueReference="36" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-2.5"/>
     </ScalarVariable>
-    <!-- 42 -->
-    <ScalarVariable name="vehicle.stbdWing.ac_z" valueReference="41" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
+    <!-- 38 -->
+    <ScalarVariable name="vehicle.portWing.ac_z" valueReference="37" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0873"/>
     </ScalarVariable>
-    <!-- 43 -->
-    <ScalarVariable name="vehicle.stbdWing.roll" valueReference="42" description="rotation of the surface frame about body x (dihedral; -90 deg for the fin)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.03490658503988659"/>
+    <!-- 39 -->
+    <ScalarVariable name="vehicle.portWing.roll" valueReference="38" description="rotation of the surface frame about body x (dihedral; -90 deg for the fin)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="-0.03490658503988659"/>
     </ScalarVariable>
-    <!-- 44 -->
-    <ScalarVariable name="vehicle.stbdWing.area" valueReference="43" description="reference area of its table coefficients" causality="parameter" variability="fixed" initial="exact">
+    <!-- 40 -->
+    <ScalarVariable name="vehicle.portWing.area" valueReference="39" description="reference area of its table coefficients" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" start="10.0"/>
     </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="vehicle.stbdWing.ac_x" valueReference="40" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.44372"/>
+    </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="vehicle.stbdWing.ac_y" valueReference="41" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="2.5"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="vehicle.stbdWing.ac_z" valueReference="42" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0873"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="vehicle.stbdWing.roll" valueReference="43" description="rotation of the surface frame about body x (dihedral; -90 deg for the fin)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.03490658503988659"/>
+    </ScalarVariable>
     <!-- 45 -->
-    <ScalarVariable name="vehicle.hStab.ac_x" valueReference="44" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="6.125"/>
+    <ScalarVariable name="vehicle.stbdWing.area" valueReference="44" description="reference area of its table coefficients" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" start="10.0"/>
     </ScalarVariable>
     <!-- 46 -->
-    <ScalarVariable name="vehicle.hStab.ac_y" valueReference="45" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="vehicle.hStab.ac_x" valueReference="45" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="6.125"/>
     </ScalarVariable>
     <!-- 47 -->
-    <ScalarVariable name="vehicle.hStab.ac_z" valueReference="46" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.hStab.ac_y" valueReference="46" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 48 -->
-    <ScalarVariable name="vehicle.hStab.roll" valueReference="47" description="rotation of the surface frame about body x (dihedral; -90 deg for the fin)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="vehicle.hStab.ac_z" valueReference="47" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 49 -->
-    <ScalarVariable name="vehicle.hStab.area" valueReference="48" description="reference area of its table coefficients" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" start="10.0"/>
+    <ScalarVariable name="vehicle.hStab.roll" valueReference="48" description="rotation of the surface frame about body x (dihedral; -90 deg for the fin)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 50 -->
-    <ScalarVariable name="vehicle.vStab.ac_x" valueReference="49" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="6.40295"/>
-    </ScalarVariable>
-    <!-- 51 -->
-    <ScalarVariable name="vehicle.vStab.ac_y" valueReference="50" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
-    </ScalarVariable>
-    <!-- 52 -->
-    <ScalarVariable name="vehicle.vStab.ac_z" valueReference="51" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.0"/>
-    </ScalarVariable>
-    <!-- 53 -->
-    <ScalarVariable name="vehicle.vStab.roll" valueReference="52" description="rotation of the surface frame about body x (dihedral; -90 deg for the fin)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="-1.5707963267948966"/>
-    </ScalarVariable>
-    <!-- 54 -->
-    <ScalarVariable name="vehicle.vStab.area" valueReference="53" description="reference area of its table coefficients" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.hStab.area" valueReference="49" description="reference area of its table coefficients" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" start="10.0"/>
     </ScalarVariable>
-    <!-- 55 -->
-    <ScalarVariable name="vehicle.aileron.dCL_a2" valueReference="54" description="dCL = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="-6.4e-8"/>
+    <!-- 51 -->
+    <ScalarVariable name="vehicle.vStab.ac_x" valueReference="50" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="6.40295"/>
     </ScalarVariable>
-    <!-- 56 -->
-    <ScalarVariable name="vehicle.aileron.dCL_a1" valueReference="55" description="dCL = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.018974"/>
-    </ScalarVariable>
-    <!-- 57 -->
-    <ScalarVariable name="vehicle.aileron.dCD_a2" valueReference="56" description="dCD = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="4.84e-5"/>
-    </ScalarVariable>
-    <!-- 58 -->
-    <ScalarVariable name="vehicle.aileron.dCD_a1" valueReference="57" description="dCD = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.00035"/>
-    </ScalarVariable>
-    <!-- 59 -->
-    <ScalarVariable name="vehicle.aileron.limit" valueReference="58" description="deflection limit (symmetric)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.5235987755982988"/>
-    </ScalarVariable>
-    <!-- 60 -->
-    <ScalarVariable name="vehicle.elevator.dCL_a2" valueReference="59" description="dCL = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="6.6e-9"/>
-    </ScalarVariable>
-    <!-- 61 -->
-    <ScalarVariable name="vehicle.elevator.dCL_a1" valueReference="60" description="dCL = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0084464"/>
-    </ScalarVariable>
-    <!-- 62 -->
-    <ScalarVariable name="vehicle.elevator.dCD_a2" valueReference="61" description="dCD = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.758e-5"/>
-    </ScalarVariable>
-    <!-- 63 -->
-    <ScalarVariable name="vehicle.elevator.dCD_a1" valueReference="62" description="dCD = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="-0.0007757"/>
-    </ScalarVariable>
-    <!-- 64 -->
-    <ScalarVariable name="vehicle.elevator.limit" valueReference="63" description="deflection limit (symmetric)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.5235987755982988"/>
-    </ScalarVariable>
-    <!-- 65 -->
-    <ScalarVariable name="vehicle.rudder.dCL_a2" valueReference="64" description="dCL = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
-    </ScalarVariable>
-    <!-- 66 -->
-    <ScalarVariable name="vehicle.rudder.dCL_a1" valueReference="65" description="dCL = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0038157"/>
-    </ScalarVariable>
-    <!-- 67 -->
-    <ScalarVariable name="vehicle.rudder.dCD_a2" valueReference="66" description="dCD = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.178e-5"/>
-    </ScalarVariable>
-    <!-- 68 -->
-    <ScalarVariable name="vehicle.rudder.dCD_a1" valueReference="67" description="dCD = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
-    </ScalarVariable>
-    <!-- 69 -->
-    <ScalarVariable name="vehicle.rudder.limit" valueReference="68" description="deflection limit (symmetric)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.5235987755982988"/>
-    </ScalarVariable>
-    <!-- 70 -->
-    <ScalarVariable name="vehicle.surface_file" valueReference="69" description="lift/drag table of the four surfaces (CSV, format of data/kite/surfaces_avl.csv): a file name in the FMU&apos;s resources, or a path (the plant&apos;s rule for its parameter of this name)" causality="parameter" variability="fixed" initial="exact">
-      <String start="surfaces_avl.csv"/>
-    </ScalarVariable>
-    <!-- 71 -->
-    <ScalarVariable name="kite.x" valueReference="70" description="kite centre of mass, ground frame" causality="input" variability="continuous">
-      <Real unit="m" start="119.41706114070075"/>
-    </ScalarVariable>
-    <!-- 72 -->
-    <ScalarVariable name="kite.y" valueReference="71" description="kite centre of mass, ground frame" causality="input" variability="continuous">
+    <!-- 52 -->
+    <ScalarVariable name="vehicle.vStab.ac_y" valueReference="51" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
+    <!-- 53 -->
+    <ScalarVariable name="vehicle.vStab.ac_z" valueReference="52" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.0"/>
+    </ScalarVariable>
+    <!-- 54 -->
+    <ScalarVariable name="vehicle.vStab.roll" valueReference="53" description="rotation of the surface frame about body x (dihedral; -90 deg for the fin)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="-1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- 55 -->
+    <ScalarVariable name="vehicle.vStab.area" valueReference="54" description="reference area of its table coefficients" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" start="10.0"/>
+    </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="vehicle.aileron.dCL_a2" valueReference="55" description="dCL = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="-6.4e-8"/>
+    </ScalarVariable>
+    <!-- 57 -->
+    <ScalarVariable name="vehicle.aileron.dCL_a1" valueReference="56" description="dCL = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.018974"/>
+    </ScalarVariable>
+    <!-- 58 -->
+    <ScalarVariable name="vehicle.aileron.dCD_a2" valueReference="57" description="dCD = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="4.84e-5"/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="vehicle.aileron.dCD_a1" valueReference="58" description="dCD = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.00035"/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="vehicle.aileron.limit" valueReference="59" description="deflection limit (symmetric)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.5235987755982988"/>
+    </ScalarVariable>
+    <!-- 61 -->
+    <ScalarVariable name="vehicle.elevator.dCL_a2" valueReference="60" description="dCL = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="6.6e-9"/>
+    </ScalarVariable>
+    <!-- 62 -->
+    <ScalarVariable name="vehicle.elevator.dCL_a1" valueReference="61" description="dCL = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0084464"/>
+    </ScalarVariable>
+    <!-- 63 -->
+    <ScalarVariable name="vehicle.elevator.dCD_a2" valueReference="62" description="dCD = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.758e-5"/>
+    </ScalarVariable>
+    <!-- 64 -->
+    <ScalarVariable name="vehicle.elevator.dCD_a1" valueReference="63" description="dCD = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="-0.0007757"/>
+    </ScalarVariable>
+    <!-- 65 -->
+    <ScalarVariable name="vehicle.elevator.limit" valueReference="64" description="deflection limit (symmetric)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.5235987755982988"/>
+    </ScalarVariable>
+    <!-- 66 -->
+    <ScalarVariable name="vehicle.rudder.dCL_a2" valueReference="65" description="dCL = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- 67 -->
+    <ScalarVariable name="vehicle.rudder.dCL_a1" valueReference="66" description="dCL = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0038157"/>
+    </ScalarVariable>
+    <!-- 68 -->
+    <ScalarVariable name="vehicle.rudder.dCD_a2" valueReference="67" description="dCD = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.178e-5"/>
+    </ScalarVariable>
+    <!-- 69 -->
+    <ScalarVariable name="vehicle.rudder.dCD_a1" valueReference="68" description="dCD = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- 70 -->
+    <ScalarVariable name="vehicle.rudder.limit" valueReference="69" description="deflection limit (symmetric)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.5235987755982988"/>
+    </ScalarVariable>
+    <!-- 71 -->
+    <ScalarVariable name="vehicle.surface_file" valueReference="70" description="lift/drag table of the four surfaces (CSV, format of data/kite/surfaces_avl.csv): a file name in the FMU&apos;s resources, or a path (the plant&apos;s rule for its parameter of this name)" causality="parameter" variability="fixed" initial="exact">
+      <String start="surfaces_avl.csv"/>
+    </ScalarVariable>
+    <!-- 72 -->
+    <ScalarVariable name="kite.x" valueReference="71" description="kite centre of mass, ground frame" causality="input" variability="continuous">
+      <Real unit="m" start="119.41706114070075"/>
+    </ScalarVariable>
     <!-- 73 -->
-    <ScalarVariable name="kite.z" valueReference="72" description="kite centre of mass, ground frame" causality="input" variability="continuous">
-      <Real unit="m" start="36.940025832667445"/>
+    <ScalarVariable name="kite.y" valueReference="72" description="kite centre of mass, ground frame" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 74 -->
-    <ScalarVariable name="kite.vx" valueReference="73" description="velocity of the centre of mass, ground frame" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="kite.z" valueReference="73" description="kite centre of mass, ground frame" causality="input" variability="continuous">
+      <Real unit="m" start="36.940025832667445"/>
     </ScalarVariable>
     <!-- 75 -->
-    <ScalarVariable name="kite.vy" valueReference="74" description="velocity of the centre of mass, ground frame" causality="input" variability="continuous">
+    <ScalarVariable name="kite.vx" valueReference="74" description="velocity of the centre of mass, ground frame" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 76 -->
-    <ScalarVariable name="kite.vz" valueReference="75" description="velocity of the centre of mass, ground frame" causality="input" variability="continuous">
+    <ScalarVariable name="kite.vy" valueReference="75" description="velocity of the centre of mass, ground frame" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 77 -->
-    <ScalarVariable name="kite.roll" valueReference="76" description="roll angle, z-y-x Euler sequence (body to ground R = Rz(yaw) Ry(pitch) Rx(roll)), body x aft, y starboard, z up" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="kite.vz" valueReference="76" description="velocity of the centre of mass, ground frame" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 78 -->
-    <ScalarVariable name="kite.pitch" valueReference="77" description="pitch angle, z-y-x Euler sequence (body to ground R = Rz(yaw) Ry(pitch) Rx(roll)), body x aft, y starboard, z up" causality="input" variability="continuous">
+    <ScalarVariable name="kite.roll" valueReference="77" description="roll angle, z-y-x Euler sequence (body to ground R = Rz(yaw) Ry(pitch) Rx(roll)), body x aft, y starboard, z up" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 79 -->
-    <ScalarVariable name="kite.yaw" valueReference="78" description="yaw angle, z-y-x Euler sequence (body to ground R = Rz(yaw) Ry(pitch) Rx(roll)), body x aft, y starboard, z up" causality="input" variability="continuous">
+    <ScalarVariable name="kite.pitch" valueReference="78" description="pitch angle, z-y-x Euler sequence (body to ground R = Rz(yaw) Ry(pitch) Rx(roll)), body x aft, y starboard, z up" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 80 -->
-    <ScalarVariable name="kite.p" valueReference="79" description="body angular rate about body x, y, z" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="kite.yaw" valueReference="79" description="yaw angle, z-y-x Euler sequence (body to ground R = Rz(yaw) Ry(pitch) Rx(roll)), body x aft, y starboard, z up" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 81 -->
-    <ScalarVariable name="kite.q" valueReference="80" description="body angular rate about body x, y, z" causality="input" variability="continuous">
+    <ScalarVariable name="kite.p" valueReference="80" description="body angular rate about body x, y, z" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- 82 -->
-    <ScalarVariable name="kite.r" valueReference="81" description="body angular rate about body x, y, z" causality="input" variability="continuous">
+    <ScalarVariable name="kite.q" valueReference="81" description="body angular rate about body x, y, z" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- 83 -->
-    <ScalarVariable name="kite.beta" valueReference="82" description="side-slip at the centre of mass, asin(v_app,y / |v_app|), positive for flow from port" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="kite.r" valueReference="82" description="body angular rate about body x, y, z" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- 84 -->
-    <ScalarVariable name="kite.flow_u" valueReference="83" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="kite.beta" valueReference="83" description="side-slip at the centre of mass, asin(v_app,y / |v_app|), positive for flow from port" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 85 -->
-    <ScalarVariable name="kite.flow_v" valueReference="84" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
+    <ScalarVariable name="kite.flow_u" valueReference="84" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 86 -->
-    <ScalarVariable name="kite.flow_w" valueReference="85" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
+    <ScalarVariable name="kite.flow_v" valueReference="85" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 87 -->
-    <ScalarVariable name="tether.length" valueReference="86" description="unspooled tether length" causality="input" variability="continuous">
-      <Real unit="m" start="125.0"/>
+    <ScalarVariable name="kite.flow_w" valueReference="86" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 88 -->
-    <ScalarVariable name="ctrl.aileron" valueReference="87" description="aileron deflection; &gt; 0: starboard half-wing +delta, port -delta (rolls the starboard wing up)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="tether.length" valueReference="87" description="unspooled tether length" causality="input" variability="continuous">
+      <Real unit="m" start="125.0"/>
     </ScalarVariable>
     <!-- 89 -->
-    <ScalarVariable name="ctrl.elevator" valueReference="88" description="elevator deflection; &gt; 0: more tail lift, nose down" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ctrl.aileron" valueReference="88" description="aileron deflection; &gt; 0: starboard half-wing +delta, port -delta (rolls the starboard wing up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 90 -->
-    <ScalarVariable name="ctrl.rudder" valueReference="89" description="rudder deflection; &gt; 0: fin lift to starboard, nose to port" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ctrl.elevator" valueReference="89" description="elevator deflection; &gt; 0: more tail lift, nose down" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 91 -->
-    <ScalarVariable name="ctrl.winch_speed" valueReference="90" description="commanded winch speed, positive = spool out" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- 92 -->
-    <ScalarVariable name="path.s" valueReference="91" description="path variable s* of the closest path point (eq. 16), in [0, 1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- 93 -->
-    <ScalarVariable name="path.lap" valueReference="92" description="laps completed (forward crossings of s = 0)" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- 94 -->
-    <ScalarVariable name="path.angle_error" valueReference="93" description="alpha(s*): angle between the kite and Gamma(s*) seen from the winch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ctrl.rudder" valueReference="90" description="rudder deflection; &gt; 0: fin lift to starboard, nose to port" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
+    <!-- 92 -->
+    <ScalarVariable name="ctrl.winch_speed" valueReference="91" description="commanded winch speed, positive = spool out" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 93 -->
+    <ScalarVariable name="path.s" valueReference="92" description="path variable s* of the closest path point (eq. 16), in [0, 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 94 -->
+    <ScalarVariable name="path.lap" valueReference="93" description="laps completed (forward crossings of s = 0)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
     <!-- 95 -->
-    <ScalarVariable name="path.gamma" valueReference="94" description="velocity angle of the kite (eq. 18), from local east towards local north" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="path.angle_error" valueReference="94" description="alpha(s*): angle between the kite and Gamma(s*) seen from the winch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 96 -->
-    <ScalarVariable name="path.gamma_des" valueReference="95" description="desired velocity angle gamma(v_des) (eq. 17-18)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="path.gamma" valueReference="95" description="velocity angle of the kite (eq. 18), from local east towards local north" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 97 -->
-    <ScalarVariable name="roll.xi" valueReference="96" description="tangent roll angle (eq. 19), &gt; 0: starboard wing away from the winch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="path.gamma_des" valueReference="96" description="desired velocity angle gamma(v_des) (eq. 17-18)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 98 -->
-    <ScalarVariable name="roll.xi_des" valueReference="97" description="desired tangent roll angle (eq. 20)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roll.xi" valueReference="97" description="tangent roll angle (eq. 19), &gt; 0: starboard wing away from the winch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 99 -->
-    <ScalarVariable name="moment.roll_des" valueReference="98" description="desired hydrodynamic moment about body x (aft)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="roll.xi_des" valueReference="98" description="desired tangent roll angle (eq. 20)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 100 -->
-    <ScalarVariable name="moment.yaw_des" valueReference="99" description="desired hydrodynamic moment about body z (up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="moment.roll_des" valueReference="99" description="desired hydrodynamic moment about body x (aft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 101 -->
-    <ScalarVariable name="spool.width" valueReference="100" description="s_w: half-width in s of the reel-in windows of the lap in progress (eq. 29)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="moment.yaw_des" valueReference="100" description="desired hydrodynamic moment about body z (up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 102 -->
-    <ScalarVariable name="spool.speed" valueReference="101" description="u_spool: nominal spool speed of the lap in progress" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="spool.width" valueReference="101" description="s_w: half-width in s of the reel-in windows of the lap in progress (eq. 29)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- 103 -->
-    <ScalarVariable name="spool.length_setpoint" valueReference="102" description="tether-length set-point l_T,SP(s) (eq. 31)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="spool.speed" valueReference="102" description="u_spool: nominal spool speed of the lap in progress" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 104 -->
-    <ScalarVariable name="spool.mode" valueReference="103" description="+1 reeling out, -1 reeling in, 0 spooling off or safe mode" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="spool.length_setpoint" valueReference="103" description="tether-length set-point l_T,SP(s) (eq. 31)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 105 -->
-    <ScalarVariable name="alloc.solved" valueReference="104" description="the allocation had flow enough to solve eq. 21 (false: aileron and rudder neutral)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- 106 -->
-    <ScalarVariable name="alloc.saturated" valueReference="105" description="bit mask of clipped deflections: 1 aileron, 2 elevator, 4 rudder" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="spool.mode" valueReference="104" description="+1 reeling out, -1 reeling in, 0 spooling off or safe mode" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
+    <!-- 106 -->
+    <ScalarVariable name="alloc.solved" valueReference="105" description="the allocation had flow enough to solve eq. 21 (false: aileron and rudder neutral)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
     <!-- 107 -->
-    <ScalarVariable name="status.safe_mode" valueReference="106" description="safe command (neutral surfaces, reel-out elevator, winch held): kite more than 90 deg from the figure-8&apos;s centre (behind the winch), or tether.length &lt;= 0 or kite at the winch (input ignored, memory unchanged)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="alloc.saturated" valueReference="106" description="bit mask of clipped deflections: 1 aileron, 2 elevator, 4 rudder" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- 108 -->
+    <ScalarVariable name="status.safe_mode" valueReference="107" description="safe command (neutral surfaces, reel-out elevator, winch held): kite more than 90 deg from the figure-8&apos;s centre (behind the winch), or tether.length &lt;= 0 or kite at the winch (input ignored, memory unchanged)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="88" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
-      <Unknown index="89" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
-      <Unknown index="90" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
-      <Unknown index="91" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
-      <Unknown index="92" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
-      <Unknown index="93" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
-      <Unknown index="94" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
-      <Unknown index="95" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
-      <Unknown index="96" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
-      <Unknown index="97" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
-      <Unknown index="98" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
-      <Unknown index="99" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
-      <Unknown index="100" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
-      <Unknown index="101" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
-      <Unknown index="102" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
-      <Unknown index="103" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
-      <Unknown index="104" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
-      <Unknown index="105" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
-      <Unknown index="106" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
-      <Unknown index="107" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87"/>
+      <Unknown index="89" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="90" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="91" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="92" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="93" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="94" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="95" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="96" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="97" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="98" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="99" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="100" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="101" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="102" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="103" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="104" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="105" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="106" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="107" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="108" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="88"/>
       <Unknown index="89"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
@@ -496,6 +499,7 @@
       <Unknown index="105"/>
       <Unknown index="106"/>
       <Unknown index="107"/>
+      <Unknown index="108"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

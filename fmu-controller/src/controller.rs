@@ -350,6 +350,7 @@ pub(crate) mod tests {
                 },
                 yaw: pid(2e5, 0.0),
                 roll_derivative_of_error: true,
+                command_rate_tau: crate::vars::COMMAND_RATE_TAU,
             },
             spool: SpoolParams {
                 enabled: true,

@@ -36,8 +36,9 @@ the sign of eq. 20, which the paper writes for its own orientation of <code>xi</
 <li><b>Desired moments.</b> Roll: <code>M_x = -(kp e + ki &int;e + kd de/dt)</code>,
 <code>e = xi - xi_des</code>; its derivative is the paper's <code>de/dt = d xi/dt - d xi_des/dt</code>,
 <code>d xi/dt</code> from the body rates (no differencing delay) and <code>d xi_des/dt</code> the backward
-difference of the command, both through a first-order filter (<code>tau</code>, 50 ms: see the study
-below); <code>moment.roll.derivative_of_error = false</code> differentiates <code>xi</code> alone; yaw:
+difference of the command through its own first-order filter (<code>command_rate_tau</code>), the
+difference through the PID's filter (<code>tau</code>); see the study below;
+<code>moment.roll.derivative_of_error = false</code> differentiates <code>xi</code> alone; yaw:
 <code>M_z = kp beta + ki &int;beta + kd d beta/dt</code> (backward difference, filtered). Integrals by
 conditional integration (frozen while the surface is saturated and the error would push it
 further) and clamped to <code>i_limit</code>. No pitch demand: the spooling mode sets the elevator.</li>
@@ -74,25 +75,33 @@ FMUs at their defaults (constant 1.43 m/s, 125 m, seabed), 600 s, with
 (numbers after the first lap):</p>
 <table>
 <tr><th>communication step h</th><th>result</th></tr>
-<tr><td>0.1, 0.08, 0.07 s</td><td>fails or degrades: 2-3 laps in 600 s, -3.0 / 2.2 / 7.9 kW</td></tr>
-<tr><td>0.06, 0.05, 0.04, 0.03, 0.02 s</td><td>20.78-20.83 kW, RMS path angle 1.75 deg</td></tr>
-<tr><td><b>0.01 s (default)</b></td><td>20.84 kW, 1.75 deg</td></tr>
-<tr><td>0.002 s</td><td>20.85 kW, 1.74 deg</td></tr>
+<tr><td>0.1 s</td><td>fails: no lap</td></tr>
+<tr><td>0.08, 0.07, 0.05, 0.02 s</td><td>20.77-20.84 kW, RMS path angle 1.74-1.75 deg</td></tr>
+<tr><td><b>0.01 s (default)</b></td><td>20.85 kW, 1.74 deg</td></tr>
+<tr><td>0.002 s</td><td>20.86 kW, 1.74 deg</td></tr>
 </table>
-<p>The roll derivative: the paper differentiates the error, so <code>-kd d xi_des/dt</code> feeds the
+<p>The roll derivative. The paper differentiates the error, so <code>-kd d xi_des/dt</code> feeds the
 command's rate forward. Without it the tangent roll lags a moving command by <code>(c + kd)/kp</code>,
 c the half-wings' own roll damping (about 0.8-1.4 MN m s at 7-9 m/s against
 <code>kp = kd = 630,254</code>), i.e. 2.3-3.2 s, longer than the 1.2 s the kite takes through a lobe
-end at 50 m; with it by <code>c/kp</code>. Sampled at 10 ms, the backward difference of
-<code>xi_des</code> needs a filter over several steps: <code>xi_des</code> follows the course angle,
-which the roll itself turns, and unfiltered (the reference's continuous-time 1 ms) that loop is
-unstable: 2 laps and 6.5 kW in 600 s here, no Table 2 case flies. <code>tau</code> = 20 ms gives
-20.83 kW, 50 ms (the default, 5 steps; its pole at 20 rad/s far above the roll loop's) 20.84 kW.
-The derivative of <code>xi</code> alone gives 20.40 kW (1.78 deg) and loses the 50 m cases (msr-50
-reaches the surface at t = 151 s; <code>kitesim/README.md</code>, Table 2). With the filter the
-sampled loop also tolerates 6 times the default step and 3 times the reference <code>kd</code>
-(21.04 kW); the results agree with 2 ms to 0.05 %. The default communication step stays 10 ms,
-that of the plant.</p>
+end at 50 m; with it by <code>c/kp</code>. The derivative of <code>xi</code> alone gives 20.40 kW
+(1.78 deg) here and loses the 50 m cases (msr-50 reaches the surface at t = 151 s;
+<code>kitesim/README.md</code>, Table 2). Two filters make it work sampled:</p>
+<ul>
+<li><code>moment.roll.tau</code> = 50 ms (5 steps; the reference's 1 ms is a continuous-time filter).
+<code>xi_des</code> follows the course angle, which the roll itself turns: the raw difference of the
+sampled command closes a loop through the kite's turn rate that is unstable at 10 ms (with 1 ms and
+no command filter: 2 laps and 6.5 kW in 600 s, no Table 2 case flies). Unfiltered, the measured-rate
+loop is also at <code>kd h / Ixx</code> = 1 and flies only up to h = 25 ms; with 50 ms it flies up to
+80 ms and with 2, 3, 4 times the reference <code>kd</code> (20.95, 21.04, 21.11 kW).</li>
+<li><code>moment.roll.command_rate_tau</code> = 0.2 s on <code>d xi_des/dt</code> (pole at 5 rad/s,
+above the path's rates, ~2.6 rad/s at a 50 m lobe end). Not needed for stability (0: 20.84 kW;
+0.5 s: 20.86 kW), but it keeps the result of a master with a one-step delay on every connection
+(libcosim's stepping) close: `defaults` over 600 s, libcosim against kitesim, -0.10 % (-0.20 %
+after 300 s) with it, -0.45 % (-1.0 % after 300 s) with both filters at 50 ms.</li>
+</ul>
+<p>The results agree with 2 ms to 0.06 %. The default communication step stays 10 ms, that of the
+plant.</p>
 <p>Yaw: the allocation (eq. 21) cancels the kite's own static yaw moment (about 8e5 N m per rad of
 side-slip at 8 m/s), so <code>moment.yaw.kp</code> is the whole directional stiffness. The reference
 5,729.6 N m/rad lets the side-slip drift (laps of 104-110 s instead of 92 s, RMS path angle

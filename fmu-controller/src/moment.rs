@@ -3,8 +3,9 @@
 //! - Roll: PID on the tangent-roll error `e_xi = xi - xi_des`. Its
 //!   derivative is the paper's `de_xi/dt = d xi/dt - d xi_des/dt`:
 //!   `d xi/dt` from the body rates ([`crate::roll::tangent_roll_rate`], no
-//!   differencing delay) and `d xi_des/dt` as the backward difference of
-//!   the commanded roll, both through the PID's first-order filter `tau`.
+//!   differencing delay; through the PID's filter `tau`) and `d xi_des/dt`
+//!   as the backward difference of the commanded roll through its own
+//!   first-order filter (`command_rate_tau`, why in `src/vars.rs`).
 //!   The `- kd d xi_des/dt` part feeds the command's rate forward: without
 //!   it the tangent roll lags a moving command by `(c + kd) / kp` (c the
 //!   wing's own roll damping, ~0.8-1.4 MN m s at 7-9 m/s), with it by
@@ -32,6 +33,9 @@ pub struct MomentParams {
     /// The roll derivative is that of the error `e_xi` (the paper's
     /// `k_dL de_xi/dt`, which includes `-d xi_des/dt`), else of `xi` alone.
     pub roll_derivative_of_error: bool,
+    /// Time constant of the first-order filter on `d xi_des/dt`, s
+    /// (0 = none).
+    pub command_rate_tau: f64,
 }
 
 /// Memory of level 3.
@@ -41,6 +45,8 @@ pub struct MomentState {
     pub yaw: PidState,
     /// xi_des at the previous sample (for its backward difference).
     pub last_xi_des: Option<f64>,
+    /// Filtered `d xi_des/dt`, rad/s.
+    pub xi_des_rate: f64,
 }
 
 /// What level 3 reads at one sample.
@@ -61,11 +67,7 @@ impl MomentState {
     /// Desired moment about the CM, body frame, N m (`y` component 0).
     pub fn update(&mut self, p: &MomentParams, i: &MomentInputs) -> V3 {
         let e_xi = i.xi - i.xi_des;
-        let xi_des_rate = match (i.h, self.last_xi_des) {
-            (Some(h), Some(last)) if p.roll_derivative_of_error && h > 0.0 => (i.xi_des - last) / h,
-            _ => 0.0,
-        };
-        self.last_xi_des = Some(i.xi_des);
+        let xi_des_rate = self.command_rate(p, i);
         let roll = self.roll.update(
             &p.roll,
             e_xi,
@@ -75,6 +77,29 @@ impl MomentState {
         );
         let yaw = self.yaw.update(&p.yaw, i.beta, None, i.h, i.yaw_saturated);
         V3::new(-roll, 0.0, yaw)
+    }
+
+    /// `d xi_des/dt` for the roll derivative: the backward difference of
+    /// the command through a first-order low-pass discretised exactly
+    /// (0 while the derivative is of `xi` alone; the filter runs either
+    /// way, so switching the parameter mid-run starts from a current rate).
+    fn command_rate(&mut self, p: &MomentParams, i: &MomentInputs) -> f64 {
+        if let (Some(h), Some(last)) = (i.h, self.last_xi_des) {
+            if h > 0.0 {
+                let a = if p.command_rate_tau > 0.0 {
+                    (-h / p.command_rate_tau).exp()
+                } else {
+                    0.0
+                };
+                self.xi_des_rate = a * self.xi_des_rate + (1.0 - a) * (i.xi_des - last) / h;
+            }
+        }
+        self.last_xi_des = Some(i.xi_des);
+        if p.roll_derivative_of_error {
+            self.xi_des_rate
+        } else {
+            0.0
+        }
     }
 }
 
@@ -94,6 +119,33 @@ mod tests {
             roll: g(630_254.0, 630_254.0),
             yaw: g(5_729.6, 0.0),
             roll_derivative_of_error: false,
+            command_rate_tau: 0.0,
+        }
+    }
+
+    #[test]
+    fn the_command_rate_is_low_passed_with_its_own_time_constant() {
+        let p = MomentParams {
+            roll_derivative_of_error: true,
+            command_rate_tau: 0.2,
+            ..params()
+        };
+        let mut m = MomentState::default();
+        let a = (-0.01f64 / 0.2).exp();
+        for k in 0..=200 {
+            let i = MomentInputs {
+                xi: 0.0,
+                xi_des: 0.005 * k as f64,
+                xi_rate: 0.0,
+                beta: 0.0,
+                h: (k > 0).then_some(0.01),
+                roll_saturated: false,
+                yaw_saturated: false,
+            };
+            m.update(&p, &i);
+            // A 0.5 rad/s ramp seen through exp(-h/tau) per step since k = 1.
+            let expect = if k == 0 { 0.0 } else { 0.5 * (1.0 - a.powi(k)) };
+            assert!((m.xi_des_rate - expect).abs() < 1e-12, "k = {k}");
         }
     }
 

@@ -18,15 +18,23 @@ pub const TABLE_RESOURCE: &str = "surfaces_avl.csv";
 /// Default yaw stiffness, N m per rad of side-slip (see `Vars::declare`).
 pub const YAW_KP: f64 = 2.0e5;
 
-/// Roll derivative filter, s. The reference's 1 ms is a continuous-time
-/// filter; sampled every 10 ms, the backward difference of `xi_des` in the
-/// derivative of the error needs one over several steps: unfiltered it
-/// closes a loop through the kite's turn rate (`xi_des` follows the course
-/// angle, which the roll turns) with gain `kd k_gamma` per course rate that
-/// is unstable at 10 ms (no lap in any Table 2 case). 50 ms = 5 steps keeps
-/// the filter's pole (20 rad/s) far above the roll loop's (~0.5 rad/s);
-/// 20 ms and 200 ms give the same power to 0.5 % on msr-50.
+/// Filter of the roll derivative (the measured `d xi/dt`), s. The
+/// reference's 1 ms is a continuous-time filter; sampled every 10 ms the
+/// rate loop is then at `kd h / Ixx` = 1 and flies up to a 25 ms step, and
+/// the raw difference of the command (the derivative of the error) makes
+/// it unstable. 50 ms (5 steps, a pole at 20 rad/s, far above the roll
+/// loop's ~0.5 rad/s) flies up to an 80 ms step.
 pub const ROLL_TAU: f64 = 0.05;
+
+/// Filter of `d xi_des/dt` in the roll derivative, s. The command is
+/// sampled every 10 ms and follows the course angle, which the roll itself
+/// turns; the roll filter above already keeps that loop stable (its raw
+/// difference with the reference's 1 ms filter flies no Table 2 case).
+/// 0.2 s puts this filter's pole (5 rad/s) above the path's rates (a lobe
+/// end in 1.2 s at 50 m: ~2.6 rad/s) and far enough below the sampling that
+/// a one-step delay on every connection (libcosim's stepping) moves the
+/// mean power by 0.2 % rather than 1 % (study in the documentation).
+pub const COMMAND_RATE_TAU: f64 = 0.2;
 
 fn deg(x: f64) -> f64 {
     x.to_radians()
@@ -108,6 +116,7 @@ pub struct Vars {
     xi_max: Real,
     roll: PidVars,
     roll_d_error: Bool,
+    command_rate_tau: Real,
     yaw: PidVars,
     spool_enabled: Bool,
     mean_length: Real,
@@ -285,6 +294,13 @@ impl Vars {
             .tunable()
             .description("roll derivative of the error xi - xi_des (the paper's), else of xi alone")
             .build();
+        let command_rate_tau = param(
+            d,
+            "moment.roll.command_rate_tau",
+            COMMAND_RATE_TAU,
+            "s",
+            "time constant of the first-order filter on d xi_des/dt in the roll derivative (0 = none)",
+        );
         let spool_enabled = d
             .boolean("spool.enabled")
             .parameter(true)
@@ -538,6 +554,7 @@ impl Vars {
             xi_max,
             roll,
             roll_d_error,
+            command_rate_tau,
             yaw,
             spool_enabled,
             mean_length,
@@ -590,6 +607,7 @@ impl Vars {
                 roll: pid(&self.roll),
                 yaw: pid(&self.yaw),
                 roll_derivative_of_error: ctx.v[self.roll_d_error],
+                command_rate_tau: v(self.command_rate_tau),
             },
             spool: SpoolParams {
                 enabled: ctx.v[self.spool_enabled],
@@ -729,6 +747,7 @@ fn validate(p: &Params) -> Result<(), String> {
     for (name, g) in [
         ("moment.roll.tau", p.moment.roll.tau),
         ("moment.yaw.tau", p.moment.yaw.tau),
+        ("moment.roll.command_rate_tau", p.moment.command_rate_tau),
     ] {
         if !(g >= 0.0) {
             return err(name, "must be >= 0", g);

@@ -69,8 +69,8 @@ fn defaults_wired_by_name_fly_twenty_laps_on_the_path() {
 #[test]
 fn twice_the_default_step_still_flies() {
     // Margin of the sampled loop: with the roll derivative filtered over
-    // 5 default steps it flies up to about 6 times the default step (the
-    // study in the FMU documentation); twice is checked here.
+    // 5 default steps it flies up to 8 times the default step (the study
+    // in the FMU documentation); twice is checked here.
     let mut sys = System::new(&Setup::default(), 2.0 * default_step()).unwrap();
     let s = fly(&mut sys, 600.0, 1, usize::MAX);
     report("constant flow, twice the default step", &s);

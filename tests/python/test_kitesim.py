@@ -154,13 +154,14 @@ def test_defaults_simulate_ssp_mean_power_within_half_a_percent(defaults):
     # Every connection is 0.0 in simulate_ssp's first step: KiteController
     # ignores that sample (tether.length = 0) with its safe command, and its
     # first real sample has the plant's echo of that zero flow, so u_spool
-    # follows the current flow until a lap is measured. Measured: +0.16 %
+    # follows the current flow until a lap is measured. Measured: +0.17 %
     # (the one-step delay of the commands), 75 s of fmpy.
     res = simulate_ssp(str(out / "system.ssp"), stop_time=STOP, step_size=summary["step"])
     ours = sampled_power(h, rows).mean()
     # simulate_ssp's row at t holds the outputs after the step from t.
     theirs = np.concatenate([[np.nan], res["plant.power"]])[::every]
     theirs = np.nanmean(theirs[: len(rows)])
+    print(f"simulate_ssp / kitesim mean power - 1 = {theirs / ours - 1:+.3%}")
     assert abs(theirs / ours - 1) < 0.005, (theirs, ours)
 
 
@@ -180,6 +181,7 @@ def test_defaults_libcosimpy_mean_power_within_half_a_percent(defaults):
         ex.step(every)
         samples.append(obs.last_real_values(index["plant"], [vr["power"]])[0])
     ours = sampled_power(h, rows).mean()
+    print(f"libcosim / kitesim mean power - 1 = {np.mean(samples) / ours - 1:+.3%}")
     assert abs(np.mean(samples) / ours - 1) < 0.005, (np.mean(samples), ours)
 
 
