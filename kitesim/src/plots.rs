@@ -61,6 +61,11 @@ fn range(vals: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
+/// Axis tick text: "2" for lap 2 (not "2.0"), "0.3" for 0.30000000000000004.
+fn tick(v: &f64) -> String {
+    format!("{}", (v * 1e9).round() / 1e9)
+}
+
 fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, c: &Chart) -> Result<(), String> {
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("plot {:?}: {e:?}", c.title);
     root.fill(&WHITE).map_err(e)?;
@@ -84,6 +89,8 @@ fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, c: &Chart) -> Result<(
         .configure_mesh()
         .x_desc(c.x_label)
         .y_desc(c.y_label)
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .label_style(("sans-serif", 15))
         .draw()
         .map_err(e)?;
