@@ -189,6 +189,10 @@ impl Scratch {
                 *fc += w * v;
             }
         }
+        let norm = turb.cell_norm(cell);
+        if norm != 1.0 {
+            f.iter_mut().for_each(|fc| *fc /= norm);
+        }
         f
     }
 }

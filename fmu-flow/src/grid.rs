@@ -5,7 +5,10 @@
 //! Node `j = iz * ny + iy` sits at `y_min + iy dy`, `z_min + iz dz` with
 //! `dy = (y_max - y_min) / (ny - 1)`; an axis with a single node puts it at
 //! the middle of its range. The field is interpolated bilinearly inside a
-//! cell, so it is continuous everywhere (also across cell boundaries); a
+//! cell and divided by the interpolation's own standard deviation
+//! ([`crate::turbulence::Turbulence::cell_norm`]), so that every point has
+//! a node's variance; it is continuous everywhere (also across cell
+//! boundaries, where both cells reduce to the same edge); a
 //! point outside the grid takes the value at the nearest point of the grid's
 //! edge (reported by [`Cell::outside`] so the caller can log it).
 

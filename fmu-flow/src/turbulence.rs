@@ -43,7 +43,7 @@
 //! same seed gives the same field to the last bit on every master.
 
 use crate::coherence::decay_rate;
-use crate::grid::Grid;
+use crate::grid::{Cell, Grid};
 use crate::spectrum::{sigma_per_speed, Band};
 use nalgebra::DMatrix;
 use rand::{RngCore, SeedableRng};
@@ -80,6 +80,35 @@ pub struct Turbulence {
     /// Per node, per component, per line: the coefficients of
     /// `sin(2 pi f_k t)` and `cos(2 pi f_k t)`, in m/s per m/s of mean speed.
     coef: Vec<f64>,
+    /// Per node j: the band-averaged correlation (see [`Self::cell_norm`])
+    /// with its neighbours `+y`, `+z`, `+y+z`, and between `+y` and `+z`.
+    neighbours: Vec<[f64; 4]>,
+}
+
+/// Band-averaged correlations of every node with its `+y`, `+z` and `+y+z`
+/// neighbours and between its `+y` and `+z` neighbours (0 where a neighbour
+/// does not exist; [`Turbulence::cell_norm`] never reads those).
+fn neighbour_correlations(s: &Settings, u_ref: &[f64]) -> Vec<[f64; 4]> {
+    let (ny, nz) = (s.grid.y.n, s.grid.z.n);
+    let freqs = s.band.frequencies();
+    let var = s.band.line_variances();
+    let total: f64 = var.iter().sum();
+    let rho = |i: usize, j: usize| {
+        let rate = decay_rate(s.decay, s.grid.distance(i, j), 0.5 * (u_ref[i] + u_ref[j]));
+        freqs.iter().zip(&var).map(|(&f, &g)| g * libm::exp(-rate * f)).sum::<f64>() / total
+    };
+    (0..ny * nz)
+        .map(|j| {
+            let (iy, iz) = (j % ny, j / ny);
+            let (east, up) = (iy + 1 < ny, iz + 1 < nz);
+            [
+                if east { rho(j, j + 1) } else { 0.0 },
+                if up { rho(j, j + ny) } else { 0.0 },
+                if east && up { rho(j, j + ny + 1) } else { 0.0 },
+                if east && up { rho(j + 1, j + ny) } else { 0.0 },
+            ]
+        })
+        .collect()
 }
 
 /// Bytes the set-up of `n` nodes and `lines` lines needs.
@@ -87,7 +116,7 @@ pub fn memory_bytes(n: usize, lines: usize) -> f64 {
     let (n, lines) = (n as f64, lines as f64);
     // Dense matrix for the factorisation, three packed triangles (rates,
     // ratio, running coherence), phase and product columns, coefficients.
-    8.0 * (n * n + 1.5 * n * (n + 1.0) + 12.0 * n + 6.0 * n * lines)
+    8.0 * (n * n + 1.5 * n * (n + 1.0) + 16.0 * n + 6.0 * n * lines)
 }
 
 impl Turbulence {
@@ -144,7 +173,42 @@ impl Turbulence {
             freqs,
             df: s.band.df(),
             coef,
+            neighbours: neighbour_correlations(s, u_ref),
         })
+    }
+
+    /// `sqrt(sum_ij w_i w_j rho_ij)` over the cell's nodes: the standard
+    /// deviation of the bilinear interpolation `sum_i w_i m_i` in units of
+    /// a node's. `rho_ij` is the correlation of nodes i and j over the band,
+    /// `sum_k G(f_k) C_ij(f_k) / sum_k G(f_k)` (eq. 9-10). Dividing the
+    /// interpolation by it gives every point of the plane the variance of a
+    /// node, sigma_m^2 (eq. 7-8): the coherence length `U / (R_c f)`, 0.3-1.4 m
+    /// at 1.4 m/s over 0.2-0.9 Hz, is far below a grid spacing of metres, so
+    /// neighbouring nodes are nearly uncorrelated and plain interpolation
+    /// would leave (2/3)^2 of the variance on average (1/4 at a cell's
+    /// centre). At a node it is exactly 1: the nodes keep their values.
+    pub fn cell_norm(&self, cell: &Cell) -> f64 {
+        // Corners as Grid::cell gives them: a, b = a + y step, c = a + z
+        // step, d = both; along an axis with one node the step is 0.
+        let [a, b, c, d] = cell.nodes;
+        let [wa, wb, wc, wd] = cell.weights;
+        let nb = &self.neighbours;
+        let pick = |same: bool, rho: f64| if same { 1.0 } else { rho };
+        let ab = pick(b == a, nb[a][0]);
+        let ac = pick(c == a, nb[a][1]);
+        let (ad, bc) = match (b == a, c == a) {
+            (false, false) => (nb[a][2], nb[a][3]),
+            (true, _) => (ac, ac),
+            (false, true) => (ab, ab),
+        };
+        let cd = pick(d == c, nb[c][0]);
+        let bd = pick(d == b, nb[b][1]);
+        let s = wa * wa
+            + wb * wb
+            + wc * wc
+            + wd * wd
+            + 2.0 * (wa * (wb * ab + wc * ac + wd * ad) + wb * (wc * bc + wd * bd) + wc * wd * cd);
+        s.sqrt()
     }
 
     /// Number of spectral lines.

@@ -128,6 +128,59 @@ fn std_of_u_v_w_match_eq_8_at_nodes() {
     );
 }
 
+/// The variance of eq. 7-8 holds between the nodes too, not only at them:
+/// the interpolation is scaled by the standard deviation it would have
+/// (plain bilinear weights would leave a quarter of it at a cell's centre
+/// of independent nodes). Two grids: nodes 1 km apart (independent) and
+/// 0.1 m apart (coherence 0.6-0.95 over the band, eq. 9).
+#[test]
+fn std_of_u_matches_eq_8_between_nodes() {
+    let sigma_u = 0.1 * U / (1.0f64 + 0.36 + 0.09).sqrt();
+    let (_, g) = shares(LINES);
+    let want = sigma_u.powi(2) * g.iter().sum::<f64>();
+    let spread = g.iter().map(|g| g * g).sum::<f64>().sqrt();
+    let m = (T_WINDOW / DT) as usize;
+    let near = |n: usize| Axis::new("y", 0.0, 0.1 * (n - 1) as f64, n).unwrap();
+    for (name, y, z, step) in [
+        ("independent", far_y(4), far_z(3), 1000.0),
+        ("coherent", near(4), Axis::new("z", 0.0, 0.2, 3).unwrap(), 0.1),
+    ] {
+        // Cell centres, edge midpoints and a quarter point of every cell.
+        let mut pts = Vec::new();
+        for iy in 0..3 {
+            for iz in 0..2 {
+                for (fy, fz) in [(0.5, 0.5), (0.5, 0.0), (0.0, 0.5), (0.25, 0.75)] {
+                    pts.push([0.0, (iy as f64 + fy) * step, (iz as f64 + fz) * step]);
+                }
+            }
+        }
+        let mut var = Vec::new();
+        for seed in 0..24 {
+            let f = field(&settings(LINES, y.clone(), z.clone(), seed));
+            let mut scratch = Scratch::default();
+            let mut series = vec![Vec::with_capacity(m); pts.len()];
+            let mut buf = vec![[0.0; 3]; pts.len()];
+            for i in 0..m {
+                f.evaluate(i as f64 * DT, &pts, &mut buf, &mut scratch).unwrap();
+                for (s, v) in series.iter_mut().zip(&buf) {
+                    s.push(v[0]);
+                }
+            }
+            for s in series {
+                let mu = mean(s.iter().copied());
+                var.push(mean(s.iter().map(|u| (u - mu).powi(2))));
+            }
+        }
+        let got = mean(var.iter().copied());
+        // Points of one cell share nodes: count cells x seeds as independent.
+        let tol = 4.0 * sigma_u.powi(2) * spread / (6.0 * 24.0f64).sqrt();
+        assert!(
+            (got - want).abs() <= tol && tol < 0.1 * want,
+            "{name}: variance {got} vs {want} +- {tol}"
+        );
+    }
+}
+
 /// `n` nodes 1 km apart along y (independent of each other).
 fn far_y(n: usize) -> Axis {
     Axis::new("y", 0.0, 1000.0 * (n - 1) as f64, n).unwrap()
