@@ -1,10 +1,12 @@
 //! A cheap clock to attribute the run's wall time to each FMU call.
 //!
-//! A step of the kite system is ~10 us and the master reads the clock about
-//! 15 times per step (around every get/set batch and doStep). `Instant::now`
-//! costs ~20-25 ns (vDSO clock_gettime), which alone would be 3-4 % of a step
-//! and count as master time. On x86_64 the time-stamp counter costs a few ns;
-//! it runs at a constant rate on every CPU this runs on (`constant_tsc`), and
+//! A step of the kite system is ~10 us; the master brackets every FMU call
+//! with two reads at one communication point in eight, and the observer at
+//! every point ([`crate::master`]). `Instant::now` costs ~20-25 ns (vDSO
+//! clock_gettime); the time-stamp counter on x86_64 is cheaper on bare
+//! metal (~25 ns measured in this VM all the same), and each bracket has
+//! the read cost taken off ([`Clock::span`]). The counter
+//! runs at a constant rate on every CPU this runs on (`constant_tsc`), and
 //! the ticks are converted to seconds with the rate measured over the run
 //! against `Instant`, so no frequency is assumed. Elsewhere `Instant` is used.
 
@@ -13,6 +15,9 @@ use std::time::{Duration, Instant};
 pub struct Clock {
     start: Instant,
     start_ticks: u64,
+    /// Ticks between two back-to-back reads (the least of many): what a
+    /// bracket `now() .. now()` holds besides the work it brackets.
+    overhead: u64,
 }
 
 impl Clock {
@@ -21,9 +26,24 @@ impl Clock {
         let mut c = Clock {
             start,
             start_ticks: 0,
+            overhead: 0,
         };
+        c.overhead = (0..1000)
+            .map(|_| {
+                let a = c.now();
+                c.now().wrapping_sub(a)
+            })
+            .min()
+            .unwrap_or(0);
         c.start_ticks = c.now();
         c
+    }
+
+    /// Ticks of the work between two reads `t0` and `t1`: their difference
+    /// less the clock's own cost.
+    #[inline]
+    pub fn span(&self, t0: u64, t1: u64) -> u64 {
+        t1.wrapping_sub(t0).saturating_sub(self.overhead)
     }
 
     /// Ticks since an arbitrary origin; only differences mean anything.

@@ -133,6 +133,21 @@ fn push<T>(v: &mut Vec<T>, x: T) -> usize {
 /// Receives every communication point (after the feedthrough pass).
 pub trait Observer {
     fn sample(&mut self, k: u64, t: f64, store: &Store);
+
+    /// The outputs it reads: `None` (the default) for every output at every
+    /// point. Outputs no connection needs are then read only where asked.
+    fn demand(&self) -> Option<Demand> {
+        None
+    }
+}
+
+/// What an [`Observer`] reads of the store.
+#[derive(Clone, Debug)]
+pub struct Demand {
+    /// Every output is read at the points `k` with `k % every == 0`.
+    pub every: u64,
+    /// Slots read at every point (besides those connections need).
+    pub always: Vec<(VarType, usize)>,
 }
 
 #[derive(Clone, Debug)]
@@ -219,11 +234,60 @@ struct Batch {
     vrs: Vec<u32>,
     /// Store slots: read into (get) or read from (set).
     slots: Vec<usize>,
+    /// The same as runs of consecutive slots, `(first slot, length)` in
+    /// batch order: most batches are one or two runs (a block of outputs
+    /// wired to a block of inputs), copied as slices.
+    runs: Vec<(usize, usize)>,
 }
 
-fn compile(schedule: &Schedule, members: &[Member], store: &Store) -> Vec<Batch> {
-    let mut out = Vec::new();
+/// Runs of consecutive values in `slots` (see [`Batch::runs`]).
+fn runs(slots: &[usize]) -> Vec<(usize, usize)> {
+    let mut out: Vec<(usize, usize)> = Vec::new();
+    for &s in slots {
+        match out.last_mut() {
+            Some((first, len)) if *first + *len == s => *len += 1,
+            _ => out.push((s, 1)),
+        }
+    }
+    out
+}
+
+/// The batches of one communication point: `(needed, extra)`. `needed`
+/// holds every set and, in feedthrough order, the gets of the outputs that
+/// `keep` asks for; `extra` the gets of the other outputs, which are read
+/// after the pass when the observer wants every output.
+fn compile(
+    schedule: &Schedule,
+    members: &[Member],
+    store: &Store,
+    keep: &dyn Fn(&VarRef) -> bool,
+) -> (Vec<Batch>, Vec<Batch>) {
+    let (mut needed, mut extra) = (Vec::new(), Vec::new());
     for st in &schedule.stages {
+        if let Stage::Get { member, vars } = st {
+            let refs = |want: bool| -> Vec<usize> {
+                vars.iter()
+                    .copied()
+                    .filter(|&var| keep(&VarRef { member: *member, var }) == want)
+                    .collect()
+            };
+            for (dst, vars) in [(&mut needed, refs(true)), (&mut extra, refs(false))] {
+                let stage = Stage::Get {
+                    member: *member,
+                    vars,
+                };
+                dst.extend(compile_stage(&stage, schedule, members, store));
+            }
+        } else {
+            needed.extend(compile_stage(st, schedule, members, store));
+        }
+    }
+    (needed, extra)
+}
+
+fn compile_stage(st: &Stage, schedule: &Schedule, members: &[Member], store: &Store) -> Vec<Batch> {
+    let mut out = Vec::new();
+    {
         for ty in [
             VarType::Real,
             VarType::Integer,
@@ -264,12 +328,13 @@ fn compile(schedule: &Schedule, members: &[Member], store: &Store) -> Vec<Batch>
                 }
             };
             if !pairs.is_empty() {
-                let (vrs, slots) = pairs.into_iter().unzip();
+                let (vrs, slots): (Vec<u32>, Vec<usize>) = pairs.into_iter().unzip();
                 out.push(Batch {
                     member,
                     set,
                     ty,
                     vrs,
+                    runs: runs(&slots),
                     slots,
                 });
             }
@@ -281,7 +346,9 @@ fn compile(schedule: &Schedule, members: &[Member], store: &Store) -> Vec<Batch>
 struct Runner<'f, 'm> {
     members: &'m [Member<'f>],
     inst: Vec<Instance<'f>>,
+    /// The needed batches, then the extra ones ([`compile`]).
     batches: Vec<Batch>,
+    n_needed: usize,
     store: Store,
     clock: Clock,
     /// Clock ticks in each member's fmi2DoStep.
@@ -289,6 +356,12 @@ struct Runner<'f, 'm> {
     /// Clock ticks in each member's fmi2Get/fmi2Set calls of the
     /// feedthrough passes (where feedthrough outputs are computed).
     exchange_time: Vec<u64>,
+    /// Time this communication point ([`TIMING_EVERY`]).
+    timing: bool,
+    /// Ticks in the reads of the outputs no connection needs (timed at
+    /// every results row: sampling them would alias with the row interval).
+    extra_time: Vec<u64>,
+    extra_phase: bool,
     log: Vec<(String, i32, String)>,
     buf_real: Vec<f64>,
     buf_int: Vec<i32>,
@@ -330,41 +403,83 @@ impl<'f> Runner<'f, '_> {
 
     /// Run the feedthrough pass at one communication point.
     fn exchange(&mut self) -> Result<(), Fail> {
-        // One clock read per batch: it tells which FMU the get/set time is
-        // in (the master's copying around a call is counted with the call).
-        let mut t0 = self.clock.now();
-        for i in 0..self.batches.len() {
-            let m = self.batches[i].member;
-            let res = self.batch(i);
-            let t1 = self.clock.now();
-            self.exchange_time[m] += t1 - t0;
-            t0 = t1;
-            res.map_err(|e| (m, e))?;
+        self.batches_in(0..self.n_needed)
+    }
+
+    /// Read the outputs no connection needs (for a full observer sample).
+    fn read_extra(&mut self) -> Result<(), Fail> {
+        let timing = std::mem::replace(&mut self.timing, true);
+        self.extra_phase = true;
+        let r = self.batches_in(self.n_needed..self.batches.len());
+        (self.timing, self.extra_phase) = (timing, false);
+        r
+    }
+
+    fn batches_in(&mut self, range: std::ops::Range<usize>) -> Result<(), Fail> {
+        for i in range {
+            self.batch(i).map_err(|e| (self.batches[i].member, e))?;
         }
         Ok(())
     }
 
+    /// One get or set batch. The clock brackets the FMU call alone (two
+    /// reads per call): the master's copying between the store and the call
+    /// buffers is the master's own time.
     fn batch(&mut self, i: usize) -> Result<(), CallError> {
         let b = &self.batches[i];
         let inst = &mut self.inst[b.member];
         let st = &mut self.store;
+        let (clock, on) = (&self.clock, self.timing);
+        let spent = if self.extra_phase {
+            &mut self.extra_time[b.member]
+        } else {
+            &mut self.exchange_time[b.member]
+        };
+        let mut timed = |call: &mut dyn FnMut() -> Result<(), CallError>| {
+            if !on {
+                return call();
+            }
+            let t0 = clock.now();
+            let r = call();
+            *spent += clock.span(t0, clock.now());
+            r
+        };
         let n = b.vrs.len();
         match (b.ty, b.set) {
+            // One run of slots (the usual case): straight into / out of the
+            // store, no copy.
+            (VarType::Real, false) if b.runs.len() == 1 => {
+                let (first, len) = b.runs[0];
+                let dst = &mut st.real[first..first + len];
+                timed(&mut || inst.get_real(&b.vrs, dst))?;
+            }
+            (VarType::Real, true) if b.runs.len() == 1 => {
+                let (first, len) = b.runs[0];
+                let src = &st.real[first..first + len];
+                timed(&mut || inst.set_real(&b.vrs, src))?;
+            }
             (VarType::Real, false) => {
                 self.buf_real.resize(n, 0.0);
-                inst.get_real(&b.vrs, &mut self.buf_real)?;
-                for (k, &s) in b.slots.iter().enumerate() {
-                    st.real[s] = self.buf_real[k];
+                let buf = &mut self.buf_real;
+                timed(&mut || inst.get_real(&b.vrs, buf))?;
+                let mut k = 0;
+                for &(first, len) in &b.runs {
+                    st.real[first..first + len].copy_from_slice(&self.buf_real[k..k + len]);
+                    k += len;
                 }
             }
             (VarType::Real, true) => {
                 self.buf_real.clear();
-                self.buf_real.extend(b.slots.iter().map(|&s| st.real[s]));
-                inst.set_real(&b.vrs, &self.buf_real)?;
+                for &(first, len) in &b.runs {
+                    self.buf_real.extend_from_slice(&st.real[first..first + len]);
+                }
+                let buf = &self.buf_real;
+                timed(&mut || inst.set_real(&b.vrs, buf))?;
             }
             (VarType::String, false) => {
                 self.buf_str.resize(n, String::new());
-                inst.get_string(&b.vrs, &mut self.buf_str)?;
+                let buf = &mut self.buf_str;
+                timed(&mut || inst.get_string(&b.vrs, buf))?;
                 for (k, &s) in b.slots.iter().enumerate() {
                     st.string[s] = std::mem::take(&mut self.buf_str[k]);
                 }
@@ -373,14 +488,16 @@ impl<'f> Runner<'f, '_> {
                 self.buf_str.clear();
                 self.buf_str
                     .extend(b.slots.iter().map(|&s| st.string[s].clone()));
-                inst.set_string(&b.vrs, &self.buf_str)?;
+                let buf = &self.buf_str;
+                timed(&mut || inst.set_string(&b.vrs, buf))?;
             }
             (ty, false) => {
                 self.buf_int.resize(n, 0);
+                let buf = &mut self.buf_int;
                 if ty == VarType::Boolean {
-                    inst.get_boolean(&b.vrs, &mut self.buf_int)?;
+                    timed(&mut || inst.get_boolean(&b.vrs, buf))?;
                 } else {
-                    inst.get_integer(&b.vrs, &mut self.buf_int)?;
+                    timed(&mut || inst.get_integer(&b.vrs, buf))?;
                 }
                 for (k, &s) in b.slots.iter().enumerate() {
                     st.int[s] = self.buf_int[k];
@@ -389,16 +506,26 @@ impl<'f> Runner<'f, '_> {
             (ty, true) => {
                 self.buf_int.clear();
                 self.buf_int.extend(b.slots.iter().map(|&s| st.int[s]));
+                let buf = &self.buf_int;
                 if ty == VarType::Boolean {
-                    inst.set_boolean(&b.vrs, &self.buf_int)?;
+                    timed(&mut || inst.set_boolean(&b.vrs, buf))?;
                 } else {
-                    inst.set_integer(&b.vrs, &self.buf_int)?;
+                    timed(&mut || inst.set_integer(&b.vrs, buf))?;
                 }
             }
         }
         Ok(())
     }
 }
+
+/// The clock is read around the FMU calls at every `TIMING_EVERY`-th
+/// communication point only, and their sums are scaled to all points: a
+/// clock read costs ~25 ns in this VM, about 0.5 us per point when every
+/// call is timed (4 % of a 12 us point). The calls do the same work at
+/// every point, so 1 in 8 estimates their shares to well under 0.1 % over
+/// thousands of points. (The observer, whose work is uneven, is timed at
+/// every point.)
+const TIMING_EVERY: u64 = 8;
 
 /// Instantiate, initialise and run `members` wired by `schedule`. Errors
 /// before the first step (instantiation, parameters, initialisation) are
@@ -416,14 +543,35 @@ pub fn run(
         inst.push(m.fmu.instantiate(&m.role)?);
     }
     let store = Store::new(members);
+    let demand = observer.demand();
+    let mut keep: std::collections::HashSet<VarRef> =
+        schedule.connections.iter().map(|c| c.from).collect();
+    let every = match &demand {
+        Some(d) => {
+            keep.extend(store.slot.iter().filter(|(_, s)| d.always.contains(s)).map(|(r, _)| *r));
+            d.every.max(1)
+        }
+        None => 1,
+    };
+    let (mut batches, extra) = if demand.is_some() {
+        compile(schedule, members, &store, &|r| keep.contains(r))
+    } else {
+        compile(schedule, members, &store, &|_| true)
+    };
+    let n_needed = batches.len();
+    batches.extend(extra);
     let mut r = Runner {
         members,
         inst,
-        batches: compile(schedule, members, &store),
+        batches,
+        n_needed,
         store,
         clock: Clock::start(),
         in_fmu: vec![0; members.len()],
         exchange_time: vec![0; members.len()],
+        timing: false,
+        extra_time: vec![0; members.len()],
+        extra_phase: false,
         log: Vec::new(),
         buf_real: Vec::new(),
         buf_int: Vec::new(),
@@ -461,9 +609,16 @@ pub fn run(
     let mut end_time = settings.start;
     let mut k = 0u64;
     let time_of = |k: u64| settings.start + k as f64 * settings.step;
+    // Points timed (exchange and observer) and steps timed (doStep).
+    let (mut points_timed, mut steps_timed) = (0u64, 0u64);
     loop {
         let t = time_of(k);
-        if let Err((m, e)) = r.exchange() {
+        r.timing = k % TIMING_EVERY == 0;
+        points_timed += r.timing as u64;
+        let pass = r
+            .exchange()
+            .and_then(|_| if k % every == 0 { r.read_extra() } else { Ok(()) });
+        if let Err((m, e)) = pass {
             outcome = Outcome::Failed {
                 time: t,
                 role: members[m].role.clone(),
@@ -471,22 +626,27 @@ pub fn run(
             };
             break;
         }
+        // The observer is timed at every point: its work is uneven (a
+        // results row every so many points), which sampling would alias.
         let t0 = r.clock.now();
         observer.sample(k, t, &r.store);
         progress(t);
         let mut t1 = r.clock.now();
-        observer_ticks += t1 - t0;
+        observer_ticks += r.clock.span(t0, t1);
         end_time = t;
         if k == n {
             break;
         }
         let h = (time_of(k + 1)).min(settings.stop) - t;
         let mut failed = None;
+        steps_timed += r.timing as u64;
         for m in 0..members.len() {
             let res = r.inst[m].do_step(t, h);
-            let t2 = r.clock.now();
-            r.in_fmu[m] += t2 - t1;
-            t1 = t2;
+            if r.timing {
+                let t2 = r.clock.now();
+                r.in_fmu[m] += r.clock.span(t1, t2);
+                t1 = t2;
+            }
             if let Err(e) = res {
                 failed = Some((m, e));
                 break;
@@ -516,18 +676,26 @@ pub fn run(
         k += 1;
     }
     let (wall, to_duration) = r.clock.finish();
+    // The sampled points stand for all: scale by points (steps) done over
+    // points (steps) timed.
+    let scaled = |ticks: u64, done: u64, timed: u64| {
+        to_duration(ticks).mul_f64(if timed > 0 { done as f64 / timed as f64 } else { 0.0 })
+    };
+    let points = k + 1;
     let timing = Timing {
         wall,
         steps: k,
         in_fmu: members
             .iter()
             .map(|m| format!("{} doStep", m.role))
-            .zip(r.in_fmu.iter().map(|&t| to_duration(t)))
+            .zip(r.in_fmu.iter().map(|&t| scaled(t, k, steps_timed)))
             .chain(
                 members
                     .iter()
                     .map(|m| format!("{} get/set", m.role))
-                    .zip(r.exchange_time.iter().map(|&t| to_duration(t))),
+                    .zip(r.exchange_time.iter().zip(&r.extra_time).map(|(&t, &x)| {
+                        scaled(t, points, points_timed) + to_duration(x)
+                    })),
             )
             .collect(),
         observer: to_duration(observer_ticks),

@@ -9,7 +9,7 @@
 //! each lap, so the first lap flies the initial guess). Without enough
 //! complete laps the means are over the whole run and the summary says so.
 
-use crate::master::{Observer, Store};
+use crate::master::{Demand, Observer, Store};
 use crate::md::VarType;
 use serde::Serialize;
 use std::io::Write;
@@ -225,6 +225,18 @@ pub struct Means {
 }
 
 impl Observer for Recorder {
+    /// Every output at the rows; power, flow and the lap counter (for the
+    /// lap statistics) at every point.
+    fn demand(&self) -> Option<Demand> {
+        Some(Demand {
+            every: self.every,
+            always: [self.power, self.flow, self.lap_var, self.s_var]
+                .into_iter()
+                .flatten()
+                .collect(),
+        })
+    }
+
     fn sample(&mut self, k: u64, t: f64, store: &Store) {
         if k % self.every == 0 {
             self.write_row(t, store);

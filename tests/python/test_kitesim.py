@@ -142,10 +142,21 @@ def sampled_power(h, rows):
 def test_defaults_bit_for_bit_with_the_fmpy_loop(defaults):
     out, summary, h, rows, every = defaults
     fmus = [(role, f["path"]) for role, f in summary["fmus"].items()]
-    times, rec, _ = System(fmus, summary["parameters"]).run(STOP, summary["step"], ["power", "kite.x"])
-    for name in ("power", "kite.x"):
+    # Every numeric output: kitesim reads the outputs no connection needs
+    # only at its results rows, after the feedthrough pass; the fmpy loop
+    # reads all of them at every point.
+    def numeric(name):
+        try:
+            float(rows[0][h.index(name)])
+            return True
+        except ValueError:
+            return False
+    names = [n for n in h[1:] if numeric(n)]
+    assert {"power", "kite.x", "tether.tension"} <= set(names)
+    times, rec, _ = System(fmus, summary["parameters"]).run(STOP, summary["step"], names)
+    for name in names:
         ours = [float(r[h.index(name)]) for r in rows]
-        assert ours == rec[name][::every], f"{name} differs from the fmpy loop"
+        assert ours == [float(v) for v in rec[name][::every]], f"{name} differs from the fmpy loop"
 
 
 def test_defaults_simulate_ssp_mean_power_within_half_a_percent(defaults):
