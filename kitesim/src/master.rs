@@ -268,7 +268,12 @@ fn compile(
             let refs = |want: bool| -> Vec<usize> {
                 vars.iter()
                     .copied()
-                    .filter(|&var| keep(&VarRef { member: *member, var }) == want)
+                    .filter(|&var| {
+                        keep(&VarRef {
+                            member: *member,
+                            var,
+                        }) == want
+                    })
                     .collect()
             };
             for (dst, vars) in [(&mut needed, refs(true)), (&mut extra, refs(false))] {
@@ -287,57 +292,55 @@ fn compile(
 
 fn compile_stage(st: &Stage, schedule: &Schedule, members: &[Member], store: &Store) -> Vec<Batch> {
     let mut out = Vec::new();
-    {
-        for ty in [
-            VarType::Real,
-            VarType::Integer,
-            VarType::Boolean,
-            VarType::String,
-        ] {
-            let (member, set, pairs): (usize, bool, Vec<(u32, usize)>) = match st {
-                Stage::Get { member, vars } => {
-                    let md = &members[*member].fmu.md;
-                    let pairs = vars
-                        .iter()
-                        .filter(|&&v| md.variables[v].ty.family() == ty)
-                        .map(|&v| {
-                            (
-                                md.variables[v].vr,
-                                store.slot[&VarRef {
-                                    member: *member,
-                                    var: v,
-                                }]
-                                    .1,
-                            )
-                        })
-                        .collect();
-                    (*member, false, pairs)
-                }
-                Stage::Set {
-                    member,
-                    connections,
-                } => {
-                    let md = &members[*member].fmu.md;
-                    let pairs = connections
-                        .iter()
-                        .map(|&c| &schedule.connections[c])
-                        .filter(|c| c.ty == ty)
-                        .map(|c| (md.variables[c.to.var].vr, store.slot[&c.from].1))
-                        .collect();
-                    (*member, true, pairs)
-                }
-            };
-            if !pairs.is_empty() {
-                let (vrs, slots): (Vec<u32>, Vec<usize>) = pairs.into_iter().unzip();
-                out.push(Batch {
-                    member,
-                    set,
-                    ty,
-                    vrs,
-                    runs: runs(&slots),
-                    slots,
-                });
+    for ty in [
+        VarType::Real,
+        VarType::Integer,
+        VarType::Boolean,
+        VarType::String,
+    ] {
+        let (member, set, pairs): (usize, bool, Vec<(u32, usize)>) = match st {
+            Stage::Get { member, vars } => {
+                let md = &members[*member].fmu.md;
+                let pairs = vars
+                    .iter()
+                    .filter(|&&v| md.variables[v].ty.family() == ty)
+                    .map(|&v| {
+                        (
+                            md.variables[v].vr,
+                            store.slot[&VarRef {
+                                member: *member,
+                                var: v,
+                            }]
+                                .1,
+                        )
+                    })
+                    .collect();
+                (*member, false, pairs)
             }
+            Stage::Set {
+                member,
+                connections,
+            } => {
+                let md = &members[*member].fmu.md;
+                let pairs = connections
+                    .iter()
+                    .map(|&c| &schedule.connections[c])
+                    .filter(|c| c.ty == ty)
+                    .map(|c| (md.variables[c.to.var].vr, store.slot[&c.from].1))
+                    .collect();
+                (*member, true, pairs)
+            }
+        };
+        if !pairs.is_empty() {
+            let (vrs, slots): (Vec<u32>, Vec<usize>) = pairs.into_iter().unzip();
+            out.push(Batch {
+                member,
+                set,
+                ty,
+                vrs,
+                runs: runs(&slots),
+                slots,
+            });
         }
     }
     out
@@ -356,12 +359,9 @@ struct Runner<'f, 'm> {
     /// Clock ticks in each member's fmi2Get/fmi2Set calls of the
     /// feedthrough passes (where feedthrough outputs are computed).
     exchange_time: Vec<u64>,
-    /// Time this communication point ([`TIMING_EVERY`]).
-    timing: bool,
     /// Ticks in the reads of the outputs no connection needs (timed at
     /// every results row: sampling them would alias with the row interval).
     extra_time: Vec<u64>,
-    extra_phase: bool,
     log: Vec<(String, i32, String)>,
     buf_real: Vec<f64>,
     buf_int: Vec<i32>,
@@ -402,22 +402,27 @@ impl<'f> Runner<'f, '_> {
     }
 
     /// Run the feedthrough pass at one communication point.
-    fn exchange(&mut self) -> Result<(), Fail> {
-        self.batches_in(0..self.n_needed)
+    /// `timing`: this point is one of those timed ([`TIMING_EVERY`]).
+    fn exchange(&mut self, timing: bool) -> Result<(), Fail> {
+        self.batches_in(0..self.n_needed, timing.then_some(false))
     }
 
-    /// Read the outputs no connection needs (for a full observer sample).
+    /// Read the outputs no connection needs (for a full observer sample),
+    /// always timed.
     fn read_extra(&mut self) -> Result<(), Fail> {
-        let timing = std::mem::replace(&mut self.timing, true);
-        self.extra_phase = true;
-        let r = self.batches_in(self.n_needed..self.batches.len());
-        (self.timing, self.extra_phase) = (timing, false);
-        r
+        self.batches_in(self.n_needed..self.batches.len(), Some(true))
     }
 
-    fn batches_in(&mut self, range: std::ops::Range<usize>) -> Result<(), Fail> {
+    /// `timed`: `None` untimed, `Some(extra)` timed into the extra or the
+    /// exchange accumulator.
+    fn batches_in(
+        &mut self,
+        range: std::ops::Range<usize>,
+        timed: Option<bool>,
+    ) -> Result<(), Fail> {
         for i in range {
-            self.batch(i).map_err(|e| (self.batches[i].member, e))?;
+            self.batch(i, timed)
+                .map_err(|e| (self.batches[i].member, e))?;
         }
         Ok(())
     }
@@ -425,23 +430,25 @@ impl<'f> Runner<'f, '_> {
     /// One get or set batch. The clock brackets the FMU call alone (two
     /// reads per call): the master's copying between the store and the call
     /// buffers is the master's own time.
-    fn batch(&mut self, i: usize) -> Result<(), CallError> {
+    fn batch(&mut self, i: usize, timed_into: Option<bool>) -> Result<(), CallError> {
         let b = &self.batches[i];
         let inst = &mut self.inst[b.member];
         let st = &mut self.store;
-        let (clock, on) = (&self.clock, self.timing);
-        let spent = if self.extra_phase {
-            &mut self.extra_time[b.member]
-        } else {
-            &mut self.exchange_time[b.member]
-        };
-        let mut timed = |call: &mut dyn FnMut() -> Result<(), CallError>| {
-            if !on {
-                return call();
+        let clock = &self.clock;
+        let mut spent = timed_into.map(|extra| {
+            if extra {
+                &mut self.extra_time[b.member]
+            } else {
+                &mut self.exchange_time[b.member]
             }
+        });
+        let mut timed = |call: &mut dyn FnMut() -> Result<(), CallError>| {
+            let Some(spent) = spent.as_mut() else {
+                return call();
+            };
             let t0 = clock.now();
             let r = call();
-            *spent += clock.span(t0, clock.now());
+            **spent += clock.span(t0, clock.now());
             r
         };
         let n = b.vrs.len();
@@ -471,7 +478,8 @@ impl<'f> Runner<'f, '_> {
             (VarType::Real, true) => {
                 self.buf_real.clear();
                 for &(first, len) in &b.runs {
-                    self.buf_real.extend_from_slice(&st.real[first..first + len]);
+                    self.buf_real
+                        .extend_from_slice(&st.real[first..first + len]);
                 }
                 let buf = &self.buf_real;
                 timed(&mut || inst.set_real(&b.vrs, buf))?;
@@ -548,16 +556,20 @@ pub fn run(
         schedule.connections.iter().map(|c| c.from).collect();
     let every = match &demand {
         Some(d) => {
-            keep.extend(store.slot.iter().filter(|(_, s)| d.always.contains(s)).map(|(r, _)| *r));
+            keep.extend(
+                store
+                    .slot
+                    .iter()
+                    .filter(|(_, s)| d.always.contains(s))
+                    .map(|(r, _)| *r),
+            );
             d.every.max(1)
         }
         None => 1,
     };
-    let (mut batches, extra) = if demand.is_some() {
-        compile(schedule, members, &store, &|r| keep.contains(r))
-    } else {
-        compile(schedule, members, &store, &|_| true)
-    };
+    let (mut batches, extra) = compile(schedule, members, &store, &|r| {
+        demand.is_none() || keep.contains(r)
+    });
     let n_needed = batches.len();
     batches.extend(extra);
     let mut r = Runner {
@@ -569,9 +581,7 @@ pub fn run(
         clock: Clock::start(),
         in_fmu: vec![0; members.len()],
         exchange_time: vec![0; members.len()],
-        timing: false,
         extra_time: vec![0; members.len()],
-        extra_phase: false,
         log: Vec::new(),
         buf_real: Vec::new(),
         buf_int: Vec::new(),
@@ -613,11 +623,15 @@ pub fn run(
     let (mut points_timed, mut steps_timed) = (0u64, 0u64);
     loop {
         let t = time_of(k);
-        r.timing = k % TIMING_EVERY == 0;
-        points_timed += r.timing as u64;
-        let pass = r
-            .exchange()
-            .and_then(|_| if k % every == 0 { r.read_extra() } else { Ok(()) });
+        let timing = k % TIMING_EVERY == 0;
+        points_timed += timing as u64;
+        let pass = r.exchange(timing).and_then(|_| {
+            if k % every == 0 {
+                r.read_extra()
+            } else {
+                Ok(())
+            }
+        });
         if let Err((m, e)) = pass {
             outcome = Outcome::Failed {
                 time: t,
@@ -639,10 +653,10 @@ pub fn run(
         }
         let h = (time_of(k + 1)).min(settings.stop) - t;
         let mut failed = None;
-        steps_timed += r.timing as u64;
+        steps_timed += timing as u64;
         for m in 0..members.len() {
             let res = r.inst[m].do_step(t, h);
-            if r.timing {
+            if timing {
                 let t2 = r.clock.now();
                 r.in_fmu[m] += r.clock.span(t1, t2);
                 t1 = t2;
@@ -679,7 +693,11 @@ pub fn run(
     // The sampled points stand for all: scale by points (steps) done over
     // points (steps) timed.
     let scaled = |ticks: u64, done: u64, timed: u64| {
-        to_duration(ticks).mul_f64(if timed > 0 { done as f64 / timed as f64 } else { 0.0 })
+        to_duration(ticks).mul_f64(if timed > 0 {
+            done as f64 / timed as f64
+        } else {
+            0.0
+        })
     };
     let points = k + 1;
     let timing = Timing {
@@ -690,12 +708,12 @@ pub fn run(
             .map(|m| format!("{} doStep", m.role))
             .zip(r.in_fmu.iter().map(|&t| scaled(t, k, steps_timed)))
             .chain(
-                members
-                    .iter()
-                    .map(|m| format!("{} get/set", m.role))
-                    .zip(r.exchange_time.iter().zip(&r.extra_time).map(|(&t, &x)| {
-                        scaled(t, points, points_timed) + to_duration(x)
-                    })),
+                members.iter().map(|m| format!("{} get/set", m.role)).zip(
+                    r.exchange_time
+                        .iter()
+                        .zip(&r.extra_time)
+                        .map(|(&t, &x)| scaled(t, points, points_timed) + to_duration(x)),
+                ),
             )
             .collect(),
         observer: to_duration(observer_ticks),
