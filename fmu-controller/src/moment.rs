@@ -173,7 +173,11 @@ mod tests {
             let m0 = without.update(&params(), &at(xi_des, h));
             // e = -xi_des; de/dt = -0.5 rad/s once two samples are known.
             let rate = if k == 0 { 0.0 } else { -0.5 };
-            assert!((m.x + 630_254.0 * (-xi_des + rate)).abs() < 1e-6, "k = {k}: {}", m.x);
+            assert!(
+                (m.x + 630_254.0 * (-xi_des + rate)).abs() < 1e-6,
+                "k = {k}: {}",
+                m.x
+            );
             assert!((m0.x - 630_254.0 * xi_des).abs() < 1e-6);
         }
     }

@@ -287,7 +287,15 @@ impl Vars {
         // whole stiffness. 5,729.6 lets beta drift (slower laps, 45 % more
         // path error, 17 % less power), 8e5 drives the rudder into its limits
         // at 10 ms (study in the documentation).
-        let yaw = declare_pid(d, "yaw", "the side-slip angle beta", YAW_KP, 0.0, 0.001, 1.0e5);
+        let yaw = declare_pid(
+            d,
+            "yaw",
+            "the side-slip angle beta",
+            YAW_KP,
+            0.0,
+            0.001,
+            1.0e5,
+        );
         let roll_d_error = d
             .boolean("moment.roll.derivative_of_error")
             .parameter(true)

@@ -95,7 +95,12 @@ fn neighbour_correlations(s: &Settings, u_ref: &[f64]) -> Vec<[f64; 4]> {
     let total: f64 = var.iter().sum();
     let rho = |i: usize, j: usize| {
         let rate = decay_rate(s.decay, s.grid.distance(i, j), 0.5 * (u_ref[i] + u_ref[j]));
-        freqs.iter().zip(&var).map(|(&f, &g)| g * libm::exp(-rate * f)).sum::<f64>() / total
+        freqs
+            .iter()
+            .zip(&var)
+            .map(|(&f, &g)| g * libm::exp(-rate * f))
+            .sum::<f64>()
+            / total
     };
     (0..ny * nz)
         .map(|j| {

@@ -143,7 +143,12 @@ fn std_of_u_matches_eq_8_between_nodes() {
     let near = |n: usize| Axis::new("y", 0.0, 0.1 * (n - 1) as f64, n).unwrap();
     for (name, y, z, step) in [
         ("independent", far_y(4), far_z(3), 1000.0),
-        ("coherent", near(4), Axis::new("z", 0.0, 0.2, 3).unwrap(), 0.1),
+        (
+            "coherent",
+            near(4),
+            Axis::new("z", 0.0, 0.2, 3).unwrap(),
+            0.1,
+        ),
     ] {
         // Cell centres, edge midpoints and a quarter point of every cell.
         let mut pts = Vec::new();
@@ -161,7 +166,8 @@ fn std_of_u_matches_eq_8_between_nodes() {
             let mut series = vec![Vec::with_capacity(m); pts.len()];
             let mut buf = vec![[0.0; 3]; pts.len()];
             for i in 0..m {
-                f.evaluate(i as f64 * DT, &pts, &mut buf, &mut scratch).unwrap();
+                f.evaluate(i as f64 * DT, &pts, &mut buf, &mut scratch)
+                    .unwrap();
                 for (s, v) in series.iter_mut().zip(&buf) {
                     s.push(v[0]);
                 }
