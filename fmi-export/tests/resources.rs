@@ -60,17 +60,19 @@ impl Model for Reader {
 }
 fmi_export::export_fmu!(Reader);
 
-/// A resources folder whose path needs percent-escapes (a space, é).
-fn resources(content: Option<&str>) -> PathBuf {
-    let dir = std::env::temp_dir()
-        .join(format!("fmi export tests é {}", std::process::id()))
-        .join(format!("case {}", content.map_or("none", str::trim)))
-        .join("resources");
+/// A resources folder whose path needs percent-escapes (a space, é),
+/// removed with the returned guard (also when the test fails).
+fn resources(content: Option<&str>) -> (tempfile::TempDir, PathBuf) {
+    let case = tempfile::Builder::new()
+        .prefix("fmi export tests é ")
+        .tempdir()
+        .unwrap();
+    let dir = case.path().join("resources");
     std::fs::create_dir_all(&dir).unwrap();
     if let Some(c) = content {
         std::fs::write(dir.join("gain.txt"), c).unwrap();
     }
-    dir
+    (case, dir)
 }
 
 /// `file:` URI with every byte outside the unreserved set percent-escaped.
@@ -126,7 +128,7 @@ fn gain_via_abi(uri: &str) -> Result<f64, i32> {
 
 #[test]
 fn every_uri_form_reaches_the_file() {
-    let dir = resources(Some("2.5\n"));
+    let (_case, dir) = resources(Some("2.5\n"));
     let plain = dir.to_str().unwrap();
     for uri in [
         escaped(&dir, "file://"),
@@ -137,19 +139,11 @@ fn every_uri_form_reaches_the_file() {
     ] {
         assert_eq!(gain_via_abi(&uri), Ok(2.5), "{uri}");
     }
-    clean(&dir);
-}
-
-fn clean(resources: &Path) {
-    let case = resources.parent().unwrap();
-    let _ = std::fs::remove_dir_all(case);
-    // The per-process folder goes once the last test has cleaned its case.
-    let _ = std::fs::remove_dir(case.parent().unwrap());
 }
 
 #[test]
 fn a_missing_or_bad_file_is_an_error_naming_it() {
-    let dir = resources(None);
+    let (_case, dir) = resources(None);
     assert_eq!(gain_via_abi(&escaped(&dir, "file://")), Err(3));
     let mut m = Local::<Reader>::new("r", Some(&dir));
     let e = m.init(0.0).unwrap_err();
@@ -160,9 +154,8 @@ fn a_missing_or_bad_file_is_an_error_naming_it() {
         "{}",
         e.message
     );
-    clean(&dir);
 
-    let dir = resources(Some("two"));
+    let (_case, dir) = resources(Some("two"));
     let mut m = Local::<Reader>::new("r", Some(&dir));
     let e = m.init(0.0).unwrap_err();
     assert!(
@@ -170,7 +163,6 @@ fn a_missing_or_bad_file_is_an_error_naming_it() {
         "{}",
         e.message
     );
-    clean(&dir);
 
     let mut m = Local::<Reader>::new("r", None);
     let e = m.init(0.0).unwrap_err();
@@ -184,12 +176,11 @@ fn a_missing_or_bad_file_is_an_error_naming_it() {
 
 #[test]
 fn the_local_harness_reads_it_too() {
-    let dir = resources(Some("-4"));
+    let (_case, dir) = resources(Some("-4"));
     let mut m = Local::<Reader>::new("r", Some(&dir));
     m.init(0.0).unwrap();
     assert_eq!(m.get_real("gain").unwrap(), -4.0);
     assert_eq!(m.step(0.0, 0.1).unwrap(), Status::Ok);
     let e = m.get_real("nope").unwrap_err();
     assert_eq!(e.message, "no variable `nope`");
-    clean(&dir);
 }

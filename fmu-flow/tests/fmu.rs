@@ -140,9 +140,8 @@ fn turbulence_changes_the_flow_and_the_seed_matters() {
 
 #[test]
 fn a_bad_profile_file_is_an_fmi2error_naming_file_and_line() {
-    let dir = std::env::temp_dir().join(format!("fmu-flow-test-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let file = dir.join("bad.csv");
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("bad.csv");
     std::fs::write(&file, "# x\ntime_s,depth_m,u_mps,v_mps\n0,0,1,1\n0,0,1,1\n").unwrap();
     let mut f = instance();
     f.set_string("profile", file.to_str().unwrap()).unwrap();

@@ -157,9 +157,8 @@ fn bad_parameters_name_the_variable() {
 
 #[test]
 fn broken_surface_file_names_file_and_line() {
-    let dir = std::env::temp_dir().join(format!("kite-fmu-test-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("bad.csv");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("bad.csv");
     let good = std::fs::read_to_string(root().join("data/kite/surfaces_avl.csv")).unwrap();
     let mut lines: Vec<&str> = good.lines().collect();
     lines[5] = "1.0,0.1,abc,0,0,0,0,0,0";
@@ -172,7 +171,6 @@ fn broken_surface_file_names_file_and_line() {
     let mut k = plant();
     k.set_string("vehicle.surface_file", "missing.csv").unwrap();
     assert!(k.init(0.0).unwrap_err().message.contains("missing.csv"));
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 /// Step until a Discard (or `limit` seconds); returns (status, message).
