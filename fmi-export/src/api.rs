@@ -10,6 +10,16 @@
 //! - logs each failure naming the function and, where there is one, the
 //!   variable; then the instance is in `error` (2.1.3: from there only
 //!   `fmi2Get*`, `fmi2SetFMUstate`, `fmi2Reset` and `fmi2FreeInstance`).
+//!
+//! # Safety
+//! Each `unsafe fn` here is the body of the `fmi2*` function of the same
+//! name and has that function's contract in the FMI 2.0 standard: `c` is
+//! null or an instance this model's `fmi2Instantiate` returned and that is
+//! not yet freed; every array pointer is null or valid for `n` elements;
+//! strings are NUL-terminated. Null pointers are checked and rejected; the
+//! rest cannot be checked from inside a C call.
+// The contract above is the same for every function, so it is written once.
+#![allow(clippy::missing_safety_doc)]
 
 use crate::instance::{allowed, Allowed, Instance, Phase, Sim};
 use crate::logging::{Category, LoggerFn};

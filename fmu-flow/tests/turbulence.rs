@@ -46,17 +46,18 @@ fn node_series(f: &Field, dt: f64, m: usize) -> Vec<Vec<[f64; 3]>> {
             [0.0, y, z]
         })
         .collect();
-    let mut out = vec![vec![[0.0; 3]; m]; pts.len()];
     let mut buf = vec![[0.0; 3]; pts.len()];
     let mut scratch = Scratch::default();
-    for i in 0..m {
-        f.evaluate(i as f64 * dt, &pts, &mut buf, &mut scratch)
-            .unwrap();
-        for (j, v) in buf.iter().enumerate() {
-            out[j][i] = *v;
-        }
-    }
-    out
+    let samples: Vec<Vec<[f64; 3]>> = (0..m)
+        .map(|i| {
+            f.evaluate(i as f64 * dt, &pts, &mut buf, &mut scratch)
+                .unwrap();
+            buf.clone()
+        })
+        .collect();
+    (0..pts.len())
+        .map(|j| samples.iter().map(|s| s[j]).collect())
+        .collect()
 }
 
 /// Each line's share of the band variance, `f^(-5/3) df` normalised by the
