@@ -4,7 +4,7 @@
 //! four lifting surfaces, each in its own apparent flow (crate
 //! `kite-vehicle`), gravity and buoyancy with their own centres, a
 //! lumped-mass tether of N non-compressive spring-damper links
-//! ([`tether`]), a first-order winch and the power of paper eq. 1,
+//! ([`model::tether`]), a first-order winch and the power of paper eq. 1,
 //! `P = |F_thr| * u_T` (tension at the winch times spool speed).
 //!
 //! ## Frames
@@ -83,7 +83,7 @@
 //!
 //! Per internal step (10/3 ms): two right-hand sides, three
 //! block-tridiagonal solves with W (factored once per refresh, every
-//! [`plant::W_REFRESH`] s, and reused by both stages and by the W^-1
+//! [`integrate::W_REFRESH`] s, and reused by both stages and by the W^-1
 //! filtered error estimate of the divergence guard), one error test.
 //! Profile: surface hydrodynamics 31-35 %, the rest of the right-hand side
 //! (tether links, rigid body) 21-23 %, solves 18-23 %, vector updates and
@@ -103,10 +103,11 @@
 //! that time is the FMI layer's.
 
 pub mod fmu;
+pub mod integrate;
+pub mod model;
 pub mod params;
 pub mod plant;
 pub mod study;
-pub mod tether;
 
 pub use fmu::KitePlant;
 pub use params::{Method, Params, MAX_LINKS, N_QUERY};

@@ -87,7 +87,7 @@ impl OpenLoop {
         u.deflections = self.deflections;
         u.winch_speed = self.winch_speed;
         let h = self.comm_step;
-        let n_sub = crate::plant::substeps(h, self.params.solver.max_step);
+        let n_sub = crate::integrate::substeps(h, self.params.solver.max_step);
         let tau = std::f64::consts::TAU;
         let (start, end) = (
             self.skip_laps as f64 * tau,

@@ -13,7 +13,8 @@
 //! each end node. Mass `rho_t*A*L/N` and net buoyancy
 //! `g*(rho_w - rho_t)*A*L/N` per link, half on each end node.
 
-use crate::params::TetherParams;
+use super::layout::{arr3, vec3};
+use crate::params::{TetherParams, N_QUERY};
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -143,6 +144,73 @@ pub fn link_load(
         v_app,
         drag_len,
     }
+}
+
+/// Walk the tether from the winch to the kite: `f(i, lower, upper)` for
+/// link i, whose ends are (position, velocity) of node i - 1 (the winch, at
+/// rest at the origin, for i = 0) and node i (the bridle for the last
+/// link). `x`, `v` are the tether nodes' states, the kite's CM last.
+#[inline(always)]
+pub fn for_each_link(
+    x: &[[f64; 3]],
+    v: &[[f64; 3]],
+    bridle: (Vector3<f64>, Vector3<f64>),
+    mut f: impl FnMut(usize, (&Vector3<f64>, &Vector3<f64>), (&Vector3<f64>, &Vector3<f64>)),
+) {
+    let n = x.len();
+    let mut lower = (Vector3::zeros(), Vector3::zeros());
+    for i in 0..n {
+        let upper = if i + 1 == n {
+            bridle
+        } else {
+            (vec3(&x[i]), vec3(&v[i]))
+        };
+        f(i, (&lower.0, &lower.1), (&upper.0, &upper.1));
+        lower = upper;
+    }
+}
+
+/// The link forces on the nodes, link i (0-based) in the flow `flow[5 + i]`
+/// at its midpoint: those on the interior nodes into `forces` (the kite
+/// body's entry is left alone), the one on the bridle returned (ground).
+/// `each(i, load)` sees every link's load.
+#[inline(always)]
+pub fn node_forces(
+    lc: &LinkConstants,
+    (x, v): (&[[f64; 3]], &[[f64; 3]]),
+    bridle: (Vector3<f64>, Vector3<f64>),
+    flow: &[Vector3<f64>; N_QUERY],
+    forces: &mut [[f64; 3]],
+    mut each: impl FnMut(usize, &LinkLoad),
+) -> Vector3<f64> {
+    let n = x.len();
+    let mut on_bridle = Vector3::zeros();
+    for_each_link(x, v, bridle, |i, lower, upper| {
+        let l = link_load(lc, lower, upper, &flow[5 + i]);
+        if i > 0 {
+            forces[i - 1] = arr3(&(vec3(&forces[i - 1]) + l.on_lower));
+        }
+        if i + 1 < n {
+            forces[i] = arr3(&l.on_upper);
+        } else {
+            on_bridle = l.on_upper;
+        }
+        each(i, &l);
+    });
+    on_bridle
+}
+
+/// Position and velocity (ground) of the bridle, the tether's attachment
+/// point `r_att` (body), of a kite at attitude `r`, CM `xk`, CM velocity
+/// `vk` and body rates `w`.
+pub fn bridle(
+    r: &Matrix3<f64>,
+    xk: &Vector3<f64>,
+    vk: &Vector3<f64>,
+    w: &Vector3<f64>,
+    r_att: &Vector3<f64>,
+) -> (Vector3<f64>, Vector3<f64>) {
+    (xk + r * r_att, vk + r * w.cross(r_att))
 }
 
 #[cfg(test)]
