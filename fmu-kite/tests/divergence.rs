@@ -1,4 +1,4 @@
-//! The divergence guard of ROS2 (`Plant::advance`, plant.rs): a sub-step
+//! The divergence guard of ROS2 (`Plant::advance`, integrate/guard.rs): a sub-step
 //! whose W^-1-filtered local error estimate exceeds the tolerances is
 //! redone in halves, and fails with an error naming the state component when
 //! halving cannot follow, instead of passing on a finite but absurd state.

@@ -5,7 +5,7 @@ use fmu_kite::study::{reference_table, OpenLoop};
 use fmu_kite::{Inputs, Method, Params, Plant};
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 
-/// State layout of `Plant` (see plant.rs): positions, velocities, quaternion,
+/// State layout of `Plant` (see src/model/layout.rs): positions, velocities, quaternion,
 /// rates, length, spool speed.
 struct Layout(usize);
 impl Layout {
