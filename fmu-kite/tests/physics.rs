@@ -1,47 +1,26 @@
 //! Physics of the plant (issue 4, "Tests that can fail"), on the Rust
 //! `Plant` directly.
 
+use fmu_kite::model::layout::{put3, v3, Layout};
 use fmu_kite::study::{reference_table, OpenLoop};
 use fmu_kite::{Inputs, Method, Params, Plant};
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
-
-/// State layout of `Plant` (see src/model/layout.rs): positions, velocities, quaternion,
-/// rates, length, spool speed.
-struct Layout(usize);
-impl Layout {
-    fn pos(&self, j: usize) -> usize {
-        3 * (j - 1)
-    }
-    fn vel(&self, j: usize) -> usize {
-        3 * self.0 + 3 * (j - 1)
-    }
-    fn quat(&self) -> usize {
-        6 * self.0
-    }
-    fn omega(&self) -> usize {
-        6 * self.0 + 4
-    }
-}
-
-fn set3(y: &mut [f64], i: usize, v: Vector3<f64>) {
-    y[i..i + 3].copy_from_slice(v.as_slice());
-}
 
 /// Place the kite at `x` with attitude `r`, velocity `v`, rates `w`, and
 /// the tether nodes evenly on the straight line to it, at rest.
 fn place(plant: &mut Plant, x: Vector3<f64>, r: Matrix3<f64>, v: Vector3<f64>, w: Vector3<f64>) {
     let n = plant.links();
-    let lay = Layout(n);
+    let lay = Layout { n };
     let mut y = plant.state().to_vec();
     for j in 1..=n {
-        set3(&mut y, lay.pos(j), x * (j as f64 / n as f64));
-        set3(&mut y, lay.vel(j), Vector3::zeros());
+        put3(&mut y, lay.pos(j), &(x * (j as f64 / n as f64)));
+        put3(&mut y, lay.vel(j), &Vector3::zeros());
     }
-    set3(&mut y, lay.vel(n), v);
+    put3(&mut y, lay.vel(n), &v);
     let q = UnitQuaternion::from_matrix(&r);
     let qi = lay.quat();
     y[qi..qi + 4].copy_from_slice(&[q.w, q.i, q.j, q.k]);
-    set3(&mut y, lay.omega(), w);
+    put3(&mut y, lay.omega(), &w);
     plant.set_state(&y);
 }
 
@@ -97,7 +76,7 @@ fn spinning_free_body_conserves_momentum_and_energy() {
 fn mechanical_energy(pl: &Plant, g: f64) -> f64 {
     let p = &pl.params;
     let n = pl.links();
-    let lay = Layout(n);
+    let lay = Layout { n };
     let area = std::f64::consts::FRAC_PI_4 * p.tether.diameter.powi(2);
     let len = pl.tether_length();
     let m_link = p.tether.density * area * len / n as f64;
@@ -111,7 +90,7 @@ fn mechanical_energy(pl: &Plant, g: f64) -> f64 {
         } else {
             m_link
         };
-        let v = Vector3::new(y[lay.vel(j)], y[lay.vel(j) + 1], y[lay.vel(j) + 2]);
+        let v = v3(y, lay.vel(j));
         e += 0.5 * m * v.norm_squared();
         let m_grav = if j == n { 0.5 * m_link } else { m_link };
         e += m_grav * g * pl.node(j).z;
