@@ -69,26 +69,18 @@
 //! it: +35 % power). Default N = 5: the smallest N within 1 % of the
 //! converged mean power and tension, at less than half the cost of N = 27.
 //!
-//! ## Speed (N = 5, one core, thread CPU time)
-//! `perf stat -e task-clock target/release/examples/study speed 5` (600 s
-//! of the open-loop flight, 10 ms steps): 0.161-0.170 s = **3530-3720x real
-//! time** (minimum of 7-9 runs at a load average of 4-6 from other builds;
-//! the code before this was measured in the same runs at 0.217-0.227 s =
-//! 2640-2760x). Criterion, `cargo bench -p fmu-kite --bench plant`
-//! (thread CPU time per simulated second, same load): N = 1 175 us,
-//! 2 195 us, 5 267-311 us, 10 393-433 us, 20 616-634 us, 27 794-851 us
-//! (about linear above N = 5); `fmu_1s_default`, the same second through
-//! the FMI layer (96 flow inputs set and 5 outputs read per step), 333-376
-//! us. RK4 at its stable 2e-4 s: 5.9-6.4 ms.
+//! ## Speed
+//! Measured by `target/release/examples/study speed 5` (600 s of the
+//! open-loop flight, N = 5, 10 ms steps; target 3000x real time) and
+//! `cargo bench -p fmu-kite --bench plant` (thread CPU time per simulated
+//! second against N, the methods, and through the FMI layer); the figures
+//! are in `BENCHMARKS.md`.
 //!
 //! Per internal step (10/3 ms): two right-hand sides, three
 //! block-tridiagonal solves with W (factored once per refresh, every
 //! [`integrate::W_REFRESH`] s, and reused by both stages and by the W^-1
 //! filtered error estimate of the divergence guard), one error test.
-//! Profile: surface hydrodynamics 31-35 %, the rest of the right-hand side
-//! (tether links, rigid body) 21-23 %, solves 18-23 %, vector updates and
-//! the error test 5-7 %. What made it fast without changing the physics
-//! (mean power of the study flight 41423.3 W before and after): slices of
+//! What makes it fast without changing the physics: slices of
 //! 3-vectors instead of index helpers, the products `gh S_i`,
 //! `gh dF/dw (I - gh dM/dw)^-1 I` formed once per W, an error test without
 //! divisions, the control increments once per right-hand side, table
@@ -98,9 +90,8 @@
 //!
 //! A master's Get after Set costs the plant only `update_outputs`, the
 //! feed-through outputs `kite.alpha`, `kite.beta`, `kite.flow_*`: one
-//! rotation matrix, `R^T (flow - v)`, a square root, atan2 and asin
-//! (about 1.5 % of `fmu_1s_default` in perf, ~0.05 us per step); the rest of
-//! that time is the FMI layer's.
+//! rotation matrix, `R^T (flow - v)`, a square root, atan2 and asin; the
+//! rest of that time is the FMI layer's.
 
 pub mod fmu;
 pub mod integrate;
