@@ -20,6 +20,7 @@ pub mod doc;
 mod instance;
 pub mod local;
 mod logging;
+pub mod params;
 mod state;
 pub mod units;
 pub mod uri;
@@ -27,6 +28,7 @@ pub mod vars;
 pub mod xml;
 
 pub use logging::Category;
+pub use params::{Block, Variables};
 pub use vars::Kind;
 pub use vars::{Bool, Declarations, Int, Real, Str, Values, VarRef};
 

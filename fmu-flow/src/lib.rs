@@ -21,6 +21,7 @@ pub mod adcp;
 pub mod coherence;
 pub mod field;
 pub mod grid;
+pub mod params;
 pub mod plane;
 pub mod profile;
 pub mod spectrum;
@@ -28,8 +29,9 @@ pub mod turbulence;
 
 use field::{Field, Notes, Scratch};
 use fmi_export::{
-    Bool, Context, Declarations, DefaultExperiment, Int, Model, ModelInfo, Real, StepFailure, Str,
+    Block, Context, Declarations, DefaultExperiment, Model, ModelInfo, Real, StepFailure,
 };
+use params::FlowParams;
 use profile::{Profile, ProfileTable};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -49,7 +51,7 @@ pub const ADCP_FILE: &str = "adcp_synthetic_hatteras.csv";
 pub const DEFAULT_ORIGIN_DEPTH: f64 = 200.0;
 /// Default number of spectral lines over 0.1-1 Hz (see the crate docs for
 /// the choice).
-pub const DEFAULT_N_FREQUENCIES: i32 = 48;
+pub const DEFAULT_N_FREQUENCIES: usize = 48;
 
 /// Every parameter of the flow, read from the FMU's variables.
 #[derive(Clone, Debug, PartialEq)]
@@ -65,34 +67,24 @@ pub struct Params {
 }
 
 impl Params {
-    /// The defaults of the FMU with the given turbulence settings
+    /// The FMU's defaults with the given profile and no turbulence
     /// (for tests, benches and examples that do not go through FMI).
     pub fn with_profile(profile: &str) -> Self {
         Params {
             profile: profile.to_string(),
-            time_offset: 0.0,
-            constant_speed: 1.43,
-            keep_direction: false,
-            origin_depth: DEFAULT_ORIGIN_DEPTH,
             turbulence: None,
+            ..FlowParams::default()
+                .params()
+                .expect("the defaults are valid")
         }
     }
 }
 
-/// The paper's turbulence settings with the default grid.
+/// The FMU's default turbulence settings.
 pub fn default_turbulence() -> turbulence::Settings {
-    turbulence::Settings {
-        intensity: 0.1,
-        band: spectrum::Band::new(0.1, 1.0, DEFAULT_N_FREQUENCIES as usize).unwrap(),
-        p: 0.1,
-        q: 0.1,
-        decay: 5.0,
-        grid: grid::Grid {
-            y: grid::Axis::new("y", -150.0, 150.0, 31).unwrap(),
-            z: grid::Axis::new("z", 0.0, 100.0, 11).unwrap(),
-        },
-        seed: 1,
-    }
+    params::TurbulenceParams::default()
+        .settings()
+        .expect("the defaults are valid")
 }
 
 /// Load the profile that `p.profile` names; built-ins come from `resources`.
@@ -136,31 +128,66 @@ pub fn build_field(p: &Params, resources: Option<&Path>) -> Result<Field, String
     Ok(field)
 }
 
+/// Handles of the variables: the same for every instance, so not part of
+/// the FMU state (rebuilt by declaring again after a state is restored).
+#[derive(Clone)]
+struct Vars {
+    query: Vec<[Real; 3]>,
+    flow: Vec<[Real; 3]>,
+    params: Block<FlowParams>,
+}
+
+impl Vars {
+    fn declare(d: &mut Declarations) -> Vars {
+        let query: Vec<[Real; 3]> = (1..=N_QUERY)
+            .map(|i| {
+                XYZ.map(|c| {
+                    d.real(&format!("query[{i}].{c}"))
+                        .input(0.0)
+                        .unit("m")
+                        .description(&format!(
+                            "query point {i}, ground-frame {c} (origin at the winch, x downstream, z up)"
+                        ))
+                        .build()
+                })
+            })
+            .collect();
+        let flow = query
+            .iter()
+            .enumerate()
+            .map(|(i, q)| {
+                [0, 1, 2].map(|k| {
+                    d.real(&format!("flow[{}].{}", i + 1, UVW[k]))
+                        .output()
+                        .unit("m/s")
+                        .description(&format!(
+                            "flow velocity at query point {}, ground-frame {} component",
+                            i + 1,
+                            XYZ[k]
+                        ))
+                        .depends_on(&[&q[0], &q[1], &q[2]])
+                        .build()
+                })
+            })
+            .collect();
+        let params = Block::declare(d);
+        Vars {
+            query,
+            flow,
+            params,
+        }
+    }
+
+    fn rebuild() -> Vars {
+        Vars::declare(&mut Declarations::new())
+    }
+}
+
 /// The FMU model.
 #[derive(Clone, Serialize, Deserialize)]
 pub struct OceanFlow {
-    query: Vec<[Real; 3]>,
-    flow: Vec<[Real; 3]>,
-    profile: Str,
-    time_offset: Real,
-    constant_speed: Real,
-    keep_direction: Bool,
-    origin_depth: Real,
-    enabled: Bool,
-    intensity: Real,
-    f_min: Real,
-    f_max: Real,
-    n_frequencies: Int,
-    p: Real,
-    q: Real,
-    decay: Real,
-    y_min: Real,
-    y_max: Real,
-    z_min: Real,
-    z_max: Real,
-    ny: Int,
-    nz: Int,
-    seed: Int,
+    #[serde(skip, default = "Vars::rebuild")]
+    vars: Vars,
     /// Out-of-range cases already logged (each is logged once).
     logged: Notes,
     /// The field and the parameters it was built from; rebuilt (it depends
@@ -176,48 +203,7 @@ const UVW: [&str; 3] = ["u", "v", "w"];
 
 impl OceanFlow {
     fn params(&self, ctx: &Context) -> Result<Params, String> {
-        let v = &ctx.v;
-        let count = |h: Int, name: &str| -> Result<usize, String> {
-            usize::try_from(v[h]).map_err(|_| format!("{name} = {} must be positive", v[h]))
-        };
-        let turbulence = if v[self.enabled] {
-            Some(turbulence::Settings {
-                intensity: v[self.intensity],
-                band: spectrum::Band::new(
-                    v[self.f_min],
-                    v[self.f_max],
-                    count(self.n_frequencies, "turbulence.n_frequencies")?,
-                )?,
-                p: v[self.p],
-                q: v[self.q],
-                decay: v[self.decay],
-                grid: grid::Grid {
-                    y: grid::Axis::new(
-                        "y",
-                        v[self.y_min],
-                        v[self.y_max],
-                        count(self.ny, "turbulence.ny")?,
-                    )?,
-                    z: grid::Axis::new(
-                        "z",
-                        v[self.z_min],
-                        v[self.z_max],
-                        count(self.nz, "turbulence.nz")?,
-                    )?,
-                },
-                seed: v[self.seed],
-            })
-        } else {
-            None
-        };
-        Ok(Params {
-            profile: v.string(self.profile).to_string(),
-            time_offset: v[self.time_offset],
-            constant_speed: v[self.constant_speed],
-            keep_direction: v[self.keep_direction],
-            origin_depth: v[self.origin_depth],
-            turbulence,
-        })
+        self.vars.params.read(ctx.v)?.params()
     }
 
     /// The field for the current parameters, built only when they changed.
@@ -253,12 +239,12 @@ impl OceanFlow {
     fn write_outputs(&mut self, ctx: &mut Context, t: f64) -> Result<(), String> {
         let field = self.current_field(ctx)?;
         let mut points = [[0.0; 3]; N_QUERY];
-        for (p, q) in points.iter_mut().zip(&self.query) {
+        for (p, q) in points.iter_mut().zip(&self.vars.query) {
             *p = [ctx.v[q[0]], ctx.v[q[1]], ctx.v[q[2]]];
         }
         let mut out = [[0.0; 3]; N_QUERY];
         let notes = field.evaluate(t, &points, &mut out, &mut self.scratch)?;
-        for (h, o) in self.flow.iter().zip(&out) {
+        for (h, o) in self.vars.flow.iter().zip(&out) {
             for c in 0..3 {
                 ctx.v[h[c]] = o[c];
             }
@@ -339,91 +325,8 @@ impl Model for OceanFlow {
     }
 
     fn new(d: &mut Declarations) -> Self {
-        let query: Vec<[Real; 3]> = (1..=N_QUERY)
-            .map(|i| {
-                XYZ.map(|c| {
-                    d.real(&format!("query[{i}].{c}"))
-                        .input(0.0)
-                        .unit("m")
-                        .description(&format!(
-                            "query point {i}, ground-frame {c} (origin at the winch, x downstream, z up)"
-                        ))
-                        .build()
-                })
-            })
-            .collect();
-        let flow = query
-            .iter()
-            .enumerate()
-            .map(|(i, q)| {
-                UVW.map(|c| {
-                    d.real(&format!("flow[{}].{c}", i + 1))
-                        .output()
-                        .unit("m/s")
-                        .description(&format!(
-                            "flow velocity at query point {}, ground-frame {} component",
-                            i + 1,
-                            XYZ[UVW.iter().position(|x| *x == c).unwrap()]
-                        ))
-                        .depends_on(&[&q[0], &q[1], &q[2]])
-                        .build()
-                })
-            })
-            .collect();
-        let real = |d: &mut Declarations, name: &str, start: f64, unit: &str, desc: &str| {
-            let b = d.real(name).parameter(start).description(desc);
-            if unit.is_empty() {
-                b.build()
-            } else {
-                b.unit(unit).build()
-            }
-        };
         OceanFlow {
-            query,
-            flow,
-            profile: d.string("profile").parameter("constant").description(
-                "low-frequency profile: `cnaps` (real CNAPS hindcast off Cape Hatteras, 2014), `adcp` \
-                 (SYNTHETIC ADCP-like seabed record, see documentation), `constant`, or the path of a \
-                 profile file (CSV time_s,depth_m,u_mps,v_mps; see documentation)").build(),
-            time_offset: real(d, "profile.time_offset", 0.0, "s",
-                "record time of simulation time 0 (seconds since the start of the profile data)"),
-            constant_speed: d.real("profile.constant_speed").parameter(1.43).unit("m/s").min(0.0)
-                .description("speed of the `constant` profile, along +x").build(),
-            keep_direction: d.boolean("profile.keep_direction").parameter(false).description(
-                "false: the whole horizontal speed of the profile data points along +x (the paper's \
-                 authors' choice); true: the file's u_mps/v_mps become ground x/y").build(),
-            origin_depth: d.real("origin_depth").parameter(DEFAULT_ORIGIN_DEPTH).unit("m").min(0.0)
-                .description("depth of the ground-frame origin (winch) below the surface; the depth \
-                 of a point is origin_depth - z (0 = surface platform; default: seabed in 200 m of \
-                 water; with the constant profile it only locates the surface)").build(),
-            enabled: d.boolean("turbulence.enabled").parameter(false)
-                .description("high-frequency turbulence (eq. 3-13) on or off").build(),
-            intensity: d.real("turbulence.intensity").parameter(0.1).unit("1").min(0.0).description(
-                "T of eq. 7-8: sqrt(sigma_u^2 + sigma_v^2 + sigma_w^2) / U").build(),
-            f_min: d.real("turbulence.f_min").parameter(0.1).unit("Hz").min(0.0)
-                .description("lowest frequency of the turbulence band").build(),
-            f_max: d.real("turbulence.f_max").parameter(1.0).unit("Hz").min(0.0)
-                .description("highest frequency of the turbulence band").build(),
-            n_frequencies: d.integer("turbulence.n_frequencies").parameter(DEFAULT_N_FREQUENCIES)
-                .min(1).max(1_000_000).description(
-                "number of equal frequency bins (one spectral line at each midpoint; 4 = the authors' \
-                 setting)").build(),
-            p: d.real("turbulence.P").parameter(0.1).unit("1").min(0.0)
-                .description("sigma_v / sigma_u (eq. 8)").build(),
-            q: d.real("turbulence.Q").parameter(0.1).unit("1").min(0.0)
-                .description("sigma_w / sigma_u (eq. 8)").build(),
-            decay: d.real("turbulence.coherence_decay").parameter(5.0).unit("1").min(0.0)
-                .description("coherence decay constant R_c of eq. 9").build(),
-            y_min: real(d, "turbulence.y_min", -150.0, "m", "inlet-plane grid: lowest ground y"),
-            y_max: real(d, "turbulence.y_max", 150.0, "m", "inlet-plane grid: highest ground y"),
-            z_min: real(d, "turbulence.z_min", 0.0, "m", "inlet-plane grid: lowest ground z"),
-            z_max: real(d, "turbulence.z_max", 100.0, "m", "inlet-plane grid: highest ground z"),
-            ny: d.integer("turbulence.ny").parameter(31).min(1).max(100_000)
-                .description("grid nodes along y").build(),
-            nz: d.integer("turbulence.nz").parameter(11).min(1).max(100_000)
-                .description("grid nodes along z").build(),
-            seed: d.integer("turbulence.seed").parameter(1)
-                .description("seed of the random phases (ChaCha20)").build(),
+            vars: Vars::declare(d),
             logged: Notes::default(),
             built: None,
             scratch: Scratch::default(),
