@@ -1,51 +1,44 @@
 //! Everything the plant needs besides its state: vehicle, tether, winch,
-//! site and solver settings, validated with messages that name the FMU
-//! parameter.
+//! site and solver settings. Each FMU parameter is one field here (or in
+//! `kite_interface::VehicleParams`): name, default, unit, range, checks
+//! and description (its doc comment).
 
+use fmi_export::params::{IntEnum, Scope};
+use fmi_export::Variables;
+use kite_interface::VehicleParams;
 use kite_vehicle::Vehicle;
 use serde::{Deserialize, Serialize};
 
-/// Number of query points `query[1..=32]` (INTERFACE.md: K >= 16).
-pub const N_QUERY: usize = 32;
-/// Query points 6..=32 serve the tether links, so at most 27 links.
-pub const MAX_LINKS: usize = N_QUERY - 5;
+pub use kite_interface::{MAX_LINKS, N_QUERY};
 
 /// Lumped-mass tether (REFERENCE_KITE.md "Tether").
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Variables)]
 pub struct TetherParams {
-    /// Number of links N (N = 1: one link from winch to kite, the authors' runs).
+    /// number of tether links N (query points 6..5+N are their midpoints)
+    #[var(name = "tether.links", default = crate::DEFAULT_LINKS, min = 1, max = MAX_LINKS, check = links_in_range)]
     pub links: usize,
-    /// m.
+    /// tether diameter
+    #[var(name = "tether.diameter", unit = "m", default = 0.0144, check = positive)]
     pub diameter: f64,
-    /// Pa.
+    /// Young's modulus
+    #[var(name = "tether.youngs_modulus", unit = "Pa", default = 50e9, check = positive)]
     pub youngs_modulus: f64,
-    /// kg/m^3.
+    /// tether material density
+    #[var(name = "tether.density", unit = "kg/m3", default = 1300.0, check = positive)]
     pub density: f64,
-    /// Normal drag coefficient of the cylinder.
+    /// normal drag coefficient of a link
+    #[var(name = "tether.cd_normal", unit = "1", default = 0.5, check = non_negative)]
     pub cd_normal: f64,
-    /// zeta of `c = 2 zeta sqrt(k m_kite)`.
+    /// zeta of c = 2 zeta sqrt(k m_kite), k = EA/L
+    #[var(name = "tether.damping_ratio", unit = "1", default = 0.75, check = non_negative)]
     pub damping_ratio: f64,
-    /// Strain (elongation / rest length) of any link beyond which the tether
-    /// counts as snapped: the step is discarded.
+    /// link strain beyond which the tether counts as snapped (fmi2Discard)
+    // The reference gives no breaking load, and its EA (8.1 MN) already puts
+    // the reference kite at about 3 % strain in steady cross-current loops
+    // (250 kN); 10 % is far beyond any regular flight and flags a snap or a
+    // numerical runaway.
+    #[var(name = "tether.max_strain", unit = "1", default = 0.1, check = positive)]
     pub max_strain: f64,
-}
-
-impl Default for TetherParams {
-    fn default() -> Self {
-        TetherParams {
-            links: crate::DEFAULT_LINKS,
-            diameter: 0.0144,
-            youngs_modulus: 50e9,
-            density: 1300.0,
-            cd_normal: 0.5,
-            damping_ratio: 0.75,
-            // The reference gives no breaking load, and its EA (8.1 MN)
-            // already puts the reference kite at about 3 % strain in
-            // steady cross-current loops (250 kN); 10 % is far beyond any
-            // regular flight and flags a snap or a numerical runaway.
-            max_strain: 0.1,
-        }
-    }
 }
 
 impl TetherParams {
@@ -56,45 +49,46 @@ impl TetherParams {
 }
 
 /// Winch: first-order lag from the command to the spool speed.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Variables)]
 pub struct WinchParams {
-    /// s.
+    /// first-order lag from ctrl.winch_speed to winch.speed
+    #[var(name = "winch.time_constant", unit = "s", default = 1.0, check = positive)]
     pub time_constant: f64,
-    /// |command| is clipped to this, m/s; 0 = no limit.
+    /// limit of |ctrl.winch_speed| (0 = none)
+    #[var(name = "winch.max_speed", unit = "m/s", default = 0.0, check = non_negative)]
     pub max_speed: f64,
-    /// |d speed/dt| is clipped to this, m/s^2; 0 = no limit.
+    /// limit of |d winch.speed/dt| (0 = none)
+    #[var(name = "winch.max_accel", unit = "m/s2", default = 0.0, check = non_negative)]
     pub max_accel: f64,
 }
 
-impl Default for WinchParams {
-    fn default() -> Self {
-        WinchParams {
-            time_constant: 1.0,
-            max_speed: 0.0,
-            max_accel: 0.0,
-        }
-    }
-}
-
-/// Where the ground frame sits in the water column.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// Where the ground frame sits in the water column. Default: a seabed
+/// deployment, the winch on the seabed; 200 m is the deepest level of the
+/// shipped CNAPS profiles.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Variables)]
+#[vars(validate = Site::seabed_below_origin)]
 pub struct Site {
-    /// Depth of the ground-frame origin (winch) below the sea surface, m:
-    /// depth of a point = `origin_depth - z` (same definition and value as
-    /// the flow FMU's `origin_depth`).
+    /// depth of the ground-frame origin below the sea surface: depth =
+    /// origin_depth - z; set it to the flow FMU's origin_depth
+    #[var(name = "site.origin_depth", unit = "m", default = 200.0, check = non_negative)]
     pub origin_depth: f64,
-    /// Depth of the seabed below the sea surface, m (>= origin_depth).
+    /// depth of the seabed below the sea surface (>= site.origin_depth)
+    #[var(name = "site.water_depth", unit = "m", default = 200.0)]
     pub water_depth: f64,
 }
 
-impl Default for Site {
-    fn default() -> Self {
-        // Seabed deployment: the winch sits on the seabed. 200 m is the
-        // deepest level of the shipped CNAPS profiles.
-        Site {
-            origin_depth: 200.0,
-            water_depth: 200.0,
+impl Site {
+    fn seabed_below_origin(&self, s: &Scope) -> Result<(), String> {
+        if self.water_depth.is_finite() && self.water_depth >= self.origin_depth {
+            return Ok(());
         }
+        Err(format!(
+            "{} = {}: must be >= {} = {}",
+            s.name(Self::WATER_DEPTH),
+            self.water_depth,
+            s.name(Self::ORIGIN_DEPTH),
+            self.origin_depth
+        ))
     }
 }
 
@@ -110,8 +104,11 @@ pub enum Method {
     ImplicitEuler = 2,
 }
 
-impl Method {
-    pub fn from_code(code: i32) -> Option<Method> {
+impl IntEnum for Method {
+    fn code(self) -> i32 {
+        self as i32
+    }
+    fn from_code(code: i32) -> Option<Method> {
         match code {
             0 => Some(Method::Ros2),
             1 => Some(Method::Rk4),
@@ -119,50 +116,55 @@ impl Method {
             _ => None,
         }
     }
+    fn codes() -> &'static str {
+        "0 (ROS2), 1 (RK4) or 2 (implicit Euler)"
+    }
 }
 
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+impl Method {
+    pub fn from_code(code: i32) -> Option<Method> {
+        <Method as IntEnum>::from_code(code)
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Variables)]
 pub struct Solver {
+    /// 0 = ROS2 (2nd-order Rosenbrock-W, implicit in the tether), 1 =
+    /// explicit RK4, 2 = linearly implicit Euler
+    #[var(name = "solver.method", default = Method::Ros2, min = 0, max = 2)]
     pub method: Method,
-    /// Largest internal step, s; a communication step is cut into equal
-    /// sub-steps no longer than this.
+    /// largest internal integration step
+    ///
+    /// A communication step is cut into equal sub-steps no longer than this.
+    #[var(
+        name = "solver.max_step",
+        unit = "s",
+        default = crate::DEFAULT_INTERNAL_STEP,
+        check = positive,
+        description = "largest internal integration step"
+    )]
     pub max_step: f64,
 }
 
-impl Default for Solver {
-    fn default() -> Self {
-        Solver {
-            method: Method::Ros2,
-            max_step: crate::DEFAULT_INTERNAL_STEP,
-        }
-    }
-}
-
 /// Initial condition (INTERFACE.md).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Variables)]
 pub struct Initial {
-    /// m.
+    /// unspooled tether length at t = 0 (> 0)
+    #[var(name = "tether.initial_length", unit = "m", default = 125.0, check = positive)]
     pub tether_length: f64,
-    /// rad.
+    /// initial elevation of the bridle, atan2(z, sqrt(x^2+y^2))
+    #[var(name = "init.elevation", unit = "rad", default = 0.3, check = within_pi)]
     pub elevation: f64,
-    /// rad.
+    /// initial azimuth of the bridle, atan2(y, x)
+    #[var(name = "init.azimuth", unit = "rad", default = 0.0, check = within_pi)]
     pub azimuth: f64,
-    /// m/s, along increasing azimuth.
+    /// initial kite speed, along increasing azimuth in the tangent plane
+    /// (default (11.5/2)*1.43)
+    #[var(name = "init.speed", unit = "m/s", default = 11.5 / 2.0 * 1.43, check = non_negative)]
     pub speed: f64,
 }
 
-impl Default for Initial {
-    fn default() -> Self {
-        Initial {
-            tether_length: 125.0,
-            elevation: 0.3,
-            azimuth: 0.0,
-            speed: 11.5 / 2.0 * 1.43,
-        }
-    }
-}
-
-/// All parameters of the plant.
+/// All parameters of the plant, as its physics reads them.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Params {
     pub vehicle: Vehicle,
@@ -171,6 +173,54 @@ pub struct Params {
     pub site: Site,
     pub solver: Solver,
     pub init: Initial,
+}
+
+/// Every FMU parameter of the plant, in the order of their fields (the
+/// FMU declares the Reals first, then the Integers and the String).
+#[derive(Clone, Debug, PartialEq, Variables)]
+pub struct PlantParams {
+    #[var(nested)]
+    pub init: Initial,
+    #[var(nested, prefix = "vehicle")]
+    pub vehicle: VehicleParams,
+    #[var(nested)]
+    pub tether: TetherParams,
+    #[var(nested)]
+    pub winch: WinchParams,
+    #[var(nested)]
+    pub site: Site,
+    #[var(nested)]
+    pub solver: Solver,
+}
+
+impl PlantParams {
+    /// The physics' view (the surface file aside).
+    pub fn params(&self) -> Params {
+        Params {
+            vehicle: self.vehicle.vehicle(),
+            tether: self.tether.clone(),
+            winch: self.winch.clone(),
+            site: self.site.clone(),
+            solver: self.solver.clone(),
+            init: self.init.clone(),
+        }
+    }
+}
+
+fn links_in_range(name: &str, n: usize) -> Result<(), String> {
+    if (1..=MAX_LINKS).contains(&n) {
+        Ok(())
+    } else {
+        Err(format!("{name} = {n}: must be in 1..={MAX_LINKS}"))
+    }
+}
+
+fn within_pi(name: &str, v: f64) -> Result<(), String> {
+    if v.is_finite() && v.abs() <= std::f64::consts::PI {
+        Ok(())
+    } else {
+        Err(format!("{name} = {v}: must be finite, |value| <= pi"))
+    }
 }
 
 fn positive(name: &str, v: f64) -> Result<(), String> {
@@ -193,39 +243,11 @@ impl Params {
     /// Check every number; the message names the FMU parameter.
     pub fn validate(&self) -> Result<(), String> {
         self.vehicle.validate().map_err(|e| e.0)?;
-        let t = &self.tether;
-        if !(1..=MAX_LINKS).contains(&t.links) {
-            return Err(format!(
-                "tether.links = {}: must be in 1..={MAX_LINKS}",
-                t.links
-            ));
-        }
-        positive("tether.diameter", t.diameter)?;
-        positive("tether.youngs_modulus", t.youngs_modulus)?;
-        positive("tether.density", t.density)?;
-        non_negative("tether.cd_normal", t.cd_normal)?;
-        non_negative("tether.damping_ratio", t.damping_ratio)?;
-        positive("tether.max_strain", t.max_strain)?;
-        positive("winch.time_constant", self.winch.time_constant)?;
-        non_negative("winch.max_speed", self.winch.max_speed)?;
-        non_negative("winch.max_accel", self.winch.max_accel)?;
-        non_negative("site.origin_depth", self.site.origin_depth)?;
-        if !(self.site.water_depth.is_finite() && self.site.water_depth >= self.site.origin_depth) {
-            return Err(format!(
-                "site.water_depth = {}: must be >= site.origin_depth = {}",
-                self.site.water_depth, self.site.origin_depth
-            ));
-        }
-        positive("solver.max_step", self.solver.max_step)?;
-        positive("tether.initial_length", self.init.tether_length)?;
-        for (name, v) in [
-            ("init.elevation", self.init.elevation),
-            ("init.azimuth", self.init.azimuth),
-        ] {
-            if !(v.is_finite() && v.abs() <= std::f64::consts::PI) {
-                return Err(format!("{name} = {v}: must be finite, |value| <= pi"));
-            }
-        }
-        non_negative("init.speed", self.init.speed)
+        let root = Scope::default();
+        self.tether.check_in(&root)?;
+        self.winch.check_in(&root)?;
+        self.site.check_in(&root)?;
+        self.solver.check_in(&root)?;
+        self.init.check_in(&root)
     }
 }

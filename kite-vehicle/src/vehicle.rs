@@ -33,9 +33,12 @@ impl SurfaceId {
         SurfaceId::VerticalStabilizer,
     ];
 
+    /// Short names, as in the CSV column prefixes, in [`Self::ALL`] order.
+    pub const NAMES: [&'static str; 4] = ["portWing", "stbdWing", "hStab", "vStab"];
+
     /// Short name, as in the CSV column prefixes.
     pub fn name(self) -> &'static str {
-        ["portWing", "stbdWing", "hStab", "vStab"][self as usize]
+        Self::NAMES[self as usize]
     }
 
     /// Which control acts on this surface and with which sign: the port

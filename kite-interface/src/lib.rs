@@ -1,0 +1,17 @@
+//! # kite-interface: the contract between the kite's FMUs
+//!
+//! What the plant (KitePlant), the flow (OceanFlow) and any controller
+//! agree on, in one place (docs/INTERFACE.md is its prose and is checked
+//! against this crate):
+//! - [`query`]: the query-point layout (CM, surface i, link j) and
+//!   [`N_QUERY`];
+//! - [`attitude`]: the z-y-x Euler convention of `kite.roll/pitch/yaw`;
+//! - [`vehicle`]: the `vehicle.*` parameter block and the rule that finds
+//!   `vehicle.surface_file`.
+
+pub mod attitude;
+pub mod query;
+pub mod vehicle;
+
+pub use query::{QueryPoint, MAX_LINKS, N_QUERY};
+pub use vehicle::{load_surface_table, ControlParams, SurfaceParams, VehicleParams};
