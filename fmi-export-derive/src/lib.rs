@@ -22,8 +22,8 @@
 //! descriptions reads `names[i]`). The field's doc comment is the
 //! description unless `description = ".."` is given. Scalar keys: `name`
 //! (under the enclosing prefix), `unit`, `default`, `min`, `max`, `tunable`,
-//! `check` (a `fn(&str, T) -> Result<(), String>` called with the full
-//! name). Struct key: `#[vars(validate = path)]`, a
+//! `check` (a `fn(T) -> Result<(), String>`; its error `why` becomes
+//! `"<full name> = <value>: <why>"`). Struct key: `#[vars(validate = path)]`, a
 //! `fn(&Self, &Scope) -> Result<(), String>` for what a range cannot say,
 //! and `#[vars(custom_default)]` when the struct writes its own `Default`.
 //!
@@ -234,11 +234,15 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
             }
         });
         read.push(quote! {
-            let #fid = <#ty as #root::Scalar>::read(c, &scope.name(#name))?;
+            let #fid = <#ty as #root::Scalar>::read(c, scope, #name)?;
         });
         if let Some(chk) = &s.check {
             check.push(quote! {
-                #chk(&scope.name(#name), ::core::clone::Clone::clone(&self.#fid))?;
+                if let ::core::result::Result::Err(why) = #chk(::core::clone::Clone::clone(&self.#fid)) {
+                    return ::core::result::Result::Err(::std::format!(
+                        "{} = {}: {}", scope.name(#name), self.#fid, why
+                    ));
+                }
             });
         }
     }
@@ -264,17 +268,17 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
         #[automatically_derived]
         #[allow(clippy::unnecessary_cast)]
         impl #root::Variables for #ident {
-            fn declare_in(&self, d: &mut ::fmi_export::Declarations, scope: &#root::Scope) {
+            fn declare_in(&self, d: &mut ::fmi_export::Declarations, scope: &#root::Scope<'_>) {
                 #(#declare)*
             }
             fn read_in(
                 c: &mut #root::Cursor<'_>,
-                scope: &#root::Scope,
+                scope: &#root::Scope<'_>,
             ) -> ::core::result::Result<Self, ::std::string::String> {
                 #(#read)*
                 ::core::result::Result::Ok(#ident { #(#idents),* })
             }
-            fn check_in(&self, scope: &#root::Scope) -> ::core::result::Result<(), ::std::string::String> {
+            fn check_in(&self, scope: &#root::Scope<'_>) -> ::core::result::Result<(), ::std::string::String> {
                 #(#check)*
                 ::core::result::Result::Ok(())
             }

@@ -17,30 +17,43 @@ pub use fmi_export_derive::Variables;
 
 /// Where a struct's variables sit: the prefix of their names, the text of
 /// `{label}` in their descriptions, and which base type is being declared.
-#[derive(Clone, Debug, Default)]
-pub struct Scope {
-    prefix: String,
-    label: String,
+/// A chain of borrowed parts, so that reading a block allocates nothing
+/// (the full name is built only for a declaration or a message).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Scope<'a> {
+    parent: Option<&'a Scope<'a>>,
+    prefix: &'a str,
+    element: &'a str,
+    label: &'a str,
     only: Option<Kind>,
 }
 
-impl Scope {
+impl<'a> Scope<'a> {
     /// The full name of `name` under this scope's prefix.
     pub fn name(&self, name: &str) -> String {
-        join(&self.prefix, name)
+        let mut parts = vec![name];
+        let mut s = Some(self);
+        while let Some(x) = s {
+            parts.extend([x.element, x.prefix]);
+            s = x.parent;
+        }
+        let parts: Vec<&str> = parts.into_iter().rev().filter(|p| !p.is_empty()).collect();
+        parts.join(".")
     }
     /// `text` with `{label}` replaced.
     pub fn describe(&self, text: &str) -> String {
-        text.replace("{label}", &self.label)
+        text.replace("{label}", self.label)
     }
-    pub fn label(&self) -> &str {
-        &self.label
+    pub fn label(&self) -> &'a str {
+        self.label
     }
     /// A nested struct's scope: under `prefix.element`, with `label`.
-    pub fn nested(&self, prefix: &str, element: &str, label: &str) -> Scope {
+    pub fn nested<'b>(&'b self, prefix: &'b str, element: &'b str, label: &'b str) -> Scope<'b> {
         Scope {
-            prefix: join(&self.name(prefix), element),
-            label: label.to_string(),
+            parent: Some(self),
+            prefix,
+            element,
+            label,
             only: self.only,
         }
     }
@@ -50,14 +63,6 @@ impl Scope {
             Some(k) => k == kind,
             None => true,
         }
-    }
-}
-
-fn join(a: &str, b: &str) -> String {
-    match (a.is_empty(), b.is_empty()) {
-        (true, _) => b.to_string(),
-        (_, true) => a.to_string(),
-        _ => format!("{a}.{b}"),
     }
 }
 
@@ -77,9 +82,9 @@ pub trait Scalar: Sized {
     const KIND: Kind;
     /// Declare a parameter with `self` as its start value.
     fn declare(&self, d: &mut Declarations, spec: &Spec);
-    /// The next value of this base type; `name` for the message when the
-    /// value does not fit the type.
-    fn read(c: &mut Cursor, name: &str) -> Result<Self, String>;
+    /// The next value of this base type; `scope` and `name` for the
+    /// message when the value does not fit the type.
+    fn read(c: &mut Cursor, scope: &Scope, name: &str) -> Result<Self, String>;
 }
 
 /// A struct of parameters (implemented by `#[derive(Variables)]`).
@@ -223,7 +228,7 @@ impl Scalar for f64 {
         let b = set_unit_range(b, s);
         if s.tunable { b.tunable() } else { b }.build();
     }
-    fn read(c: &mut Cursor, _: &str) -> Result<Self, String> {
+    fn read(c: &mut Cursor, _: &Scope, _: &str) -> Result<Self, String> {
         Ok(c.real())
     }
 }
@@ -244,7 +249,7 @@ impl Scalar for i32 {
     fn declare(&self, d: &mut Declarations, s: &Spec) {
         declare_int(*self, d, s)
     }
-    fn read(c: &mut Cursor, _: &str) -> Result<Self, String> {
+    fn read(c: &mut Cursor, _: &Scope, _: &str) -> Result<Self, String> {
         Ok(c.integer())
     }
 }
@@ -255,9 +260,9 @@ impl Scalar for usize {
     fn declare(&self, d: &mut Declarations, s: &Spec) {
         declare_int(i32::try_from(*self).unwrap_or(i32::MAX), d, s)
     }
-    fn read(c: &mut Cursor, name: &str) -> Result<Self, String> {
+    fn read(c: &mut Cursor, scope: &Scope, name: &str) -> Result<Self, String> {
         let v = c.integer();
-        usize::try_from(v).map_err(|_| format!("{name} = {v} must be positive"))
+        usize::try_from(v).map_err(|_| format!("{} = {v} must be positive", scope.name(name)))
     }
 }
 
@@ -266,9 +271,9 @@ impl<E: IntEnum> Scalar for E {
     fn declare(&self, d: &mut Declarations, s: &Spec) {
         declare_int(self.code(), d, s)
     }
-    fn read(c: &mut Cursor, name: &str) -> Result<Self, String> {
+    fn read(c: &mut Cursor, scope: &Scope, name: &str) -> Result<Self, String> {
         let v = c.integer();
-        E::from_code(v).ok_or_else(|| format!("{name} = {v}: must be {}", E::codes()))
+        E::from_code(v).ok_or_else(|| format!("{} = {v}: must be {}", scope.name(name), E::codes()))
     }
 }
 
@@ -281,7 +286,7 @@ impl Scalar for bool {
             .description(s.description);
         if s.tunable { b.tunable() } else { b }.build();
     }
-    fn read(c: &mut Cursor, _: &str) -> Result<Self, String> {
+    fn read(c: &mut Cursor, _: &Scope, _: &str) -> Result<Self, String> {
         Ok(c.boolean())
     }
 }
@@ -292,7 +297,7 @@ impl Scalar for String {
         let b = d.string(s.name).parameter(self).description(s.description);
         if s.tunable { b.tunable() } else { b }.build();
     }
-    fn read(c: &mut Cursor, _: &str) -> Result<Self, String> {
+    fn read(c: &mut Cursor, _: &Scope, _: &str) -> Result<Self, String> {
         Ok(c.string().to_string())
     }
 }

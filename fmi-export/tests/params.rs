@@ -25,11 +25,10 @@ impl IntEnum for Mode {
     }
 }
 
-fn positive(name: &str, v: f64) -> Result<(), String> {
-    if v > 0.0 {
-        Ok(())
-    } else {
-        Err(format!("{name} = {v}: must be > 0"))
+fn positive(v: f64) -> Result<(), String> {
+    match v > 0.0 {
+        true => Ok(()),
+        false => Err("must be > 0".into()),
     }
 }
 

@@ -13,6 +13,7 @@ use crate::moment::{MomentInputs, MomentParams, MomentState};
 use crate::path::{follow, PathParams};
 use crate::roll::{desired_tangent_roll, tangent_roll, tangent_roll_rate, RollParams};
 use crate::spool::{SpoolParams, SpoolState};
+use fmi_export::Variables;
 use serde::{Deserialize, Serialize};
 
 /// Everything the controller reads from the plant at one sample.
@@ -35,16 +36,23 @@ pub struct Inputs {
 }
 
 /// All tuning.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Variables)]
 pub struct Params {
+    #[var(nested, prefix = "path")]
     pub path: PathParams,
-    pub roll: RollParams,
-    pub moment: MomentParams,
-    pub spool: SpoolParams,
-    /// Largest change of `s*` between two samples still taken as flight
-    /// along the path (larger: the lap is not used for statistics).
+    /// largest change of s* between two samples counted as flight along the
+    /// path (larger: the lap's statistics are not used)
+    #[var(name = "path.max_jump", unit = "1", default = 0.05, tunable)]
     pub max_s_jump: f64,
-    /// Apparent speed below which the surfaces are left neutral, m/s.
+    #[var(nested, prefix = "roll")]
+    pub roll: RollParams,
+    #[var(nested, prefix = "moment")]
+    pub moment: MomentParams,
+    #[var(nested, prefix = "spool")]
+    pub spool: SpoolParams,
+    /// apparent speed below which the surfaces are left neutral (no
+    /// authority)
+    #[var(name = "alloc.min_speed", unit = "m/s", default = 0.1, tunable)]
     pub min_allocation_speed: f64,
 }
 

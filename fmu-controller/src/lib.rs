@@ -66,6 +66,7 @@ pub const DEFAULT_STEP: f64 = 0.01;
 /// The KiteController FMU.
 #[derive(Clone, Serialize, Deserialize)]
 pub struct KiteController {
+    #[serde(skip, default = "Vars::rebuild")]
     vars: Vars,
     /// The allocation's surface model (`None` before initialisation).
     surfaces: Option<SurfaceModel>,
@@ -159,8 +160,8 @@ impl Model for KiteController {
     }
 
     fn initialize(&mut self, ctx: &mut Context) -> Result<(), String> {
-        let vehicle = self.vars.vehicle(ctx)?;
-        self.surfaces = Some(SurfaceModel::new(vehicle, self.vars.load_table(ctx)?));
+        let (vehicle, table) = self.vars.vehicle(ctx)?;
+        self.surfaces = Some(SurfaceModel::new(vehicle, table));
         self.core = Core::default();
         self.h_prev = None;
         self.safe_logged = None;

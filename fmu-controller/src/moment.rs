@@ -23,18 +23,57 @@
 
 use crate::geometry::V3;
 use crate::pid::{PidGains, PidState};
+use fmi_export::Variables;
 use serde::{Deserialize, Serialize};
 
 /// Tuning of level 3 (parameters `moment.roll.*`, `moment.yaw.*`).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Variables)]
 pub struct MomentParams {
+    #[var(
+        nested,
+        prefix = "roll",
+        label = "the tangent-roll error xi - xi_des",
+        default = PidGains {
+            kp: 630_254.0,
+            ki: 0.0,
+            kd: 630_254.0,
+            tau: crate::vars::ROLL_TAU,
+            i_limit: 1.0e6,
+        }
+    )]
     pub roll: PidGains,
+    // Yaw stiffness 2e5 N m/rad, not the reference code's 5,729.6: the
+    // allocation cancels the kite's own static yaw moment (M_o, eq. 21;
+    // about 8e5 N m/rad of side-slip at 8 m/s), so the PID gain is the
+    // whole stiffness. 5,729.6 lets beta drift (slower laps, 45 % more
+    // path error, 17 % less power), 8e5 drives the rudder into its limits
+    // at 10 ms (study in the documentation).
+    #[var(
+        nested,
+        prefix = "yaw",
+        label = "the side-slip angle beta",
+        default = PidGains {
+            kp: crate::vars::YAW_KP,
+            ki: 0.0,
+            kd: 0.0,
+            tau: 0.001,
+            i_limit: 1.0e5,
+        }
+    )]
     pub yaw: PidGains,
-    /// The roll derivative is that of the error `e_xi` (the paper's
-    /// `k_dL de_xi/dt`, which includes `-d xi_des/dt`), else of `xi` alone.
+    /// roll derivative of the error xi - xi_des (the paper's), else of xi
+    /// alone
+    #[var(name = "roll.derivative_of_error", default = true, tunable)]
     pub roll_derivative_of_error: bool,
-    /// Time constant of the first-order filter on `d xi_des/dt`, s
-    /// (0 = none).
+    /// time constant of the first-order filter on d xi_des/dt in the roll
+    /// derivative (0 = none)
+    #[var(
+        name = "roll.command_rate_tau",
+        unit = "s",
+        default = crate::vars::COMMAND_RATE_TAU,
+        tunable,
+        check = crate::vars::non_negative
+    )]
     pub command_rate_tau: f64,
 }
 

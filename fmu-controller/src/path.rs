@@ -31,18 +31,26 @@
 //!   `gamma(v_des)` (eq. 18) is the output of this level.
 
 use crate::geometry::{angle_between, wrap_unit, SphereFrame, V3};
+use fmi_export::Variables;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// The figure-8 (parameters `path.a`, `path.b`, `path.mean_elevation`,
 /// `path.mean_azimuth`).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Variables)]
 pub struct Lemniscate {
+    /// Lemniscate of Booth: a_booth (half-width in azimuth, rad)
+    #[var(name = "a", unit = "1", default = 0.8, check = crate::vars::positive)]
     pub a: f64,
+    /// Lemniscate of Booth: b_booth ((a/b)^2 sets the height)
+    #[var(name = "b", unit = "1", default = 1.6, check = crate::vars::positive)]
     pub b: f64,
-    /// phi0, rad.
+    /// elevation of the figure-8's centre (< 0 below a surface platform;
+    /// the sign also sets the direction of travel)
+    #[var(name = "mean_elevation", unit = "rad", default = 0.3)]
     pub mean_elevation: f64,
-    /// lambda0, rad.
+    /// azimuth of the figure-8's centre
+    #[var(name = "mean_azimuth", unit = "rad", default = 0.0)]
     pub mean_azimuth: f64,
 }
 
@@ -226,15 +234,33 @@ fn golden_section(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, tol: f64) -> (
 }
 
 /// Tuning of level 1 (parameters `path.*`).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Variables)]
 pub struct PathParams {
+    #[var(nested)]
     pub shape: Lemniscate,
-    /// alpha_0 of eq. 17, rad.
+    /// alpha_0 of eq. 17: angle from the path beyond which v_des points
+    /// straight at it
+    #[var(
+        name = "alpha0",
+        unit = "rad",
+        default = 6f64.to_radians(),
+        tunable,
+        check = crate::vars::positive
+    )]
     pub alpha0: f64,
-    /// Width in `s` of the local search window around the last `s*`.
+    /// width in s of the local search for s* around the previous s*
+    #[var(name = "search_window", unit = "1", default = 0.5, tunable, check = window)]
     pub search_window: f64,
-    /// alpha above which a global search relocates `s*`, rad.
+    /// angle from the path above which a global search relocates s*
+    #[var(name = "relocate_angle", unit = "rad", default = 10f64.to_radians(), tunable)]
     pub relocate_angle: f64,
+}
+
+fn window(w: f64) -> Result<(), String> {
+    match w > 0.0 && w <= 1.0 {
+        true => Ok(()),
+        false => Err("must be in (0, 1]".into()),
+    }
 }
 
 /// Samples of the local and of the global search (spacing 0.025 over the

@@ -11,17 +11,28 @@
 //!   `D_k = a D_{k-1} + (1 - a) raw_k` with `a = exp(-h / tau)`;
 //! - output `u_k = kp e_k + ki I_k + kd D_k`.
 
+use fmi_export::Variables;
 use serde::{Deserialize, Serialize};
 
-/// Gains and limits of one channel.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+/// Gains and limits of one channel (parameters `moment.<channel>.*`; the
+/// channel's defaults and `{label}`, what its error is, come from
+/// [`crate::moment::MomentParams`]).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Variables)]
 pub struct PidGains {
+    /// proportional gain on {label}, N m per rad
+    #[var(name = "kp", unit = "N.m", tunable)]
     pub kp: f64,
+    /// integral gain on {label}, N m per (rad s)
+    #[var(name = "ki", tunable)]
     pub ki: f64,
+    /// derivative gain on {label}, N m s per rad
+    #[var(name = "kd", tunable)]
     pub kd: f64,
-    /// Derivative filter time constant, s (0 = no filter).
+    /// time constant of the derivative's first-order filter (0 = none)
+    #[var(name = "tau", unit = "s", tunable, check = crate::vars::non_negative)]
     pub tau: f64,
-    /// Largest |ki * integral|, in output units.
+    /// anti-windup: largest |ki * integral|
+    #[var(name = "i_limit", unit = "N.m", tunable)]
     pub i_limit: f64,
 }
 

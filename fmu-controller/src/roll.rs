@@ -16,16 +16,37 @@
 //! orientation of `xi` both describe the same negative feedback.
 
 use crate::geometry::{wrap_pi, SphereFrame, V3};
+use fmi_export::params::Scope;
+use fmi_export::Variables;
 use serde::{Deserialize, Serialize};
 
 /// Tuning of level 2 (parameters `roll.*`).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Variables)]
+#[vars(validate = RollParams::ordered)]
 pub struct RollParams {
-    /// k_gamma, rad/rad.
+    /// k_gamma of eq. 20, rad of tangent roll per rad of course error
+    #[var(name = "k_gamma", unit = "1", default = 0.2, tunable)]
     pub k_gamma: f64,
-    /// xi_min, xi_max, rad.
+    /// lower limit of xi_des (eq. 20)
+    #[var(name = "xi_min", unit = "rad", default = (-20f64).to_radians(), tunable)]
     pub xi_min: f64,
+    /// upper limit of xi_des (eq. 20)
+    #[var(name = "xi_max", unit = "rad", default = 20f64.to_radians(), tunable)]
     pub xi_max: f64,
+}
+
+impl RollParams {
+    fn ordered(&self, s: &Scope) -> Result<(), String> {
+        match self.xi_min <= self.xi_max {
+            true => Ok(()),
+            false => Err(format!(
+                "{} = {}: must be <= {}",
+                s.name(Self::XI_MIN),
+                self.xi_min,
+                s.name(Self::XI_MAX)
+            )),
+        }
+    }
 }
 
 /// Tangent roll angle xi of eq. 19, rad.

@@ -34,6 +34,8 @@
 //! The elevator trims the kite: `elevator_out` (high angle of attack) while
 //! reeling out, `elevator_in` (low angle of attack) while reeling in.
 
+use fmi_export::params::Scope;
+use fmi_export::Variables;
 use serde::{Deserialize, Serialize};
 
 /// Number of spooling regions of one lap.
@@ -42,23 +44,63 @@ pub const REGIONS: usize = 5;
 pub const SIGN: [f64; REGIONS] = [1.0, -1.0, 1.0, -1.0, 1.0];
 
 /// Tuning of the spooling controller (parameters `spool.*`).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Variables)]
+#[vars(validate = SpoolParams::widths)]
 pub struct SpoolParams {
+    /// intra-cycle spooling on (off: winch speed 0, reel-out elevator)
+    #[var(name = "enabled", default = true, tunable)]
     pub enabled: bool,
-    /// l_T0, m.
+    /// l_T0 of eq. 31: mean tether length set-point
+    #[var(name = "mean_length", unit = "m", default = 125.0, check = crate::vars::positive)]
     pub mean_length: f64,
-    /// sc, centre of the first reel-in window (the second is at 0.5 + sc).
+    /// sc: centre of the first reel-in window in s (the second is at 0.5 +
+    /// sc); 0 < sc < 0.5
+    #[var(name = "centre", unit = "1", default = 0.25, check = centre)]
     pub centre: f64,
+    /// s_w of the first laps, before a valid lap has been measured
+    #[var(name = "initial_width", unit = "1", default = 0.125)]
     pub initial_width: f64,
+    /// lower clip of the solved s_w
+    #[var(name = "width_min", unit = "1", default = 0.0, tunable)]
     pub width_min: f64,
+    /// upper clip of the solved s_w (at most min(sc, 0.5 - sc))
+    #[var(name = "width_max", unit = "1", default = 0.25, tunable)]
     pub width_max: f64,
-    /// u_spool / lap-mean flow speed.
+    /// u_spool / lap-mean flow speed at the kite (eq. 24: one third)
+    #[var(name = "speed_fraction", unit = "1", default = 1.0 / 3.0, tunable)]
     pub speed_fraction: f64,
-    /// k_l of the length loop, 1/s.
+    /// k_l: winch speed per metre of tether-length error, 1/s
+    #[var(name = "length_gain", default = 0.1, tunable)]
     pub length_gain: f64,
-    /// rad.
+    /// elevator while reeling in (low angle of attack)
+    #[var(name = "elevator_in", unit = "rad", default = 23f64.to_radians(), tunable)]
     pub elevator_in: f64,
+    /// elevator while reeling out (high angle of attack)
+    #[var(name = "elevator_out", unit = "rad", default = 0.0, tunable)]
     pub elevator_out: f64,
+}
+
+fn centre(sc: f64) -> Result<(), String> {
+    match sc > 0.0 && sc < 0.5 {
+        true => Ok(()),
+        false => Err("must be in (0, 0.5)".into()),
+    }
+}
+
+impl SpoolParams {
+    fn widths(&self, s: &Scope) -> Result<(), String> {
+        let w_lim = self.centre.min(0.5 - self.centre);
+        if self.width_min >= 0.0 && self.width_min <= self.width_max && self.width_max <= w_lim {
+            return Ok(());
+        }
+        Err(format!(
+            "{} = {}: needs 0 <= {} <= {} <= min(sc, 0.5 - sc)",
+            s.name(Self::WIDTH_MAX),
+            self.width_max,
+            s.name(Self::WIDTH_MIN),
+            s.name(Self::WIDTH_MAX)
+        ))
+    }
 }
 
 /// Region boundaries `[0, S_1, .., S_4, 1]` of eq. 29.

@@ -207,35 +207,31 @@ impl PlantParams {
     }
 }
 
-fn links_in_range(name: &str, n: usize) -> Result<(), String> {
-    if (1..=MAX_LINKS).contains(&n) {
-        Ok(())
-    } else {
-        Err(format!("{name} = {n}: must be in 1..={MAX_LINKS}"))
+fn links_in_range(n: usize) -> Result<(), String> {
+    match (1..=MAX_LINKS).contains(&n) {
+        true => Ok(()),
+        false => Err(format!("must be in 1..={MAX_LINKS}")),
     }
 }
 
-fn within_pi(name: &str, v: f64) -> Result<(), String> {
-    if v.is_finite() && v.abs() <= std::f64::consts::PI {
-        Ok(())
-    } else {
-        Err(format!("{name} = {v}: must be finite, |value| <= pi"))
+fn within_pi(v: f64) -> Result<(), String> {
+    match v.is_finite() && v.abs() <= std::f64::consts::PI {
+        true => Ok(()),
+        false => Err("must be finite, |value| <= pi".into()),
     }
 }
 
-fn positive(name: &str, v: f64) -> Result<(), String> {
-    if v.is_finite() && v > 0.0 {
-        Ok(())
-    } else {
-        Err(format!("{name} = {v}: must be finite and > 0"))
+fn positive(v: f64) -> Result<(), String> {
+    match v.is_finite() && v > 0.0 {
+        true => Ok(()),
+        false => Err("must be finite and > 0".into()),
     }
 }
 
-fn non_negative(name: &str, v: f64) -> Result<(), String> {
-    if v.is_finite() && v >= 0.0 {
-        Ok(())
-    } else {
-        Err(format!("{name} = {v}: must be finite and >= 0"))
+fn non_negative(v: f64) -> Result<(), String> {
+    match v.is_finite() && v >= 0.0 {
+        true => Ok(()),
+        false => Err("must be finite and >= 0".into()),
     }
 }
 
