@@ -3,7 +3,9 @@
 //! A model declares its variables once, in [`crate::Model::new`], through a
 //! [`Declarations`] builder. From that list the layer derives the value
 //! references, the start values, the `modelDescription.xml`, the generated
-//! documentation and every check on `fmi2Set*`/`fmi2Get*`.
+//! documentation and every check on `fmi2Set*`/`fmi2Get*`. Parameters are
+//! best declared as fields of a struct with `#[derive(Variables)]`
+//! ([`crate::params`]): one place per parameter for all of that.
 //!
 //! Value references are global (unique across all base types) and equal the
 //! 0-based declaration order, so `ScalarVariable` number `vr + 1` in the XML

@@ -7,13 +7,14 @@
 //! step give the same answer (see `lib.rs`).
 
 use crate::allocation::{allocate, SurfaceModel};
-use crate::geometry::{body_to_ground, SphereFrame, V3};
+use crate::geometry::{SphereFrame, V3};
 use crate::lap::LapTracker;
 use crate::moment::{MomentInputs, MomentParams, MomentState};
 use crate::path::{follow, PathParams};
 use crate::roll::{desired_tangent_roll, tangent_roll, tangent_roll_rate, RollParams};
 use crate::spool::{SpoolParams, SpoolState};
 use fmi_export::Variables;
+use kite_interface::attitude::body_to_ground;
 use serde::{Deserialize, Serialize};
 
 /// Everything the controller reads from the plant at one sample.
@@ -226,7 +227,7 @@ impl Core {
         let sc = spool.command(&p.spool, path.s, i.tether_length);
 
         // Level 2.
-        let r = body_to_ground(i.euler[0], i.euler[1], i.euler[2]);
+        let r = body_to_ground(i.euler);
         let y_k = r * V3::y();
         let gamma = frame.velocity_angle(&i.velocity);
         let xi = tangent_roll(&frame, &y_k);

@@ -12,7 +12,7 @@
 //! with `u_lambda x u_phi = u_r`. The plane spanned by `u_lambda` and
 //! `u_phi` is the paper's *tangent plane*.
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 use std::f64::consts::PI;
 
 pub type V3 = Vector3<f64>;
@@ -113,27 +113,6 @@ pub fn wrap_half(x: f64) -> f64 {
     (x + 0.5).rem_euclid(1.0) - 0.5
 }
 
-/// Rotation from the body frame to the ground frame for the plant's Euler
-/// angles (kite-vehicle body frame: x aft, y starboard, z up), the z-y-x
-/// sequence `R = Rz(yaw) * Ry(pitch) * Rx(roll)`: a body vector `b` is
-/// `R * b` in ground axes.
-pub fn body_to_ground(roll: f64, pitch: f64, yaw: f64) -> Matrix3<f64> {
-    let (sr, cr) = roll.sin_cos();
-    let (sp, cp) = pitch.sin_cos();
-    let (sy, cy) = yaw.sin_cos();
-    Matrix3::new(
-        cy * cp,
-        cy * sp * sr - sy * cr,
-        cy * sp * cr + sy * sr,
-        sy * cp,
-        sy * sp * sr + cy * cr,
-        sy * sp * cr - cy * sr,
-        -sp,
-        cp * sr,
-        cp * cr,
-    )
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -180,46 +159,5 @@ mod tests {
         assert!((wrap_unit(1.25) - 0.25).abs() < 1e-15);
         assert!((wrap_half(0.01 - 0.98) - 0.03).abs() < 1e-12);
         assert!((wrap_half(0.98 - 0.01) + 0.03).abs() < 1e-12);
-    }
-
-    #[test]
-    fn euler_rotation_is_orthonormal_and_follows_zyx() {
-        let r = body_to_ground(0.3, -0.2, 1.1);
-        assert!((r.transpose() * r - Matrix3::identity()).norm() < 1e-14);
-        assert!((r.determinant() - 1.0).abs() < 1e-14);
-        let rx = Matrix3::new(
-            1.0,
-            0.0,
-            0.0,
-            0.0,
-            0.3f64.cos(),
-            -0.3f64.sin(),
-            0.0,
-            0.3f64.sin(),
-            0.3f64.cos(),
-        );
-        let ry = Matrix3::new(
-            (-0.2f64).cos(),
-            0.0,
-            (-0.2f64).sin(),
-            0.0,
-            1.0,
-            0.0,
-            -(-0.2f64).sin(),
-            0.0,
-            (-0.2f64).cos(),
-        );
-        let rz = Matrix3::new(
-            1.1f64.cos(),
-            -1.1f64.sin(),
-            0.0,
-            1.1f64.sin(),
-            1.1f64.cos(),
-            0.0,
-            0.0,
-            0.0,
-            1.0,
-        );
-        assert!((r - rz * ry * rx).norm() < 1e-14);
     }
 }

@@ -78,7 +78,7 @@ pub fn desired_tangent_roll(p: &RollParams, gamma: f64, gamma_des: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::body_to_ground;
+    use kite_interface::attitude::body_to_ground;
     use nalgebra::{Rotation3, Unit};
 
     #[test]
@@ -103,7 +103,7 @@ mod tests {
         // Identity attitude: body y = ground y. At azimuth 0 the ground y is
         // local east (in the tangent plane): xi = 0; at azimuth 90 deg it is
         // radial: xi = 90 deg.
-        let y = body_to_ground(0.0, 0.0, 0.0) * V3::y();
+        let y = body_to_ground([0.0; 3]) * V3::y();
         assert!(tangent_roll(&SphereFrame::from_angles(1.0, 0.0, 0.4), &y).abs() < 1e-15);
         let f = SphereFrame::from_angles(1.0, std::f64::consts::FRAC_PI_2, 0.0);
         assert!((tangent_roll(&f, &y) - std::f64::consts::FRAC_PI_2).abs() < 1e-12);

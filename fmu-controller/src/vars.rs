@@ -4,8 +4,9 @@
 use crate::controller::{Inputs, Output, Params};
 use crate::geometry::V3;
 use fmi_export::{Block, Bool, Context, Declarations, Int, Real, VarRef, Variables};
+use kite_interface::contract::{ctrl_name, WINCH_SPEED};
 use kite_interface::VehicleParams;
-use kite_vehicle::{SurfaceId, SurfaceTable, Vehicle, CONTROL_NAMES};
+use kite_vehicle::{SurfaceId, SurfaceTable, Vehicle, AILERON, CONTROL_NAMES, ELEVATOR, RUDDER};
 
 /// Default yaw stiffness, N m per rad of side-slip (see `MomentParams`).
 pub const YAW_KP: f64 = 2.0e5;
@@ -248,10 +249,10 @@ impl Vars {
                 .build()
         };
         let out = OutputVars {
-            aileron: real_out(d, "ctrl.aileron", "rad", "aileron deflection; > 0: starboard half-wing +delta, port -delta (rolls the starboard wing up)"),
-            elevator: real_out(d, "ctrl.elevator", "rad", "elevator deflection; > 0: more tail lift, nose down"),
-            rudder: real_out(d, "ctrl.rudder", "rad", "rudder deflection; > 0: fin lift to starboard, nose to port"),
-            winch: real_out(d, "ctrl.winch_speed", "m/s", "commanded winch speed, positive = spool out"),
+            aileron: real_out(d, &ctrl_name(AILERON), "rad", "aileron deflection; > 0: starboard half-wing +delta, port -delta (rolls the starboard wing up)"),
+            elevator: real_out(d, &ctrl_name(ELEVATOR), "rad", "elevator deflection; > 0: more tail lift, nose down"),
+            rudder: real_out(d, &ctrl_name(RUDDER), "rad", "rudder deflection; > 0: fin lift to starboard, nose to port"),
+            winch: real_out(d, WINCH_SPEED, "m/s", "commanded winch speed, positive = spool out"),
             s: real_out(d, "path.s", "1", "path variable s* of the closest path point (eq. 16), in [0, 1)"),
             lap: d.integer("path.lap").output().description("laps completed (forward crossings of s = 0)").depends_on(&deps).build(),
             angle_error: real_out(d, "path.angle_error", "rad", "alpha(s*): angle between the kite and Gamma(s*) seen from the winch"),

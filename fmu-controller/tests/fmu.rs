@@ -70,6 +70,14 @@ fn committed_model_description_matches() {
 }
 
 #[test]
+fn plays_the_controller_role_of_the_contract() {
+    let mut d = fmi_export::Declarations::new();
+    let _ = <KiteController as fmi_export::Model>::new(&mut d);
+    let problems = kite_interface::Role::Controller.check_declarations(&d);
+    assert!(problems.is_empty(), "{problems:?}");
+}
+
+#[test]
 fn defaults_initialise_to_finite_commands() {
     let mut c = controller();
     c.init(0.0).unwrap();

@@ -31,6 +31,7 @@ use field::{Field, Notes, Scratch};
 use fmi_export::{
     Block, Context, Declarations, DefaultExperiment, Model, ModelInfo, Real, StepFailure,
 };
+use kite_interface::contract::{flow_name, query_name, QUERY_AXES};
 use params::FlowParams;
 use profile::{Profile, ProfileTable};
 use serde::{Deserialize, Serialize};
@@ -38,7 +39,7 @@ use std::path::Path;
 use std::sync::Arc;
 
 /// Number of query points (inputs `query[1..=N_QUERY]`, outputs `flow[..]`).
-pub const N_QUERY: usize = 32;
+pub use kite_interface::N_QUERY;
 /// Default communication step of the FMU's DefaultExperiment, s.
 pub const DEFAULT_STEP: f64 = 0.01;
 /// Resource file of the built-in `cnaps` profile.
@@ -141,12 +142,13 @@ impl Vars {
     fn declare(d: &mut Declarations) -> Vars {
         let query: Vec<[Real; 3]> = (1..=N_QUERY)
             .map(|i| {
-                XYZ.map(|c| {
-                    d.real(&format!("query[{i}].{c}"))
+                [0, 1, 2].map(|k| {
+                    d.real(&query_name(i, k))
                         .input(0.0)
                         .unit("m")
                         .description(&format!(
-                            "query point {i}, ground-frame {c} (origin at the winch, x downstream, z up)"
+                            "query point {i}, ground-frame {} (origin at the winch, x downstream, z up)",
+                            QUERY_AXES[k]
                         ))
                         .build()
                 })
@@ -157,13 +159,13 @@ impl Vars {
             .enumerate()
             .map(|(i, q)| {
                 [0, 1, 2].map(|k| {
-                    d.real(&format!("flow[{}].{}", i + 1, UVW[k]))
+                    d.real(&flow_name(i + 1, k))
                         .output()
                         .unit("m/s")
                         .description(&format!(
                             "flow velocity at query point {}, ground-frame {} component",
                             i + 1,
-                            XYZ[k]
+                            QUERY_AXES[k]
                         ))
                         .depends_on(&[&q[0], &q[1], &q[2]])
                         .build()
@@ -197,9 +199,6 @@ pub struct OceanFlow {
     #[serde(skip)]
     scratch: Scratch,
 }
-
-const XYZ: [&str; 3] = ["x", "y", "z"];
-const UVW: [&str; 3] = ["u", "v", "w"];
 
 impl OceanFlow {
     fn params(&self, ctx: &Context) -> Result<Params, String> {

@@ -49,6 +49,14 @@ fn model_description_is_committed() {
 }
 
 #[test]
+fn plays_the_flow_role_of_the_contract() {
+    let mut d = fmi_export::Declarations::new();
+    let _ = <OceanFlow as fmi_export::Model>::new(&mut d);
+    let problems = kite_interface::Role::Flow.check_declarations(&d);
+    assert!(problems.is_empty(), "{problems:?}");
+}
+
+#[test]
 fn defaults_are_the_constant_1_43_m_s_case_with_feed_through() {
     let mut f = instance();
     f.init(0.0).unwrap();

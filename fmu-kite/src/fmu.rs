@@ -6,6 +6,7 @@ use fmi_export::{
     Block, Context, Declarations, DefaultExperiment, Int, Model, ModelInfo, Real, StepFailure,
 };
 use kite_interface::attitude::euler_of;
+use kite_interface::contract::{ctrl_name, flow_name, query_name, QUERY_AXES, WINCH_SPEED};
 use kite_interface::{load_surface_table, QueryPoint};
 use kite_vehicle::{atan2, flow_angles, SurfaceId, CONTROL_NAMES};
 use nalgebra::Vector3;
@@ -276,22 +277,26 @@ impl Vars {
         let params = Block::declare_by_kind(d);
         let flow_in: Vec<[Real; 3]> = (1..=N_QUERY)
             .map(|i| {
-                [("u", "x"), ("v", "y"), ("w", "z")].map(|(c, axis)| {
-                    d.real(&format!("flow[{i}].{c}"))
+                [0, 1, 2].map(|k| {
+                    d.real(&flow_name(i, k))
                         .input(0.0)
                         .unit("m/s")
-                        .description(&format!("flow velocity at query point {i}, ground {axis}"))
+                        .description(&format!(
+                            "flow velocity at query point {i}, ground {}",
+                            QUERY_AXES[k]
+                        ))
                         .build()
                 })
             })
             .collect();
-        let ctrl = CONTROL_NAMES.map(|c| {
-            d.real(&format!("ctrl.{c}")).input(0.0).unit("rad")
+        let ctrl = [0, 1, 2].map(|k| {
+            let c = CONTROL_NAMES[k];
+            d.real(&ctrl_name(k)).input(0.0).unit("rad")
                 .description(&format!("{c} deflection (sign convention in the documentation), clipped to vehicle.{c}.limit"))
                 .build()
         });
         let winch_cmd = d
-            .real("ctrl.winch_speed")
+            .real(WINCH_SPEED)
             .input(0.0)
             .unit("m/s")
             .description("commanded spool speed, + = out")
@@ -300,12 +305,12 @@ impl Vars {
         let fd: [&dyn fmi_export::VarRef; 3] = [&f1[0], &f1[1], &f1[2]];
         let query = (1..=N_QUERY)
             .map(|i| {
-                ["x", "y", "z"].map(|c| {
+                [0, 1, 2].map(|k| {
                     out(
                         d,
-                        &format!("query[{i}].{c}"),
+                        &query_name(i, k),
                         "m",
-                        &format!("query point {i}, ground {c}"),
+                        &format!("query point {i}, ground {}", QUERY_AXES[k]),
                         &[],
                     )
                 })

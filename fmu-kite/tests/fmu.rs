@@ -29,6 +29,14 @@ fn committed_model_description_is_current() {
 }
 
 #[test]
+fn plays_the_plant_role_of_the_contract() {
+    let mut d = fmi_export::Declarations::new();
+    let _ = <KitePlant as fmi_export::Model>::new(&mut d);
+    let problems = kite_interface::Role::Plant.check_declarations(&d);
+    assert!(problems.is_empty(), "{problems:?}");
+}
+
+#[test]
 fn contract_names_exist() {
     let k = plant();
     let d = k.declarations();

@@ -7,11 +7,16 @@
 //!   [`N_QUERY`];
 //! - [`attitude`]: the z-y-x Euler convention of `kite.roll/pitch/yaw`;
 //! - [`vehicle`]: the `vehicle.*` parameter block and the rule that finds
-//!   `vehicle.surface_file`.
+//!   `vehicle.surface_file`;
+//! - [`contract`]: the roles (plant, flow, controller) and the variables
+//!   each must have, with their types, causalities, units and which role
+//!   feeds each input; `docs/contract.json` is its JSON form.
 
 pub mod attitude;
+pub mod contract;
 pub mod query;
 pub mod vehicle;
 
+pub use contract::Role;
 pub use query::{QueryPoint, MAX_LINKS, N_QUERY};
 pub use vehicle::{load_surface_table, ControlParams, SurfaceParams, VehicleParams};

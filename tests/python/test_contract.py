@@ -1,8 +1,10 @@
-"""The contract of docs/INTERFACE.md against the committed modelDescription
-files: every name it lists exists with the stated causality, type and unit,
-the wiring rule holds (each input has exactly one same-named output), and no
-two FMUs output the same name. The docs therefore cannot drift from the FMUs.
+"""The contract of docs/contract.json (generated from the kite-interface
+crate, which docs/INTERFACE.md is checked against) against the committed
+modelDescription files: every variable a role must have exists with the
+stated causality, type and unit, the wiring rule holds (each input has
+exactly one same-named output), and no two FMUs output the same name.
 """
+import json
 import pathlib
 import re
 import xml.etree.ElementTree as ET
@@ -10,8 +12,9 @@ import xml.etree.ElementTree as ET
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-DOC = (ROOT / "docs" / "INTERFACE.md").read_text()
-IDS = {"plant": "KitePlant", "flow": "OceanFlow", "controller": "KiteController"}
+CONTRACT = json.loads((ROOT / "docs" / "contract.json").read_text())
+ROLES = {r["role"]: r for r in CONTRACT["roles"]}
+IDS = {role: r["model_identifier"] for role, r in ROLES.items()}
 
 
 def variables(model_id):
@@ -25,33 +28,6 @@ def variables(model_id):
 
 def n_query(md):
     return max(int(m.group(1)) for n in md if (m := re.match(r"query\[(\d+)\]\.x$", n)))
-
-
-def expand(token, k):
-    """`query[i].x/y/z` -> query[1].x ... query[k].z; `a.b/c` -> a.b, a.c."""
-    names = [token]
-    if "/" in token:
-        head, _, tail = token.rpartition(".")
-        names = [f"{head}.{t}" for t in tail.split("/")]
-    if "[i]" in token:
-        names = [n.replace("[i]", f"[{i}]") for n in names for i in range(1, k + 1)]
-    return names
-
-
-def section(title):
-    start = DOC.index(title)
-    end = DOC.find("\n## ", start + 1)
-    return DOC[start:end if end > 0 else None]
-
-
-def table_rows(text):
-    for line in text.splitlines():
-        cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        if line.startswith("|") and len(cells) >= 3 and "`" in line and not set(cells[0]) <= set("-"):
-            yield cells
-
-
-UNITS = {"-": None, "": None}
 
 
 def check(md, name, causality, unit, typ="Real"):
@@ -75,36 +51,28 @@ def test_query_points_agree(md):
     assert f"flow[{k + 1}].u" not in md["flow"], "flow FMU has more query points than the plant"
 
 
-def test_plant_outputs(md):
-    k = n_query(md["plant"])
-    for cells in table_rows(section("## Plant `KitePlant`")):
-        unit = cells[1]
-        for tok in re.findall(r"`([^`]+)`", cells[0]):
-            for name in expand(tok, k):
-                check(md["plant"], name, "output", UNITS.get(unit, unit))
+def test_query_count_is_the_contract(md):
+    assert n_query(md["plant"]) == CONTRACT["n_query"]
 
 
-def test_inputs_and_outputs_named_in_the_text(md):
-    k = n_query(md["plant"])
-    for name in expand("flow[i].u/v/w", k):
-        check(md["plant"], name, "input", "m/s")
-        check(md["flow"], name, "output", "m/s")
-    for name in expand("query[i].x/y/z", k):
-        check(md["flow"], name, "input", "m")
-    for name, unit in [("ctrl.aileron", "rad"), ("ctrl.elevator", "rad"), ("ctrl.rudder", "rad"), ("ctrl.winch_speed", "m/s")]:
-        check(md["plant"], name, "input", unit)
-        check(md["controller"], name, "output", unit)
+@pytest.mark.parametrize("role", sorted(ROLES))
+def test_role_variables(md, role):
+    for v in ROLES[role]["variables"]:
+        if v["required"] or v["name"] in md[role]:
+            check(md[role], v["name"], v["causality"], v["unit"], v["type"])
 
 
-def test_parameters(md):
-    for cells in table_rows(section("## Parameters every standard scenario sets")):
-        role, names, unit = cells[0], cells[1], cells[2]
-        typ = "Real"
-        for t in ("String", "Boolean", "Integer"):
-            if f"({t})" in names:
-                typ = t
-        for tok in re.findall(r"`([^`]+)`", names):
-            check(md[role], tok, "parameter", UNITS.get(unit, unit), typ)
+def test_inputs_are_fed_by_the_stated_role(md):
+    for role, spec in ROLES.items():
+        for v in spec["variables"]:
+            if v["causality"] == "input" and v["name"] in md[role]:
+                check(md[v["provided_by"]], v["name"], "output", v["unit"], v["type"])
+
+
+def test_controls_are_the_contract(md):
+    names = [f"ctrl.{c}" for c in CONTRACT["controls"]] + ["ctrl.winch_speed"]
+    ctrl = [n for n, (c, _, _) in md["controller"].items() if c == "output" and n.startswith("ctrl.")]
+    assert ctrl == names
 
 
 def test_wiring_rule(md):
