@@ -7,12 +7,14 @@
 //! step give the same answer (see `lib.rs`).
 
 use crate::allocation::{allocate, SurfaceModel};
-use crate::geometry::{body_to_ground, SphereFrame, V3};
+use crate::geometry::{SphereFrame, V3};
 use crate::lap::LapTracker;
 use crate::moment::{MomentInputs, MomentParams, MomentState};
 use crate::path::{follow, PathParams};
 use crate::roll::{desired_tangent_roll, tangent_roll, tangent_roll_rate, RollParams};
 use crate::spool::{SpoolParams, SpoolState};
+use fmi_export::Variables;
+use kite_interface::attitude::body_to_ground;
 use serde::{Deserialize, Serialize};
 
 /// Everything the controller reads from the plant at one sample.
@@ -35,16 +37,23 @@ pub struct Inputs {
 }
 
 /// All tuning.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Variables)]
 pub struct Params {
+    #[var(nested, prefix = "path")]
     pub path: PathParams,
-    pub roll: RollParams,
-    pub moment: MomentParams,
-    pub spool: SpoolParams,
-    /// Largest change of `s*` between two samples still taken as flight
-    /// along the path (larger: the lap is not used for statistics).
+    /// largest change of s* between two samples counted as flight along the
+    /// path (larger: the lap's statistics are not used)
+    #[var(name = "path.max_jump", unit = "1", default = 0.05, tunable)]
     pub max_s_jump: f64,
-    /// Apparent speed below which the surfaces are left neutral, m/s.
+    #[var(nested, prefix = "roll")]
+    pub roll: RollParams,
+    #[var(nested, prefix = "moment")]
+    pub moment: MomentParams,
+    #[var(nested, prefix = "spool")]
+    pub spool: SpoolParams,
+    /// apparent speed below which the surfaces are left neutral (no
+    /// authority)
+    #[var(name = "alloc.min_speed", unit = "m/s", default = 0.1, tunable)]
     pub min_allocation_speed: f64,
 }
 
@@ -218,7 +227,7 @@ impl Core {
         let sc = spool.command(&p.spool, path.s, i.tether_length);
 
         // Level 2.
-        let r = body_to_ground(i.euler[0], i.euler[1], i.euler[2]);
+        let r = body_to_ground(i.euler);
         let y_k = r * V3::y();
         let gamma = frame.velocity_angle(&i.velocity);
         let xi = tangent_roll(&frame, &y_k);
