@@ -3,7 +3,8 @@
 //! aerodynamic centre), with the loads of crate `kite-vehicle`.
 
 use crate::params::N_QUERY;
-use kite_vehicle::{surface_load, SurfaceAxes, SurfaceTable, Vehicle};
+use kite_interface::QueryPoint;
+use kite_vehicle::{surface_load, SurfaceAxes, SurfaceId, SurfaceTable, Vehicle};
 use nalgebra::{Matrix3, Vector3};
 
 /// What the hydrodynamic loads need besides the kite's motion.
@@ -31,7 +32,8 @@ impl Hydro<'_> {
         let (mut f, mut m) = (Vector3::zeros(), Vector3::zeros());
         for (s, surface) in veh.surfaces.iter().enumerate() {
             let rs = surface.aero_centre;
-            let v_app = r.tr_mul(&(self.flow[1 + s] - vk)) - w.cross(&rs);
+            let at = QueryPoint::Surface(SurfaceId::ALL[s]).index();
+            let v_app = r.tr_mul(&(self.flow[at] - vk)) - w.cross(&rs);
             let force = surface_load(veh, self.table, s, &self.axes[s], self.incr[s], &v_app).force;
             f += force;
             m += rs.cross(&force);

@@ -15,6 +15,7 @@
 
 use super::layout::{arr3, vec3};
 use crate::params::{TetherParams, N_QUERY};
+use kite_interface::QueryPoint;
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -170,8 +171,8 @@ pub fn for_each_link(
     }
 }
 
-/// The link forces on the nodes, link i (0-based) in the flow `flow[5 + i]`
-/// at its midpoint: those on the interior nodes into `forces` (the kite
+/// The link forces on the nodes, link i (0-based) in the flow at its
+/// midpoint (query point `Link(i + 1)`): those on the interior nodes into `forces` (the kite
 /// body's entry is left alone), the one on the bridle returned (ground).
 /// `each(i, load)` sees every link's load.
 #[inline(always)]
@@ -186,7 +187,7 @@ pub fn node_forces(
     let n = x.len();
     let mut on_bridle = Vector3::zeros();
     for_each_link(x, v, bridle, |i, lower, upper| {
-        let l = link_load(lc, lower, upper, &flow[5 + i]);
+        let l = link_load(lc, lower, upper, &flow[QueryPoint::Link(i + 1).index()]);
         if i > 0 {
             forces[i - 1] = arr3(&(vec3(&forces[i - 1]) + l.on_lower));
         }
