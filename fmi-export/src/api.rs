@@ -12,30 +12,18 @@
 //!   `fmi2Get*`, `fmi2SetFMUstate`, `fmi2Reset` and `fmi2FreeInstance`).
 
 use crate::instance::{allowed, Allowed, Instance, Phase, Sim};
-use crate::logging::{Category, LoggerFn};
+use crate::logging::Category;
 use crate::state::{self, Snapshot};
 use crate::vars::{Causality, Declarations, Kind, SetPhase, Variable};
 use crate::{Model, StepFailure};
+use fmi2_types::{Status, StatusKind, Type};
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::Arc;
 
-const OK: c_int = 0;
-const DISCARD: c_int = 2;
-const ERROR: c_int = 3;
-const FATAL: c_int = 4;
+pub use fmi2_types::CallbackFunctions;
 
-/// `fmi2CallbackFunctions`.
-#[repr(C)]
-pub struct CallbackFunctions {
-    pub logger: Option<LoggerFn>,
-    pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
-    pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
-    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
-    pub component_environment: *mut c_void,
-}
-
-type Outcome = Result<c_int, String>;
+type Outcome = Result<Status, String>;
 
 fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
     p.downcast_ref::<&str>()
@@ -52,7 +40,7 @@ unsafe fn call<M: Model>(
     body: impl FnOnce(&mut Instance<M>) -> Outcome,
 ) -> c_int {
     if c.is_null() {
-        return ERROR;
+        return Status::Error.raw();
     }
     let inst = c as *mut Instance<M>;
     let result = catch_unwind(AssertUnwindSafe(|| {
@@ -68,19 +56,19 @@ unsafe fn call<M: Model>(
     }));
     let inst = &mut *inst;
     match result {
-        Ok(Ok(status)) => status,
+        Ok(Ok(status)) => status.raw(),
         Ok(Err(msg)) => {
             inst.log(Category::Error, &format!("{func}: {msg}"));
             if inst.sim.phase != Phase::Fatal {
                 inst.sim.phase = Phase::Error;
             }
-            ERROR
+            Status::Error.raw()
         }
         Err(p) => {
             inst.sim.phase = Phase::Fatal;
             let msg = format!("{func}: internal error (panic): {}", panic_text(&*p));
             let _ = catch_unwind(AssertUnwindSafe(|| inst.log(Category::Fatal, &msg)));
-            FATAL
+            Status::Fatal.raw()
         }
     }
 }
@@ -157,7 +145,7 @@ pub unsafe fn instantiate<M: Model>(
         if name.is_null() || name_str.is_empty() {
             return fail("instanceName is NULL or empty".into());
         }
-        if kind != 1 {
+        if kind != Type::CoSimulation.raw() {
             return fail(format!(
                 "fmuType {kind} requested; this FMU supports only fmi2CoSimulation (1)"
             ));
@@ -237,7 +225,7 @@ pub unsafe fn set_debug_logging<M: Model>(
             inst.logger
                 .set_debug_logging(on != 0, &names)
                 .map_err(|bad| format!("unknown log category `{bad}`"))?;
-            Ok(OK)
+            Ok(Status::Ok)
         },
     )
 }
@@ -270,7 +258,7 @@ pub unsafe fn setup_experiment<M: Model>(
             };
             inst.sim.time = start;
             inst.sim.stop_time = stop_time;
-            Ok(OK)
+            Ok(Status::Ok)
         },
     )
 }
@@ -283,7 +271,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(c: *mut c_void) -> c_int {
         |inst| {
             inst.sim.phase = Phase::InitializationMode;
             inst.sim.init_dirty = true;
-            Ok(OK)
+            Ok(Status::Ok)
         },
     )
 }
@@ -298,7 +286,7 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: *mut c_void) -> c_int {
             inst.check_outputs()?;
             inst.sim.phase = Phase::StepComplete;
             inst.sim.inputs_dirty = false;
-            Ok(OK)
+            Ok(Status::Ok)
         },
     )
 }
@@ -306,7 +294,7 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: *mut c_void) -> c_int {
 pub unsafe fn terminate<M: Model>(c: *mut c_void) -> c_int {
     call::<M>(c, "fmi2Terminate", allowed::TERMINATE, |inst| {
         inst.sim.phase = Phase::Terminated;
-        Ok(OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -315,7 +303,7 @@ pub unsafe fn reset<M: Model>(c: *mut c_void) -> c_int {
         let mut decl = Declarations::new();
         inst.sim = Sim::fresh(&mut decl);
         inst.decl = Arc::new(decl);
-        Ok(OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -471,7 +459,7 @@ pub unsafe fn get_real<M: Model>(
         for (o, &vr) in out.iter_mut().zip(vrs) {
             *o = values.real_slot(slot(decl, vr));
         }
-        Ok(OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -489,7 +477,7 @@ pub unsafe fn get_integer<M: Model>(
         for (o, &vr) in out.iter_mut().zip(vrs) {
             *o = values.int_slot(slot(decl, vr));
         }
-        Ok(OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -507,7 +495,7 @@ pub unsafe fn get_boolean<M: Model>(
         for (o, &vr) in out.iter_mut().zip(vrs) {
             *o = values.bool_slot(slot(decl, vr)) as c_int;
         }
-        Ok(OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -529,7 +517,7 @@ pub unsafe fn get_string<M: Model>(
         for (o, s) in out.iter_mut().zip(&inst.string_out) {
             *o = s.as_ptr();
         }
-        Ok(OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -547,7 +535,7 @@ pub unsafe fn set_real<M: Model>(
             values.set_real_slot(slot(decl, vr), x);
         }
         mark_set(inst, phase);
-        Ok(OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -565,7 +553,7 @@ pub unsafe fn set_integer<M: Model>(
             values.set_int_slot(slot(decl, vr), x);
         }
         mark_set(inst, phase);
-        Ok(OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -583,7 +571,7 @@ pub unsafe fn set_boolean<M: Model>(
             values.set_bool_slot(slot(decl, vr), x != 0);
         }
         mark_set(inst, phase);
-        Ok(OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -608,7 +596,7 @@ pub unsafe fn set_string<M: Model>(
             inst.sim.values.set_string_slot(v.slot, s);
         }
         mark_set(inst, phase);
-        Ok(OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -637,14 +625,14 @@ pub unsafe fn get_fmu_state<M: Model>(c: *mut c_void, s: *mut *mut c_void) -> c_
         } else {
             snapshot(inst, *s)?.sim = inst.sim.clone();
         }
-        Ok(OK)
+        Ok(Status::Ok)
     })
 }
 
 pub unsafe fn set_fmu_state<M: Model>(c: *mut c_void, s: *mut c_void) -> c_int {
     call::<M>(c, "fmi2SetFMUstate", allowed::SET_FMU_STATE, |inst| {
         inst.sim = snapshot(inst, s)?.sim.clone();
-        Ok(OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -658,7 +646,7 @@ pub unsafe fn free_fmu_state<M: Model>(c: *mut c_void, s: *mut *mut c_void) -> c
             drop(Box::from_raw(*s as *mut Snapshot<M>));
             *s = std::ptr::null_mut();
         }
-        Ok(OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -677,7 +665,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
             }
             let snap = snapshot(inst, s)?;
             *size = state::serialize(&snap.sim, &inst.guid)?.len();
-            Ok(OK)
+            Ok(Status::Ok)
         },
     )
 }
@@ -703,7 +691,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
             }
             let out = slice_mut(buf as *mut u8, bytes.len(), "serializedState")?;
             out.copy_from_slice(&bytes);
-            Ok(OK)
+            Ok(Status::Ok)
         },
     )
 }
@@ -728,7 +716,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
                 return Err("the state's variables do not match this FMU".into());
             }
             *s = Box::into_raw(Box::new(Snapshot::new(sim, &inst.guid))) as *mut c_void;
-            Ok(OK)
+            Ok(Status::Ok)
         },
     )
 }
@@ -781,43 +769,37 @@ pub unsafe fn do_step<M: Model>(c: *mut c_void, t: f64, h: f64, _no_prior: c_int
                 }
                 inst.sim.inputs_dirty = deferred;
                 inst.sim.time = t + h;
-                inst.sim.last_step_status = OK;
-                Ok(OK)
+                inst.sim.last_step_status = Status::Ok.raw();
+                Ok(Status::Ok)
             }
             (Err(StepFailure::Discard(msg)), _) => {
                 inst.log(Category::Discard, &format!("fmi2DoStep at t = {t}: {msg}"));
                 inst.sim.phase = Phase::StepFailed;
                 inst.sim.terminated = true;
-                inst.sim.last_step_status = DISCARD;
-                Ok(DISCARD)
+                inst.sim.last_step_status = Status::Discard.raw();
+                Ok(Status::Discard)
             }
             (Err(StepFailure::Error(msg)), _) => Err(format!("at t = {t}: {msg}")),
         }
     })
 }
 
-/// `fmi2StatusKind`.
-const DO_STEP_STATUS: c_int = 0;
-const PENDING_STATUS: c_int = 1;
-const LAST_SUCCESSFUL_TIME: c_int = 2;
-const TERMINATED: c_int = 3;
-
 /// A status kind that `func` cannot answer: fmi2Discard, "if a status is
 /// required which cannot be retrieved by the slave it returns fmi2Discard"
 /// (FMI 2.0.4, 4.2.3); a kind that does not exist is an illegal argument.
 fn unanswered<M: Model>(inst: &Instance<M>, kind: c_int, func: &str) -> Outcome {
-    let (name, by) = match kind {
-        DO_STEP_STATUS => ("fmi2DoStepStatus", "fmi2GetStatus"),
-        PENDING_STATUS => ("fmi2PendingStatus", "fmi2GetStringStatus"),
-        LAST_SUCCESSFUL_TIME => ("fmi2LastSuccessfulTime", "fmi2GetRealStatus"),
-        TERMINATED => ("fmi2Terminated", "fmi2GetBooleanStatus"),
-        _ => return Err(format!("unknown fmi2StatusKind {kind}")),
+    let (name, by) = match StatusKind::from_raw(kind) {
+        Some(StatusKind::DoStepStatus) => ("fmi2DoStepStatus", "fmi2GetStatus"),
+        Some(StatusKind::PendingStatus) => ("fmi2PendingStatus", "fmi2GetStringStatus"),
+        Some(StatusKind::LastSuccessfulTime) => ("fmi2LastSuccessfulTime", "fmi2GetRealStatus"),
+        Some(StatusKind::Terminated) => ("fmi2Terminated", "fmi2GetBooleanStatus"),
+        None => return Err(format!("unknown fmi2StatusKind {kind}")),
     };
     inst.log(
         Category::Discard,
         &format!("{func}: status kind {kind} ({name}) is answered by {by}, not by {func}"),
     );
-    Ok(DISCARD)
+    Ok(Status::Discard)
 }
 
 pub unsafe fn get_status<M: Model>(c: *mut c_void, kind: c_int, v: *mut c_int) -> c_int {
@@ -825,11 +807,11 @@ pub unsafe fn get_status<M: Model>(c: *mut c_void, kind: c_int, v: *mut c_int) -
         if v.is_null() {
             return Err("value is NULL".into());
         }
-        if kind != DO_STEP_STATUS {
+        if StatusKind::from_raw(kind) != Some(StatusKind::DoStepStatus) {
             return unanswered(inst, kind, "fmi2GetStatus");
         }
         *v = inst.sim.last_step_status;
-        Ok(OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -838,11 +820,11 @@ pub unsafe fn get_real_status<M: Model>(c: *mut c_void, kind: c_int, v: *mut f64
         if v.is_null() {
             return Err("value is NULL".into());
         }
-        if kind != LAST_SUCCESSFUL_TIME {
+        if StatusKind::from_raw(kind) != Some(StatusKind::LastSuccessfulTime) {
             return unanswered(inst, kind, "fmi2GetRealStatus");
         }
         *v = inst.sim.time;
-        Ok(OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -861,11 +843,11 @@ pub unsafe fn get_boolean_status<M: Model>(c: *mut c_void, kind: c_int, v: *mut 
         if v.is_null() {
             return Err("value is NULL".into());
         }
-        if kind != TERMINATED {
+        if StatusKind::from_raw(kind) != Some(StatusKind::Terminated) {
             return unanswered(inst, kind, "fmi2GetBooleanStatus");
         }
         *v = inst.sim.terminated as c_int;
-        Ok(OK)
+        Ok(Status::Ok)
     })
 }
 
@@ -878,12 +860,12 @@ pub unsafe fn get_string_status<M: Model>(
         if v.is_null() {
             return Err("value is NULL".into());
         }
-        if kind != PENDING_STATUS {
+        if StatusKind::from_raw(kind) != Some(StatusKind::PendingStatus) {
             return unanswered(inst, kind, "fmi2GetStringStatus");
         }
         // fmi2DoStep never returns fmi2Pending, so no step is ever pending.
         inst.status_out = CString::new("no asynchronous step is pending").unwrap_or_default();
         *v = inst.status_out.as_ptr();
-        Ok(OK)
+        Ok(Status::Ok)
     })
 }

@@ -2,7 +2,7 @@
 //! default experiment, capabilities and every variable with unit and default.
 
 use crate::vars::Declarations;
-use crate::xml::{causality_name, escape, start_text, variability_name};
+use crate::xml::{escape, start_text};
 use crate::ModelInfo;
 use std::fmt::Write;
 
@@ -53,8 +53,8 @@ logStatusFatal, logCalls, logAll (errors are always logged).</p>
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
             escape(&v.name),
             v.vr,
-            causality_name(v.causality),
-            variability_name(v.variability),
+            v.causality.xml_name(),
+            v.variability.xml_name(),
             v.kind.xml_name(),
             escape(v.unit.as_deref().unwrap_or("")),
             escape(&v.start.as_ref().map(start_text).unwrap_or_default()),

@@ -33,17 +33,9 @@ pub use vars::{Bool, Declarations, Int, Real, Str, Values, VarRef};
 use serde::{de::DeserializeOwned, Serialize};
 use std::path::{Path, PathBuf};
 
-/// FMI 2.0 status codes (`fmi2Status`).
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Status {
-    Ok = 0,
-    Warning = 1,
-    Discard = 2,
-    Error = 3,
-    Fatal = 4,
-    Pending = 5,
-}
+/// The FMI 2.0 C types this layer exports, shared with masters.
+pub use fmi2_types as fmi2;
+pub use fmi2_types::Status;
 
 /// `DefaultExperiment` of the model description.
 #[derive(Clone, Copy, Debug)]
@@ -512,6 +504,46 @@ macro_rules! export_fmu {
             ) -> c_int {
                 a::get_string_status::<M>(c, kind, v)
             }
+
+            // The signatures of fmi2FunctionTypes.h, which masters load
+            // these symbols as: checked when the FMU crate compiles.
+            const _: () = {
+                use $crate::fmi2::functions as f;
+                let _: f::GetTypesPlatformFn = fmi2GetTypesPlatform;
+                let _: f::GetVersionFn = fmi2GetVersion;
+                let _: f::SetDebugLoggingFn = fmi2SetDebugLogging;
+                let _: f::InstantiateFn = fmi2Instantiate;
+                let _: f::FreeInstanceFn = fmi2FreeInstance;
+                let _: f::SetupExperimentFn = fmi2SetupExperiment;
+                let _: f::EnterInitializationModeFn = fmi2EnterInitializationMode;
+                let _: f::ExitInitializationModeFn = fmi2ExitInitializationMode;
+                let _: f::TerminateFn = fmi2Terminate;
+                let _: f::ResetFn = fmi2Reset;
+                let _: f::GetRealFn = fmi2GetReal;
+                let _: f::GetIntegerFn = fmi2GetInteger;
+                let _: f::GetBooleanFn = fmi2GetBoolean;
+                let _: f::GetStringFn = fmi2GetString;
+                let _: f::SetRealFn = fmi2SetReal;
+                let _: f::SetIntegerFn = fmi2SetInteger;
+                let _: f::SetBooleanFn = fmi2SetBoolean;
+                let _: f::SetStringFn = fmi2SetString;
+                let _: f::GetFmuStateFn = fmi2GetFMUstate;
+                let _: f::SetFmuStateFn = fmi2SetFMUstate;
+                let _: f::FreeFmuStateFn = fmi2FreeFMUstate;
+                let _: f::SerializedFmuStateSizeFn = fmi2SerializedFMUstateSize;
+                let _: f::SerializeFmuStateFn = fmi2SerializeFMUstate;
+                let _: f::DeSerializeFmuStateFn = fmi2DeSerializeFMUstate;
+                let _: f::GetDirectionalDerivativeFn = fmi2GetDirectionalDerivative;
+                let _: f::SetRealInputDerivativesFn = fmi2SetRealInputDerivatives;
+                let _: f::GetRealOutputDerivativesFn = fmi2GetRealOutputDerivatives;
+                let _: f::DoStepFn = fmi2DoStep;
+                let _: f::CancelStepFn = fmi2CancelStep;
+                let _: f::GetStatusFn = fmi2GetStatus;
+                let _: f::GetRealStatusFn = fmi2GetRealStatus;
+                let _: f::GetIntegerStatusFn = fmi2GetIntegerStatus;
+                let _: f::GetBooleanStatusFn = fmi2GetBooleanStatus;
+                let _: f::GetStringStatusFn = fmi2GetStringStatus;
+            };
         }
     };
 }

@@ -29,15 +29,9 @@ pub struct Local<M: Model> {
 // handed to one thread at a time.
 unsafe impl<M: Model> Send for Local<M> {}
 
+/// The layer returns only valid codes; anything else would be a fault.
 fn status(code: c_int) -> Status {
-    match code {
-        0 => Status::Ok,
-        1 => Status::Warning,
-        2 => Status::Discard,
-        3 => Status::Error,
-        4 => Status::Fatal,
-        _ => Status::Pending,
-    }
+    Status::from_raw(code).unwrap_or(Status::Fatal)
 }
 
 /// Error of a harness call: the FMI status and the messages it logged.

@@ -7,7 +7,8 @@
 //! `fmi2SetDebugLogging(c, on, 0, NULL)` enables all of them, and a list
 //! enables exactly the listed ones (`logAll` stands for all).
 
-use std::ffi::{c_char, c_int, c_void, CString};
+use fmi2_types::{CallbackLogger as LoggerFn, Status};
+use std::ffi::{c_int, c_void, CString};
 
 /// The log categories declared in every modelDescription.xml.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -56,12 +57,13 @@ impl Category {
 
     fn status(self) -> c_int {
         match self {
-            Category::Events | Category::Calls => 0,
-            Category::Warning => 1,
-            Category::Discard => 2,
-            Category::Error => 3,
-            Category::Fatal => 4,
+            Category::Events | Category::Calls => Status::Ok,
+            Category::Warning => Status::Warning,
+            Category::Discard => Status::Discard,
+            Category::Error => Status::Error,
+            Category::Fatal => Status::Fatal,
         }
+        .raw()
     }
 
     #[inline]
@@ -72,16 +74,6 @@ impl Category {
 
 /// Name of the pseudo-category that enables every category.
 pub const LOG_ALL: &str = "logAll";
-
-/// `fmi2CallbackLogger`: variadic, the message is a printf format.
-pub type LoggerFn = unsafe extern "C" fn(
-    env: *mut c_void,
-    instance_name: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    message: *const c_char,
-    ...
-);
 
 /// Where an in-process harness ([`crate::local::Local`]) collects messages.
 pub type Sink = std::sync::Arc<std::sync::Mutex<Vec<(Category, String)>>>;

@@ -1,7 +1,7 @@
 //! `modelDescription.xml` generated from the declarations, and the GUID.
 
 use crate::logging::{Category, LOG_ALL};
-use crate::vars::{Causality, Declarations, Initial, Start, Variability, Variable};
+use crate::vars::{Causality, Declarations, Initial, Start, Variable};
 use crate::ModelInfo;
 use sha2::{Digest, Sha256};
 use std::fmt::Write;
@@ -21,34 +21,6 @@ pub fn escape(s: &str) -> String {
         }
     }
     out
-}
-
-pub fn causality_name(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-    }
-}
-
-pub fn variability_name(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
-pub fn initial_name(i: Initial) -> &'static str {
-    match i {
-        Initial::Exact => "exact",
-        Initial::Approx => "approx",
-        Initial::Calculated => "calculated",
-    }
 }
 
 /// The start value as the XML writes it.
@@ -200,12 +172,12 @@ pub fn model_description(info: &ModelInfo, decl: &Declarations) -> String {
         write!(
             attrs,
             r#" causality="{}" variability="{}""#,
-            causality_name(v.causality),
-            variability_name(v.variability)
+            v.causality.xml_name(),
+            v.variability.xml_name()
         )
         .unwrap();
         if let Some(i) = v.initial {
-            write!(attrs, r#" initial="{}""#, initial_name(i)).unwrap();
+            write!(attrs, r#" initial="{}""#, i.xml_name()).unwrap();
         }
         writeln!(x, "    <!-- {} -->", v.vr + 1).unwrap();
         writeln!(x, "    <ScalarVariable {attrs}>").unwrap();

@@ -204,7 +204,7 @@ fmi_export::export_fmu!(Other);
 
 #[test]
 fn states_of_another_fmu_are_refused() {
-    let rec = fmi_test_logger::Recorder::new();
+    let rec = fmi2_types::logger::Recorder::new();
     let cb = rec.callbacks();
     let g = std::ffi::CString::new(fmi_export::guid::<Other>()).unwrap();
     let o = unsafe {

@@ -292,7 +292,7 @@ fn the_call_trace_names_each_call() {
 fn an_instance_name_in_a_legacy_encoding_is_kept() {
     // "Düse" in Latin-1: not UTF-8, still a valid C string.
     let name = CString::new(vec![b'D', 0xFC, b's', b'e']).unwrap();
-    let rec = fmi_test_logger::Recorder::new();
+    let rec = fmi2_types::logger::Recorder::new();
     let cb = rec.callbacks();
     let g = guid();
     let c = unsafe {

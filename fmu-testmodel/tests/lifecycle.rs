@@ -378,7 +378,7 @@ mod broken {
 #[test]
 fn a_panic_while_instantiating_gives_null_and_a_fatal_message() {
     use broken::panics_in_new::__fmi2_exports as p;
-    let rec = fmi_test_logger::Recorder::new();
+    let rec = fmi2_types::logger::Recorder::new();
     let cb = rec.callbacks();
     let c = unsafe {
         p::fmi2Instantiate(
@@ -406,7 +406,7 @@ fn a_panic_while_instantiating_gives_null_and_a_fatal_message() {
 #[test]
 fn a_nan_output_at_initialization_is_never_handed_out() {
     use broken::nan_at_init::{__fmi2_exports as n, NanAtInit};
-    let rec = fmi_test_logger::Recorder::new();
+    let rec = fmi2_types::logger::Recorder::new();
     let cb = rec.callbacks();
     let guid = std::ffi::CString::new(fmi_export::guid::<NanAtInit>()).unwrap();
     unsafe {

@@ -3,95 +3,15 @@
 //! drive instances through the C ABI.
 
 use crate::md::{self, ModelDescription};
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use fmi2_types::functions as f;
+use fmi2_types::logger::Recorder;
+use fmi2_types::{CallbackFunctions, Status, Type};
+use std::ffi::{c_char, c_int, CStr, CString};
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
 
-pub const OK: c_int = 0;
-pub const WARNING: c_int = 1;
-pub const DISCARD: c_int = 2;
-pub const ERROR: c_int = 3;
-pub const FATAL: c_int = 4;
-pub const PENDING: c_int = 5;
+pub use fmi2_types::logger::Record as LogMessage;
 
-pub fn status_name(s: c_int) -> &'static str {
-    match s {
-        OK => "fmi2OK",
-        WARNING => "fmi2Warning",
-        DISCARD => "fmi2Discard",
-        ERROR => "fmi2Error",
-        FATAL => "fmi2Fatal",
-        PENDING => "fmi2Pending",
-        _ => "unknown status",
-    }
-}
-
-type Component = *mut c_void;
-type LoggerFn =
-    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, ...);
-
-#[repr(C)]
-struct CallbackFunctions {
-    logger: LoggerFn,
-    allocate_memory: unsafe extern "C" fn(usize, usize) -> *mut c_void,
-    free_memory: unsafe extern "C" fn(*mut c_void),
-    step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
-    component_environment: *mut c_void,
-}
-
-extern "C" {
-    fn kitesim_logger(
-        env: *mut c_void,
-        instance: *const c_char,
-        status: c_int,
-        category: *const c_char,
-        fmt: *const c_char,
-        ...
-    );
-    fn kitesim_calloc(n: usize, size: usize) -> *mut c_void;
-    fn kitesim_free(p: *mut c_void);
-}
-
-type Sink = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
-
-/// The component environment: its first field is the sink the C logger calls
-/// (layout shared with c/logger.c).
-#[repr(C)]
-struct LogEnv {
-    sink: Sink,
-    messages: Mutex<Vec<LogMessage>>,
-}
-
-#[derive(Clone, Debug)]
-pub struct LogMessage {
-    pub status: c_int,
-    pub category: String,
-    pub text: String,
-}
-
-unsafe extern "C" fn sink(
-    env: *mut c_void,
-    _instance: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    msg: *const c_char,
-) {
-    let env = &*(env as *const LogEnv);
-    let text = |p: *const c_char| {
-        if p.is_null() {
-            String::new()
-        } else {
-            CStr::from_ptr(p).to_string_lossy().into_owned()
-        }
-    };
-    if let Ok(mut m) = env.messages.lock() {
-        m.push(LogMessage {
-            status,
-            category: text(category),
-            text: text(msg),
-        });
-    }
-}
+type Component = f::Component;
 
 macro_rules! fmi_functions {
     ($($field:ident : $sym:literal : $ty:ty;)*) => {
@@ -108,22 +28,22 @@ macro_rules! fmi_functions {
 }
 
 fmi_functions! {
-    instantiate: "fmi2Instantiate": unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const CallbackFunctions, c_int, c_int) -> Component;
-    free_instance: "fmi2FreeInstance": unsafe extern "C" fn(Component);
-    set_debug_logging: "fmi2SetDebugLogging": unsafe extern "C" fn(Component, c_int, usize, *const *const c_char) -> c_int;
-    setup_experiment: "fmi2SetupExperiment": unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> c_int;
-    enter_init: "fmi2EnterInitializationMode": unsafe extern "C" fn(Component) -> c_int;
-    exit_init: "fmi2ExitInitializationMode": unsafe extern "C" fn(Component) -> c_int;
-    terminate: "fmi2Terminate": unsafe extern "C" fn(Component) -> c_int;
-    get_real: "fmi2GetReal": unsafe extern "C" fn(Component, *const u32, usize, *mut f64) -> c_int;
-    get_integer: "fmi2GetInteger": unsafe extern "C" fn(Component, *const u32, usize, *mut c_int) -> c_int;
-    get_boolean: "fmi2GetBoolean": unsafe extern "C" fn(Component, *const u32, usize, *mut c_int) -> c_int;
-    get_string: "fmi2GetString": unsafe extern "C" fn(Component, *const u32, usize, *mut *const c_char) -> c_int;
-    set_real: "fmi2SetReal": unsafe extern "C" fn(Component, *const u32, usize, *const f64) -> c_int;
-    set_integer: "fmi2SetInteger": unsafe extern "C" fn(Component, *const u32, usize, *const c_int) -> c_int;
-    set_boolean: "fmi2SetBoolean": unsafe extern "C" fn(Component, *const u32, usize, *const c_int) -> c_int;
-    set_string: "fmi2SetString": unsafe extern "C" fn(Component, *const u32, usize, *const *const c_char) -> c_int;
-    do_step: "fmi2DoStep": unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int;
+    instantiate: "fmi2Instantiate": f::InstantiateFn;
+    free_instance: "fmi2FreeInstance": f::FreeInstanceFn;
+    set_debug_logging: "fmi2SetDebugLogging": f::SetDebugLoggingFn;
+    setup_experiment: "fmi2SetupExperiment": f::SetupExperimentFn;
+    enter_init: "fmi2EnterInitializationMode": f::EnterInitializationModeFn;
+    exit_init: "fmi2ExitInitializationMode": f::ExitInitializationModeFn;
+    terminate: "fmi2Terminate": f::TerminateFn;
+    get_real: "fmi2GetReal": f::GetRealFn;
+    get_integer: "fmi2GetInteger": f::GetIntegerFn;
+    get_boolean: "fmi2GetBoolean": f::GetBooleanFn;
+    get_string: "fmi2GetString": f::GetStringFn;
+    set_real: "fmi2SetReal": f::SetRealFn;
+    set_integer: "fmi2SetInteger": f::SetIntegerFn;
+    set_boolean: "fmi2SetBoolean": f::SetBooleanFn;
+    set_string: "fmi2SetString": f::SetStringFn;
+    do_step: "fmi2DoStep": f::DoStepFn;
 }
 
 /// One unpacked and loaded FMU; any number of instances may be made of it,
@@ -198,28 +118,19 @@ impl Fmu {
 
     /// Instantiate a Co-Simulation slave (not yet initialised).
     pub fn instantiate(&self, name: &str) -> Result<Instance<'_>, String> {
-        let env = Box::new(LogEnv {
-            sink,
-            messages: Mutex::new(Vec::new()),
-        });
-        let callbacks = Box::new(CallbackFunctions {
-            logger: kitesim_logger,
-            allocate_memory: kitesim_calloc,
-            free_memory: kitesim_free,
-            step_finished: None,
-            component_environment: &*env as *const LogEnv as *mut c_void,
-        });
+        let log = Recorder::new();
+        let callbacks = Box::new(log.callbacks());
         let cname = cstring(name)?;
         let guid = cstring(&self.md.guid)?;
         let res = cstring(&self.resources_uri())?;
         // SAFETY: every pointer stays valid for the call; `callbacks` and
-        // `env` live in the Instance, as long as the component.
+        // `log` live in the Instance, as long as the component.
         // loggingOn = 1: warnings and discards carry the reason for a stop
         // (an FMU's default categories; our FMUs leave the call trace off).
         let c = unsafe {
             (self.f.instantiate)(
                 cname.as_ptr(),
-                1,
+                Type::CoSimulation.raw(),
                 guid.as_ptr(),
                 res.as_ptr(),
                 &*callbacks,
@@ -231,7 +142,7 @@ impl Fmu {
             fmu: self,
             c,
             name: name.to_string(),
-            env,
+            log,
             _callbacks: callbacks,
         };
         if c.is_null() {
@@ -277,7 +188,7 @@ pub struct Instance<'a> {
     pub fmu: &'a Fmu,
     c: Component,
     pub name: String,
-    env: Box<LogEnv>,
+    log: Recorder,
     _callbacks: Box<CallbackFunctions>,
 }
 
@@ -287,11 +198,7 @@ unsafe impl Send for Instance<'_> {}
 impl Instance<'_> {
     /// Messages logged since the last call, drained.
     pub fn take_log(&self) -> Vec<LogMessage> {
-        self.env
-            .messages
-            .lock()
-            .map(|mut m| std::mem::take(&mut *m))
-            .unwrap_or_default()
+        self.log.take()
     }
 
     fn last_message_suffix(&self) -> String {
@@ -299,16 +206,16 @@ impl Instance<'_> {
         match log
             .iter()
             .rev()
-            .find(|m| m.status >= WARNING)
+            .find(|m| m.status >= Status::Warning.raw())
             .or(log.last())
         {
-            Some(m) => format!(": {}", m.text),
+            Some(m) => format!(": {}", m.message),
             None => String::new(),
         }
     }
 
     fn check(&self, func: &str, status: c_int) -> Result<c_int, CallError> {
-        if status == OK || status == WARNING {
+        if matches!(Status::from_raw(status), Some(Status::Ok | Status::Warning)) {
             return Ok(status);
         }
         Err(CallError {
@@ -316,7 +223,7 @@ impl Instance<'_> {
             message: format!(
                 "{}: {func} returned {}{}",
                 self.name,
-                status_name(status),
+                Status::name_of(status),
                 self.last_message_suffix()
             ),
         })
@@ -415,7 +322,7 @@ impl Instance<'_> {
             .map(|s| cstring(s))
             .collect::<Result<_, _>>()
             .map_err(|message| CallError {
-                status: ERROR,
+                status: Status::Error.raw(),
                 message,
             })?;
         let ptrs: Vec<*const c_char> = cs.iter().map(|c| c.as_ptr()).collect();

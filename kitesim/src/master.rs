@@ -26,7 +26,7 @@
 //! that does the same gets the same communication points to the last bit.
 
 use crate::clock::Clock;
-use crate::fmu::{CallError, Fmu, Instance, DISCARD};
+use crate::fmu::{CallError, Fmu, Instance};
 use crate::md::VarType;
 use crate::scenario::Value;
 use crate::system::{Schedule, Stage, VarRef};
@@ -379,7 +379,7 @@ impl<'f> Runner<'f, '_> {
                     self.log.push((
                         self.members[m].role.clone(),
                         msg.status,
-                        format!("[{}] {}", msg.category, msg.text),
+                        format!("[{}] {}", msg.category, msg.message),
                     ));
                 }
             }
@@ -669,7 +669,7 @@ pub fn run(
         if let Some((m, e)) = failed {
             r.drain_log();
             let (role, message) = (members[m].role.clone(), e.message);
-            outcome = if e.status == DISCARD {
+            outcome = if e.status == fmi2_types::Status::Discard.raw() {
                 Outcome::Discarded {
                     time: t,
                     role,

@@ -35,22 +35,14 @@ impl VarType {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Local,
-    Independent,
-}
+pub use fmi2_types::{Causality, Variability};
 
 #[derive(Clone, Debug)]
 pub struct Variable {
     pub name: String,
     pub vr: u32,
     pub causality: Causality,
-    pub variability: String,
+    pub variability: Variability,
     pub ty: VarType,
     /// Declared unit ("" when none); from the type's declaredType is not
     /// followed: the project's FMUs declare units on the variable.
@@ -260,20 +252,17 @@ fn scalar_variable(e: &BytesStart) -> Result<Variable, String> {
         .ok_or_else(|| format!("{name}: no valueReference"))?
         .parse::<u32>()
         .map_err(|_| format!("{name}: valueReference is not an unsigned integer"))?;
-    let causality = match attr(e, "causality")?.as_deref().unwrap_or("local") {
-        "parameter" => Causality::Parameter,
-        "calculatedParameter" => Causality::CalculatedParameter,
-        "input" => Causality::Input,
-        "output" => Causality::Output,
-        "local" => Causality::Local,
-        "independent" => Causality::Independent,
-        c => return Err(format!("{name}: unknown causality {c:?}")),
-    };
+    let causality = attr(e, "causality")?
+        .map_or(Ok(Causality::default()), |c| c.parse())
+        .map_err(|e| format!("{name}: {e}"))?;
+    let variability = attr(e, "variability")?
+        .map_or(Ok(Variability::default()), |v| v.parse())
+        .map_err(|e| format!("{name}: {e}"))?;
     Ok(Variable {
         name,
         vr,
         causality,
-        variability: attr(e, "variability")?.unwrap_or_else(|| "continuous".into()),
+        variability,
         // Until the type element arrives.
         ty: VarType::Real,
         unit: String::new(),
@@ -308,6 +297,8 @@ mod tests {
         assert_eq!(md.variables[0].unit, "m");
         assert_eq!(md.variables[2].ty, VarType::Integer);
         assert_eq!(md.variables[2].unit, "");
+        assert_eq!(md.variables[0].causality, Causality::Input);
+        assert_eq!(md.variables[0].variability, Variability::Continuous);
         assert!(md.feeds_through(1, 0));
         assert!(!md.feeds_through(2, 0));
     }
@@ -320,5 +311,47 @@ mod tests {
             e.starts_with("line 7:") && e.contains("y: valueReference"),
             "{e}"
         );
+    }
+
+    /// What other tools write and a strict schema reader rejects: vendor
+    /// annotations (top level and per variable), the ME-only attribute
+    /// `canHandleMultipleSetPerTimeInstant`, type definitions whose `Real`
+    /// elements come before the variables, attributes we do not read.
+    #[test]
+    fn reads_annotations_and_attributes_it_does_not_know() {
+        let xml = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="T" guid="{t}" generationTool="x" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="T" canHandleVariableCommunicationStepSize="true"><SourceFiles><File name="t.c"/></SourceFiles></CoSimulation>
+  <TypeDefinitions><SimpleType name="Length"><Real quantity="Length" unit="km"/></SimpleType></TypeDefinitions>
+  <VendorAnnotations><Tool name="vendor"><anything at="all"/></Tool></VendorAnnotations>
+  <ModelVariables>
+    <ScalarVariable name="u" valueReference="0" causality="input" variability="discrete" canHandleMultipleSetPerTimeInstant="false">
+      <Real declaredType="Length" unit="m" nominal="2" start="1"/>
+      <Annotations><Tool name="vendor"/></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="s" valueReference="0" causality="parameter" variability="fixed"><String start="a"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure/>
+</fmiModelDescription>"#;
+        let md = parse(xml).unwrap();
+        assert_eq!(md.variables.len(), 2);
+        let u = &md.variables[0];
+        assert_eq!((u.unit.as_str(), u.start.as_deref()), ("m", Some("1")));
+        assert_eq!(u.variability, Variability::Discrete);
+        assert_eq!(md.variables[1].ty, VarType::String);
+        assert_eq!(md.variables[1].start.as_deref(), Some("a"));
+    }
+
+    #[test]
+    fn unknown_causality_or_variability_names_the_variable() {
+        let bad = XML.replace(
+            r#"causality="output"><Real"#,
+            r#"causality="output" variability="often"><Real"#,
+        );
+        let e = parse(&bad).unwrap_err();
+        assert!(e.contains("y: unknown variability \"often\""), "{e}");
+        let bad = XML.replace(r#"causality="input""#, r#"causality="in""#);
+        let e = parse(&bad).unwrap_err();
+        assert!(e.contains("u: unknown causality \"in\""), "{e}");
     }
 }

@@ -196,7 +196,7 @@ pub fn execute(p: &Prepared, opts: &Options) -> Result<Finished, String> {
     let log: String = report
         .log
         .iter()
-        .map(|(r, s, m)| format!("{r} [{}] {m}\n", crate::fmu::status_name(*s)))
+        .map(|(r, s, m)| format!("{r} [{}] {m}\n", fmi2_types::Status::name_of(*s)))
         .collect();
     results::write_atomic(&opts.out.join("log.txt"), log.as_bytes())?;
     if opts.plots {

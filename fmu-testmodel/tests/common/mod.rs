@@ -3,26 +3,27 @@
 //! variadic logger that records what a master would see.
 #![allow(dead_code)]
 
+use fmi2_types::logger::{Record, Recorder};
+use fmi2_types::{Status, StatusKind};
 use fmi_export::api::CallbackFunctions;
 use fmi_export::{Declarations, Model};
-use fmi_test_logger::{Record, Recorder};
 use fmu_testmodel::MassSpringDamper;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::ptr::{null, null_mut};
 
 pub use fmu_testmodel::__fmi2_exports as fmi;
 
-pub const OK: c_int = 0;
-pub const DISCARD: c_int = 2;
-pub const ERROR: c_int = 3;
-pub const FATAL: c_int = 4;
-pub const CO_SIMULATION: c_int = 1;
+/// The raw `c_int`s the entry points take and return.
+pub const OK: c_int = Status::Ok.raw();
+pub const DISCARD: c_int = Status::Discard.raw();
+pub const ERROR: c_int = Status::Error.raw();
+pub const FATAL: c_int = Status::Fatal.raw();
+pub const CO_SIMULATION: c_int = fmi2_types::Type::CoSimulation.raw();
 
-/// `fmi2StatusKind`.
-pub const DO_STEP_STATUS: c_int = 0;
-pub const PENDING_STATUS: c_int = 1;
-pub const LAST_SUCCESSFUL_TIME: c_int = 2;
-pub const TERMINATED: c_int = 3;
+pub const DO_STEP_STATUS: c_int = StatusKind::DoStepStatus as c_int;
+pub const PENDING_STATUS: c_int = StatusKind::PendingStatus as c_int;
+pub const LAST_SUCCESSFUL_TIME: c_int = StatusKind::LastSuccessfulTime as c_int;
+pub const TERMINATED: c_int = StatusKind::Terminated as c_int;
 
 pub fn guid() -> CString {
     CString::new(fmi_export::guid::<MassSpringDamper>()).unwrap()
