@@ -20,6 +20,7 @@ pub mod doc;
 mod instance;
 pub mod local;
 mod logging;
+pub mod package;
 mod state;
 pub mod units;
 pub mod uri;
@@ -230,6 +231,16 @@ macro_rules! export_fmu {
             use $crate::api as a;
             type M = $model;
 
+            /// Not an FMI function: the package (modelDescription,
+            /// documentation, resources) for `cargo xtask fmu`; see
+            /// `fmi_export::package`.
+            #[cfg_attr(feature = "export", no_mangle)]
+            pub unsafe extern "C" fn fmi_export_package_info(
+                buf: *mut c_char,
+                size: usize,
+            ) -> usize {
+                $crate::package::write_package_info::<M>(buf, size)
+            }
             #[cfg_attr(feature = "export", no_mangle)]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
                 a::types_platform()
@@ -509,6 +520,7 @@ macro_rules! export_fmu {
             // these symbols as: checked when the FMU crate compiles.
             const _: () = {
                 use $crate::fmi2::functions as f;
+                let _: $crate::package::PackageInfoFn = fmi_export_package_info;
                 let _: f::GetTypesPlatformFn = fmi2GetTypesPlatform;
                 let _: f::GetVersionFn = fmi2GetVersion;
                 let _: f::SetDebugLoggingFn = fmi2SetDebugLogging;

@@ -2,7 +2,8 @@
 //! system (and any FMI 2.0 CS FMUs wired by the name rule of INTERFACE.md).
 //!
 //! - [`fmu`]: unpack, read the modelDescription ([`md`]), load the binary,
-//!   call the C ABI (the variadic logger is a small C shim, `c/logger.c`);
+//!   call the C ABI (types and the variadic logger's C shim from
+//!   `fmi2-types`);
 //! - [`system`]: wiring by name and the interface checks;
 //! - [`master`]: the stepping loop and its ordering (Jacobi with the
 //!   feedthrough resolved at each communication point; see there why);

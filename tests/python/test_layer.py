@@ -2,7 +2,7 @@
 
 Generic checks run on every FMU in KITE_FMU_DIR: fmpy's validator finds no
 problem, `simulate_fmu` runs it, and the binary exports exactly the 34
-fmi2* functions. The rest drives MassSpringDamper (the layer's test model)
+fmi2* functions and the packaging function of fmi-export. The rest drives MassSpringDamper (the layer's test model)
 through fmpy's low-level FMU2Slave: refused calls give an error status and
 the process lives on, FMU states and reset continue bit-identically,
 interleaved and threaded instances match a lone run, and instantiate/free
@@ -48,6 +48,8 @@ FMI2_FUNCTIONS = sorted(
     GetIntegerStatus GetBooleanStatus GetStringStatus""".split()
 )
 assert len(FMI2_FUNCTIONS) == 34
+# Not FMI: what `cargo xtask fmu` asks the built library (fmi_export::package).
+PACKAGE_INFO = "fmi_export_package_info"
 
 ALL_FMUS = sorted(str(p) for p in FMU_DIR.glob("*.fmu"))
 H = 0.01
@@ -82,7 +84,7 @@ def test_simulate_fmu_runs(path):
 
 
 @pytest.mark.parametrize("path", ALL_FMUS, ids=os.path.basename)
-def test_the_binary_exports_exactly_the_34_functions(path, tmp_path):
+def test_the_binary_exports_the_34_functions_and_the_package_info(path, tmp_path):
     md = read_model_description(path)
     so = f"binaries/linux64/{md.coSimulation.modelIdentifier}.so"
     with zipfile.ZipFile(path) as z:
@@ -91,7 +93,7 @@ def test_the_binary_exports_exactly_the_34_functions(path, tmp_path):
         ["nm", "-D", "--defined-only", str(tmp_path / so)], check=True, capture_output=True, text=True
     ).stdout
     symbols = sorted(line.split()[-1] for line in out.splitlines() if line.strip())
-    assert symbols == FMI2_FUNCTIONS
+    assert symbols == sorted(FMI2_FUNCTIONS + [PACKAGE_INFO])
 
 
 # ------------------------------------------------------- MassSpringDamper

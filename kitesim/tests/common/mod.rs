@@ -15,7 +15,7 @@ pub fn msd() -> PathBuf {
     let p = fmu_dir().join("MassSpringDamper.fmu");
     assert!(
         p.exists(),
-        "{} missing: run `cargo run --release -p xtask --no-default-features --features fmu-testmodel -- fmu`",
+        "{} missing: run `cargo xtask fmu fmu-testmodel`",
         p.display()
     );
     p
