@@ -483,7 +483,7 @@ impl Role {
             .iter()
             .map(|v| Declared {
                 name: &v.name,
-                causality: fmi_export::xml::causality_name(v.causality),
+                causality: v.causality.xml_name(),
                 ty: v.kind.xml_name(),
                 unit: v.unit.as_deref(),
             })
