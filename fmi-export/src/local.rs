@@ -233,6 +233,74 @@ impl<M: Model> Local<M> {
         Ok(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
     }
 
+    /// `fmi2GetInteger` on many value references at once.
+    pub fn get_integers(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), CallError> {
+        assert_eq!(vrs.len(), out.len());
+        let code =
+            unsafe { api::get_integer::<M>(self.c(), vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        self.check(code).map(drop)
+    }
+    /// `fmi2SetInteger` on many value references at once.
+    pub fn set_integers(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), CallError> {
+        assert_eq!(vrs.len(), values.len());
+        let code =
+            unsafe { api::set_integer::<M>(self.c(), vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        self.check(code).map(drop)
+    }
+    /// `fmi2GetBoolean` on many value references at once (C ints, 0 or 1).
+    pub fn get_booleans(&mut self, vrs: &[u32], out: &mut [c_int]) -> Result<(), CallError> {
+        assert_eq!(vrs.len(), out.len());
+        let code =
+            unsafe { api::get_boolean::<M>(self.c(), vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        self.check(code).map(drop)
+    }
+    /// `fmi2SetBoolean` on many value references at once (C ints, 0 or 1).
+    pub fn set_booleans(&mut self, vrs: &[u32], values: &[c_int]) -> Result<(), CallError> {
+        assert_eq!(vrs.len(), values.len());
+        let code =
+            unsafe { api::set_boolean::<M>(self.c(), vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        self.check(code).map(drop)
+    }
+    /// `fmi2GetString` on many value references at once.
+    pub fn get_strings(&mut self, vrs: &[u32], out: &mut [String]) -> Result<(), CallError> {
+        assert_eq!(vrs.len(), out.len());
+        let mut p = vec![std::ptr::null(); vrs.len()];
+        let code =
+            unsafe { api::get_string::<M>(self.c(), vrs.as_ptr(), vrs.len(), p.as_mut_ptr()) };
+        self.check(code)?;
+        for (o, p) in out.iter_mut().zip(p) {
+            *o = if p.is_null() {
+                String::new()
+            } else {
+                unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+            };
+        }
+        Ok(())
+    }
+    /// `fmi2SetString` on many value references at once.
+    pub fn set_strings(&mut self, vrs: &[u32], values: &[String]) -> Result<(), CallError> {
+        assert_eq!(vrs.len(), values.len());
+        let cs = values
+            .iter()
+            .map(|v| CString::new(v.as_str()))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|_| CallError {
+                status: Status::Error,
+                message: "NUL in string".into(),
+            })?;
+        let p: Vec<*const std::ffi::c_char> = cs.iter().map(|c| c.as_ptr()).collect();
+        let code = unsafe { api::set_string::<M>(self.c(), vrs.as_ptr(), vrs.len(), p.as_ptr()) };
+        self.check(code).map(drop)
+    }
+
+    /// The messages logged since the last call, drained.
+    pub fn take_messages(&self) -> Vec<(Category, String)> {
+        self.sink
+            .lock()
+            .map(|mut v| std::mem::take(&mut *v))
+            .unwrap_or_default()
+    }
+
     /// `fmi2GetFMUstate` + `fmi2SerializeFMUstate`.
     pub fn serialize_state(&mut self) -> Result<Vec<u8>, CallError> {
         let mut s = std::ptr::null_mut();

@@ -3,8 +3,8 @@
 //! parameters, stepped to the instant, then queried point by point through
 //! its `query[i].x/y/z` inputs and `flow[i].u` outputs).
 
-use crate::run::Prepared;
-use crate::scenario::Value;
+use fmi_master::run::Prepared;
+use fmi_master::scenario::Value;
 use std::path::Path;
 
 const NY: usize = 61;
@@ -40,7 +40,7 @@ pub fn fig3(dir: &Path, p: &Prepared, t: f64) -> Result<(), String> {
         .map(|i| z0 + (z1 - z0) * i as f64 / (NZ - 1) as f64)
         .collect();
     let mut inst = fmu.instantiate("flow-plane")?;
-    let fail = |e: crate::fmu::CallError| format!("Fig. 3 flow plane: {}", e.message);
+    let fail = |e: fmi_master::fmu::CallError| format!("Fig. 3 flow plane: {}", e.message);
     inst.setup_experiment(0.0, None).map_err(fail)?;
     for (var, v) in &p.parameters[m] {
         let r = [md.variables[*var].vr];
@@ -94,5 +94,5 @@ pub fn fig3(dir: &Path, p: &Prepared, t: f64) -> Result<(), String> {
         "Flow u on the y-z plane (x = 0) at t = {t:.0} s, {}",
         p.scenario.name
     );
-    crate::plots::heatmap(dir, "fig3_flow_plane", &title, &ys, &zs, &grid)
+    crate::chart::heatmap(dir, "fig3_flow_plane", &title, &ys, &zs, &grid)
 }

@@ -1,29 +1,24 @@
-//! kitesim: a fixed-step FMI 2.0 Co-Simulation master for the ocean-kite
-//! system (and any FMI 2.0 CS FMUs wired by the name rule of INTERFACE.md).
+//! kitesim: the ocean-kite study on top of fmi-master (the general FMI 2.0
+//! Co-Simulation master, which knows no kite): the standard system and its
+//! scenario keys, lap statistics, Table 2 and the paper's figures.
 //!
-//! - [`fmu`]: unpack, read the modelDescription ([`md`]), load the binary,
-//!   call the C ABI (the variadic logger is a small C shim, `c/logger.c`);
-//! - [`system`]: wiring by name and the interface checks;
-//! - [`master`]: the stepping loop and its ordering (Jacobi with the
-//!   feedthrough resolved at each communication point; see there why);
-//! - [`scenario`], [`run`], [`results`], [`plots`], [`ssp`], [`table2`]:
-//!   the command line's jobs.
+//! - [`scenario`]: the study's scenario format (the standard three FMUs,
+//!   `[paper.ROLE]`, `skip_laps`);
+//! - [`run`]: a run of a scenario: the master's results plus the lap
+//!   statistics ([`laps`]), the figures ([`figures`], [`flowplane`] for
+//!   Fig. 3, drawn with [`chart`]) and summary.json;
+//! - [`table2`]: the paper's eight cases against its Table 2 ([`paper`]).
 
-mod clock;
+pub mod chart;
+pub mod figures;
 pub mod flowplane;
-pub mod fmu;
-pub mod master;
-pub mod md;
-pub mod plots;
-pub mod results;
+pub mod laps;
+pub mod paper;
 pub mod run;
 pub mod scenario;
-pub mod ssp;
-pub mod system;
 pub mod table2;
 
 use std::path::PathBuf;
-
 /// The scenario directory: `$KITESIM_SCENARIOS`, else the workspace's
 /// `scenarios/`.
 pub fn scenario_dir() -> PathBuf {

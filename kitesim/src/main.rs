@@ -2,9 +2,11 @@
 //! non-zero exit code.
 
 use clap::{Args, Parser, Subcommand};
+use fmi_master::master::Outcome;
+use fmi_master::scenario::Scenario;
+use fmi_master::ssp;
 use kitesim::run::{self, FmuCache, Options};
-use kitesim::scenario::Scenario;
-use kitesim::{master::Outcome, scenario_dir, scenario_path, ssp, table2};
+use kitesim::{scenario_dir, scenario_path, table2};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -107,7 +109,7 @@ fn main() -> ExitCode {
 fn load(arg: &str, c: &Common) -> Result<Scenario, String> {
     let dir = c.scenarios.clone().unwrap_or_else(scenario_dir);
     let fmu_dir = c.fmu_dir.clone().unwrap_or_else(kitesim::fmu_dir);
-    let mut s = Scenario::load(&scenario_path(arg, &dir)?, &fmu_dir)?;
+    let mut s = kitesim::scenario::load(&scenario_path(arg, &dir)?, &fmu_dir)?;
     for f in &c.fmus {
         s.replace_fmu(f)?;
     }
@@ -223,7 +225,7 @@ fn list(dir: &std::path::Path) -> Result<ExitCode, String> {
     names.sort();
     for p in names {
         // Listing needs no FMU: resolve FMU names against a dummy dir.
-        match Scenario::load(&p, std::path::Path::new(".")) {
+        match kitesim::scenario::load(&p, std::path::Path::new(".")) {
             Ok(s) => say!("{:<16} {}", s.name, s.description),
             Err(e) => say!(
                 "{:<16} (invalid: {e})",

@@ -14,24 +14,13 @@
 //! paper's Table 2 is compared with the first; the second says what a
 //! resolved tether and turbulence spectrum change.
 
-use crate::results::{self, Lap};
+use crate::laps::{self, Lap};
+use crate::paper::{table2, PaperCase};
 use crate::run::{self, FmuCache, Options};
-use crate::scenario::Scenario;
+use fmi_master::record;
+use fmi_master::scenario::Scenario;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
-
-/// (case, tether setpoint m, scenario, paper's mean flow m/s, paper's mean
-/// power kW) of Table 2.
-pub const CASES: [(&str, u32, &str, f64, f64); 8] = [
-    ("msr", 50, "msr-50", 1.56, 29.6),
-    ("msr", 125, "msr-125", 1.43, 23.9),
-    ("const-msr", 125, "const-msr-125", 1.43, 26.4),
-    ("msr", 200, "msr-200", 1.27, 15.1),
-    ("adcp", 50, "adcp-50", 1.17, 14.4),
-    ("adcp", 125, "adcp-125", 1.26, 16.4),
-    ("const-adcp", 125, "const-adcp-125", 1.26, 18.8),
-    ("adcp", 200, "adcp-200", 1.27, 17.1),
-];
 
 /// Which model a case runs in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -87,9 +76,9 @@ pub struct Request<'a> {
 }
 
 fn load(req: &Request, model: Model, name: &str) -> Result<Scenario, String> {
-    let mut s = Scenario::load(&req.scenarios.join(format!("{name}.toml")), req.fmu_dir)?;
+    let mut s = crate::scenario::load(&req.scenarios.join(format!("{name}.toml")), req.fmu_dir)?;
     if model == Model::Converged {
-        s.converged();
+        crate::scenario::converged(&mut s);
     }
     for f in req.fmu_overrides {
         s.replace_fmu(f)?;
@@ -124,7 +113,7 @@ fn run_case(
     )?;
     let line = run::describe(&f);
     match f.outcome {
-        crate::master::Outcome::Completed => Ok((f.means.flow_mps, f.means.power_kw, f.laps, line)),
+        fmi_master::master::Outcome::Completed => Ok((f.means.flow_mps, f.means.power_kw, f.laps, line)),
         _ => Err(line),
     }
 }
@@ -133,7 +122,8 @@ fn run_case(
 /// Table 2's order, the paper's model first.
 pub fn run_all(req: &Request, threads: usize) -> Vec<Row> {
     let cache = FmuCache::default();
-    let n = CASES.len();
+    let cases = table2();
+    let n = cases.len();
     let results: Mutex<Vec<Option<Row>>> =
         Mutex::new((0..MODELS.len() * n).map(|_| None).collect());
     let run_phase = |jobs: Vec<usize>| {
@@ -145,7 +135,13 @@ pub fn run_all(req: &Request, threads: usize) -> Vec<Row> {
                         break;
                     };
                     let (model, i) = (MODELS[job / n], job % n);
-                    let (case, tether, scenario, _, _) = CASES[i];
+                    let PaperCase {
+                        case,
+                        tether_m: tether,
+                        scenario,
+                        ..
+                    } = &cases[i];
+                    let (case, tether, scenario) = (case.as_str(), *tether, scenario.as_str());
                     let constant =
                         partner(i).map(|j| match &results.lock().unwrap()[job - i + j] {
                             Some(Row {
@@ -154,7 +150,7 @@ pub fn run_all(req: &Request, threads: usize) -> Vec<Row> {
                             }) => Ok(*flow),
                             _ => Err(format!(
                                 "{} did not complete, so its constant-flow twin has no speed",
-                                CASES[j].2
+                                cases[j].scenario
                             )),
                         });
                     let result = match constant {
@@ -198,12 +194,13 @@ pub fn run_all(req: &Request, threads: usize) -> Vec<Row> {
 
 /// The turbulent case whose mean flow a constant case flies at.
 fn partner(i: usize) -> Option<usize> {
-    let target = CASES[i].2.strip_prefix("const-")?;
-    CASES.iter().position(|c| c.2 == target)
+    let cases = table2();
+    let target = cases[i].scenario.strip_prefix("const-")?;
+    cases.iter().position(|c| c.scenario == target)
 }
 
 fn cp(power_kw: f64, flow: f64) -> f64 {
-    results::power_coefficient(power_kw, flow)
+    laps::power_coefficient(power_kw, flow)
 }
 
 /// One model's rows: its CSV text and its Markdown table and ratios.
@@ -215,8 +212,8 @@ fn table(model: Model, rows: &[Row]) -> (String, String) {
     );
     let rows: Vec<&Row> = rows.iter().filter(|r| r.model == model).collect();
     let mut notes = String::new();
-    for (r, c) in rows.iter().zip(CASES) {
-        let (pf, pp) = (c.3, c.4);
+    for (r, c) in rows.iter().zip(table2()) {
+        let (pf, pp) = (c.flow_mps, c.power_kw);
         match &r.result {
             Ok((f, p, ..)) => {
                 csv += &format!("{},{},{f},{p}\n", r.case, r.tether);
@@ -245,10 +242,15 @@ fn table(model: Model, rows: &[Row]) -> (String, String) {
         md += &format!("\nRuns that did not complete:\n\n{notes}");
     }
     md += "\nTurbulent / constant-flow mean power:\n\n";
-    for (turb, cons, paper) in [
-        ("msr-125", "const-msr-125", 90.5),
-        ("adcp-125", "const-adcp-125", 87.2),
-    ] {
+    // The paper's ratios are those of its powers (its text rounds them
+    // alike: 90.5 % and 87.2 %).
+    let cases = table2();
+    for (i, c) in cases.iter().enumerate() {
+        let Some(t) = partner(i).map(|j| &cases[j]) else {
+            continue;
+        };
+        let (turb, cons) = (t.scenario.as_str(), c.scenario.as_str());
+        let paper = format!("{:.1}", 100.0 * t.power_kw / c.power_kw);
         let get = |s: &str| {
             rows.iter()
                 .find(|r| r.scenario == s)
@@ -271,14 +273,14 @@ pub fn write(out: &Path, rows: &[Row]) -> Result<String, String> {
     let mut md = String::new();
     for model in MODELS {
         let (csv, text) = table(model, rows);
-        results::write_atomic(&out.join(model.csv_name()), csv.as_bytes())?;
+        record::write_atomic(&out.join(model.csv_name()), csv.as_bytes())?;
         if !md.is_empty() {
             md += "\n";
         }
         md += &text;
     }
     let rows: Vec<&Row> = rows.iter().filter(|r| r.model == Model::Paper).collect();
-    results::write_atomic(&out.join("table2.md"), md.as_bytes())?;
+    record::write_atomic(&out.join("table2.md"), md.as_bytes())?;
     paper_figures(out, &rows)?;
     for (stem, turb, cons) in [
         ("fig7_msr_lap_power", "msr-125", "const-msr-125"),
@@ -297,10 +299,10 @@ pub fn write(out: &Path, rows: &[Row]) -> Result<String, String> {
         let lines: Vec<_> = [laps(turb), laps(cons)].into_iter().flatten().collect();
         if !lines.is_empty() {
             let title = format!("Mean power per lap: {turb} against constant flow");
-            crate::plots::chart(
+            crate::chart::chart(
                 out,
                 stem,
-                &crate::plots::Chart {
+                &crate::chart::Chart {
                     title: &title,
                     x_label: "lap",
                     y_label: "mean power (kW)",
@@ -393,7 +395,7 @@ fn paper_figures(out: &Path, rows: &[&Row]) -> Result<(), String> {
         return Ok(());
     }
     for (k, (stem, _, scale, title, ylabel)) in figs.iter().enumerate() {
-        let lines: Vec<crate::plots::Line> = data
+        let lines: Vec<crate::chart::Line> = data
             .iter()
             .map(|(s, cols)| {
                 (
@@ -402,7 +404,7 @@ fn paper_figures(out: &Path, rows: &[&Row]) -> Result<(), String> {
                 )
             })
             .collect();
-        let c = crate::plots::Chart {
+        let c = crate::chart::Chart {
             title,
             x_label: "time from the start of the two laps (s)",
             y_label: ylabel,
@@ -410,7 +412,7 @@ fn paper_figures(out: &Path, rows: &[&Row]) -> Result<(), String> {
             markers: false,
             equal_axes: false,
         };
-        crate::plots::chart(out, stem, &c)?;
+        crate::chart::chart(out, stem, &c)?;
     }
     Ok(())
 }
@@ -436,16 +438,16 @@ mod tests {
     fn rows() -> Vec<Row> {
         MODELS
             .iter()
-            .flat_map(|&model| CASES.iter().map(move |c| (model, c)))
+            .flat_map(|&model| table2().iter().map(move |c| (model, c)))
             .map(|(model, c)| Row {
                 model,
-                case: c.0,
-                tether: c.1,
-                scenario: c.2,
-                result: if c.2 == "adcp-50" && model == Model::Paper {
+                case: &c.case,
+                tether: c.tether_m,
+                scenario: &c.scenario,
+                result: if c.scenario == "adcp-50" && model == Model::Paper {
                     Err("stopped at t = 3 s".into())
                 } else {
-                    let p = match (c.2, model) {
+                    let p = match (c.scenario.as_str(), model) {
                         ("const-msr-125", _) => 20.0,
                         (_, Model::Paper) => 18.0,
                         (_, Model::Converged) => 15.0,
@@ -496,8 +498,9 @@ mod tests {
 
     #[test]
     fn constant_cases_follow_their_turbulent_partner() {
-        assert_eq!(partner(2).map(|j| CASES[j].2), Some("msr-125"));
-        assert_eq!(partner(6).map(|j| CASES[j].2), Some("adcp-125"));
+        let scenario = |j: usize| table2()[j].scenario.as_str();
+        assert_eq!(partner(2).map(scenario), Some("msr-125"));
+        assert_eq!(partner(6).map(scenario), Some("adcp-125"));
         assert_eq!(partner(0), None);
     }
 }

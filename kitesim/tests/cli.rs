@@ -217,7 +217,7 @@ fn plots_are_png_and_svg_with_text() {
         ("a".to_string(), vec![(0.0, 1.0), (1.0, 2.0)]),
         ("b".to_string(), vec![(0.0, 2.0), (1.0, 0.5)]),
     ];
-    let c = kitesim::plots::Chart {
+    let c = kitesim::chart::Chart {
         title: "Test chart",
         x_label: "time (s)",
         y_label: "y",
@@ -225,7 +225,7 @@ fn plots_are_png_and_svg_with_text() {
         markers: false,
         equal_axes: false,
     };
-    kitesim::plots::chart(d.path(), "t", &c).unwrap();
+    kitesim::chart::chart(d.path(), "t", &c).unwrap();
     let png = std::fs::read(d.path().join("t.png")).unwrap();
     assert_eq!(&png[1..4], b"PNG");
     let svg = std::fs::read_to_string(d.path().join("t.svg")).unwrap();

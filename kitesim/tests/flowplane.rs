@@ -2,8 +2,10 @@
 //! FMU's own query interface.
 
 mod common;
+use fmi_master::master::{Ordering, Settings};
+use fmi_master::scenario::Value;
+use fmi_master::system::Schedule;
 use kitesim::run::{FmuCache, Prepared};
-use kitesim::scenario::{Scenario, Value};
 
 #[test]
 fn fig3_samples_the_flow_fmu_on_the_y_z_plane() {
@@ -19,19 +21,20 @@ fn fig3_samples_the_flow_fmu_on_the_y_z_plane() {
     let d = tempfile::tempdir().unwrap();
     let text = "description = \"flow only\"\nstop_time = 1.0\n[fmus]\nflow = \"OceanFlow.fmu\"\n";
     std::fs::write(d.path().join("f.toml"), text).unwrap();
-    let scenario = Scenario::load(&d.path().join("f.toml"), &common::fmu_dir()).unwrap();
+    let scenario = kitesim::scenario::load(&d.path().join("f.toml"), &common::fmu_dir()).unwrap();
     let p = Prepared {
         scenario,
         fmus: vec![("flow".into(), flow.clone())],
         parameters: vec![vec![(var("turbulence.enabled"), Value::Boolean(true))]],
-        schedule: kitesim::system::Schedule {
+        schedule: Schedule {
             connections: vec![],
             stages: vec![],
         },
-        settings: kitesim::master::Settings {
+        settings: Settings {
             start: 0.0,
             stop: 10.0,
             step: 0.01,
+            ordering: Ordering::Jacobi,
         },
         output_interval: 0.1,
     };

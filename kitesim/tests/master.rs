@@ -3,9 +3,9 @@
 
 mod common;
 use common::*;
-use kitesim::master::Outcome;
+use fmi_master::master::Outcome;
 use kitesim::run::{self, FmuCache, Options};
-use kitesim::scenario::Scenario;
+use kitesim::scenario::load;
 
 /// Exact-enough solution of the coupled pair (m = 1, k = 10, c = 0.5,
 /// coupling 1 N/m): RK4 with a step far below the master's.
@@ -34,7 +34,7 @@ fn reference(t_end: f64, xa0: f64, xb0: f64) -> (f64, f64) {
 fn run_pair(step: f64, extra: &str) -> (tempfile::TempDir, kitesim::run::Finished) {
     let (d, a, b) = coupled_pair();
     let sc = pair_scenario(d.path(), &a, &b, extra);
-    let s = Scenario::load(&sc, d.path()).unwrap();
+    let s = load(&sc, d.path()).unwrap();
     let cache = FmuCache::default();
     let p = run::prepare(s, &cache, None, Some(step)).unwrap();
     let out = d.path().join("out");
@@ -146,7 +146,7 @@ fn parallel_runs_in_one_process_match_a_serial_run_bit_for_bit() {
         let dir = d.path().join(format!("case{i}"));
         std::fs::create_dir_all(&dir).unwrap();
         let sc = pair_scenario(&dir, &a, &b, "[parameters.b]\nx0 = -0.5\n");
-        let p = run::prepare(Scenario::load(&sc, &dir).unwrap(), &cache, Some(2.0), None).unwrap();
+        let p = run::prepare(load(&sc, &dir).unwrap(), &cache, Some(2.0), None).unwrap();
         run::execute(
             &p,
             &Options {
@@ -179,7 +179,7 @@ fn default_step_is_the_fmus_default_experiment_step() {
     );
     std::fs::write(d.path().join("s.toml"), text).unwrap();
     let p = run::prepare(
-        Scenario::load(&d.path().join("s.toml"), d.path()).unwrap(),
+        load(&d.path().join("s.toml"), d.path()).unwrap(),
         &FmuCache::default(),
         None,
         None,

@@ -17,11 +17,7 @@
 //! the wall time also counts the other jobs, the CPU time is the cost on
 //! one core.
 //!
-//! `cargo bench -p fmu-controller --bench sample`
-
-#[path = "../tests/system/mod.rs"]
-#[allow(dead_code)]
-mod system;
+//! `cargo bench -p kite-system --bench sample`
 
 use bench_clock::{thread_cpu, ThreadCpu};
 use criterion::measurement::Measurement;
@@ -31,8 +27,10 @@ use fmi_export::Kind;
 use fmu_controller::{KiteController, DEFAULT_STEP};
 use std::path::Path;
 use std::sync::OnceLock;
+use fmi_master::master::{Demand, Observer, Store};
+use fmi_master::md::VarType;
+use kite_system::{Setup, System};
 use std::time::{Duration, Instant};
-use system::{Setup, System, CTRL};
 
 const INPUTS: [&str; 17] = [
     "kite.x",
@@ -62,21 +60,46 @@ const COMMANDS: [&str; 4] = [
 /// Length of the recording, s.
 const RECORDED: f64 = 120.0;
 
+/// Keeps the controller's inputs (the plant outputs of the same names) at
+/// every communication point, up to `steps` points.
+struct Recording {
+    slots: Vec<(VarType, usize)>,
+    steps: usize,
+    inputs: Vec<[f64; 17]>,
+}
+
+impl Observer for Recording {
+    fn demand(&self) -> Option<Demand> {
+        Some(Demand {
+            every: u64::MAX,
+            always: self.slots.clone(),
+        })
+    }
+
+    fn sample(&mut self, _k: u64, _t: f64, store: &Store) {
+        if self.inputs.len() < self.steps {
+            self.inputs
+                .push(std::array::from_fn(|i| store.value_f64(self.slots[i])));
+        }
+    }
+
+    fn done(&self) -> bool {
+        self.inputs.len() == self.steps
+    }
+}
+
 /// The controller's inputs at every communication point of the closed-loop
 /// defaults run.
 fn record() -> Vec<[f64; 17]> {
-    let mut sys = System::new(&Setup::default(), DEFAULT_STEP).unwrap();
-    let vrs: Vec<u32> = INPUTS.iter().map(|n| sys.vr(CTRL, n)).collect();
-    let steps = (RECORDED / DEFAULT_STEP).round() as usize;
-    (0..steps)
-        .map(|_| {
-            sys.step().unwrap();
-            // The inputs the controller held over this step.
-            let mut x = [0.0; 17];
-            sys.get(CTRL, &vrs, &mut x);
-            x
-        })
-        .collect()
+    let sys = System::new(&Setup::default(), DEFAULT_STEP).unwrap();
+    let store = sys.layout();
+    let mut rec = Recording {
+        slots: INPUTS.iter().map(|n| store.numeric(n).unwrap()).collect(),
+        steps: (RECORDED / DEFAULT_STEP).round() as usize,
+        inputs: Vec::new(),
+    };
+    sys.run(RECORDED, &mut rec).unwrap();
+    rec.inputs
 }
 
 struct Controller {

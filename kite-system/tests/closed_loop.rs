@@ -1,13 +1,13 @@
 //! Closed loop: KitePlant + OceanFlow + KiteController through the FMI
-//! layer, wired by name (tests/system). Release mode keeps these to
-//! about a minute on two cores; the numbers are printed (`--nocapture`).
-
-mod system;
+//! layer, wired by name and stepped by fmi-master. Release mode keeps
+//! these to about a minute on two cores; the numbers are printed
+//! (`--nocapture`).
 
 use fmi_export::Model;
+use fmi_master::scenario::Value;
 use fmu_controller::KiteController;
-use system::flight::{fly, Summary};
-use system::{connected_inputs, Setup, System, Value, CTRL, FLOW, PLANT};
+use kite_system::flight::{fly, Summary};
+use kite_system::{connected_inputs, Setup, System, CTRL, FLOW, PLANT};
 
 /// The paper's constant-flow result (Table 2): 26.4 kW at 1.43 m/s.
 const PAPER_POWER: f64 = 26_400.0;
@@ -44,7 +44,7 @@ fn report(name: &str, s: &Summary) {
 fn defaults_wired_by_name_fly_twenty_laps_on_the_path() {
     // Nothing set: every FMU at its defaults (constant 1.43 m/s, 125 m,
     // seabed deployment), the controller's default step.
-    let mut sys = System::new(&Setup::default(), default_step()).unwrap();
+    let sys = System::new(&Setup::default(), default_step()).unwrap();
     // The name rule connects every input of every FMU.
     assert_eq!(connected_inputs(&sys, CTRL), 17);
     for u in [PLANT, FLOW] {
@@ -53,7 +53,7 @@ fn defaults_wired_by_name_fly_twenty_laps_on_the_path() {
     // Two laps to settle from the initial state (the first, partial lap
     // and the first full lap, flown before any lap statistics exist), then
     // 20 laps in a row.
-    let s = fly(&mut sys, 4000.0, 3, 20);
+    let s = fly(&sys, 4000.0, 3, 20);
     report("constant flow, defaults", &s);
     assert!(s.lost.is_none(), "{:?}", s.lost);
     assert!(s.laps >= 20, "{} laps", s.laps);
@@ -71,8 +71,8 @@ fn twice_the_default_step_still_flies() {
     // Margin of the sampled loop: with the roll derivative filtered over
     // 5 default steps it flies up to 8 times the default step (the study
     // in the FMU documentation); twice is checked here.
-    let mut sys = System::new(&Setup::default(), 2.0 * default_step()).unwrap();
-    let s = fly(&mut sys, 600.0, 1, usize::MAX);
+    let sys = System::new(&Setup::default(), 2.0 * default_step()).unwrap();
+    let s = fly(&sys, 600.0, 1, usize::MAX);
     report("constant flow, twice the default step", &s);
     assert!(s.lost.is_none(), "{:?}", s.lost);
     assert!(s.laps >= 3 && s.rms_angle_deg <= 3.0);
@@ -91,7 +91,7 @@ fn a_gauss_seidel_master_flies_the_same() {
     let fly_with = |gauss_seidel: bool| {
         let mut sys = System::new(&Setup::default(), default_step()).unwrap();
         sys.gauss_seidel = gauss_seidel;
-        fly(&mut sys, 400.0, 1, usize::MAX)
+        fly(&sys, 400.0, 1, usize::MAX)
     };
     let (jacobi, gs) = (fly_with(false), fly_with(true));
     report("constant flow, Gauss-Seidel master", &gs);
@@ -108,12 +108,12 @@ fn turbulent_cnaps(seed: i32) -> Setup {
             ("init.elevation", Value::Real(-0.3)),
         ],
         flow: vec![
-            ("profile", Value::Str("cnaps")),
+            ("profile", Value::String("cnaps".into())),
             ("origin_depth", Value::Real(0.0)),
-            ("turbulence.enabled", Value::Bool(true)),
+            ("turbulence.enabled", Value::Boolean(true)),
             ("turbulence.z_min", Value::Real(-100.0)),
             ("turbulence.z_max", Value::Real(0.0)),
-            ("turbulence.seed", Value::Int(seed)),
+            ("turbulence.seed", Value::Integer(seed)),
         ],
         ctrl: vec![("path.mean_elevation", Value::Real(-0.3))],
     }
@@ -123,8 +123,8 @@ fn turbulent_cnaps(seed: i32) -> Setup {
 fn turbulent_cnaps_twenty_seeds_thirty_minutes_without_loss_of_control() {
     let seeds: Vec<i32> = (1..=20).collect();
     let run = |seed: i32| {
-        let mut sys = System::new(&turbulent_cnaps(seed), default_step()).unwrap();
-        (seed, fly(&mut sys, 1800.0, 3, usize::MAX))
+        let sys = System::new(&turbulent_cnaps(seed), default_step()).unwrap();
+        (seed, fly(&sys, 1800.0, 3, usize::MAX))
     };
     // Two threads: the instances own all their data.
     let (a, b) = seeds.split_at(seeds.len() / 2);

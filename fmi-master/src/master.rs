@@ -26,18 +26,19 @@
 //! that does the same gets the same communication points to the last bit.
 
 use crate::clock::Clock;
-use crate::fmu::{CallError, Fmu, Instance, DISCARD};
+use crate::fmu::{CallError, Fmu, DISCARD};
 use crate::md::VarType;
 use crate::scenario::Value;
 use crate::system::{Schedule, Stage, VarRef};
+use crate::unit::{Source, Unit};
 use std::collections::HashMap;
 use std::time::Duration;
 
-/// One FMU in a run: its role, the loaded FMU, and the parameter values to
-/// set before initialisation.
-pub struct Member<'a> {
+/// One FMU in a run: its role, the FMU (by default a loaded one), and the
+/// parameter values to set before initialisation.
+pub struct Member<'a, S: Source = Fmu> {
     pub role: String,
-    pub fmu: &'a Fmu,
+    pub fmu: &'a S,
     pub parameters: Vec<(usize, Value)>,
 }
 
@@ -54,10 +55,10 @@ pub struct Store {
 }
 
 impl Store {
-    fn new(members: &[Member]) -> Store {
+    fn new<S: Source>(members: &[Member<S>]) -> Store {
         let mut s = Store::default();
         for (m, mem) in members.iter().enumerate() {
-            for (var, v) in mem.fmu.md.outputs() {
+            for (var, v) in mem.fmu.md().outputs() {
                 let r = VarRef { member: m, var };
                 let fam = v.ty.family();
                 let idx = match fam {
@@ -121,7 +122,7 @@ impl Store {
 }
 
 /// The output layout of a run of `members` (the same as the run's store).
-pub fn layout(members: &[Member]) -> Store {
+pub fn layout<S: Source>(members: &[Member<S>]) -> Store {
     Store::new(members)
 }
 
@@ -139,6 +140,40 @@ pub trait Observer {
     fn demand(&self) -> Option<Demand> {
         None
     }
+
+    /// Whether the run should end after this point (the default: never).
+    fn done(&self) -> bool {
+        false
+    }
+}
+
+/// Two observers of one run (e.g. the results file and a study's
+/// statistics): each sees every point; what they read is the union.
+pub struct Both<'a, 'b>(pub &'a mut dyn Observer, pub &'b mut dyn Observer);
+
+impl Observer for Both<'_, '_> {
+    fn sample(&mut self, k: u64, t: f64, store: &Store) {
+        self.0.sample(k, t, store);
+        self.1.sample(k, t, store);
+    }
+
+    fn demand(&self) -> Option<Demand> {
+        let (a, b) = (self.0.demand()?, self.1.demand()?);
+        let mut always = a.always;
+        for s in b.always {
+            if !always.contains(&s) {
+                always.push(s);
+            }
+        }
+        Some(Demand {
+            every: a.every.min(b.every),
+            always,
+        })
+    }
+
+    fn done(&self) -> bool {
+        self.0.done() || self.1.done()
+    }
 }
 
 /// What an [`Observer`] reads of the store.
@@ -155,6 +190,21 @@ pub struct Settings {
     pub start: f64,
     pub stop: f64,
     pub step: f64,
+    pub ordering: Ordering,
+}
+
+/// How the FMUs step from one communication point to the next.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Ordering {
+    /// Outputs resolved in feedthrough order at t_k, then every FMU steps
+    /// with its inputs held (the module doc says why this is the default).
+    #[default]
+    Jacobi,
+    /// The FMUs in member order, each fed from the latest outputs right
+    /// before its own step (an FMU sees the t_{k+1} outputs of those
+    /// before it); the observer sees the outputs read at t_k before the
+    /// steps.
+    GaussSeidel,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -215,10 +265,10 @@ const MAX_LOG: usize = 10_000;
 /// FMI 2.0 CS steps all FMUs over the same interval, so where they differ
 /// the smallest is taken: every FMU then steps at least as finely as its
 /// author found accurate.
-pub fn default_step(members: &[Member]) -> Result<f64, String> {
+pub fn default_step<S: Source>(members: &[Member<S>]) -> Result<f64, String> {
     members
         .iter()
-        .filter_map(|m| m.fmu.md.default_step)
+        .filter_map(|m| m.fmu.md().default_step)
         .filter(|h| *h > 0.0)
         .reduce(f64::min)
         .ok_or_else(|| "no FMU declares a DefaultExperiment stepSize: give --step".to_string())
@@ -256,9 +306,9 @@ fn runs(slots: &[usize]) -> Vec<(usize, usize)> {
 /// holds every set and, in feedthrough order, the gets of the outputs that
 /// `keep` asks for; `extra` the gets of the other outputs, which are read
 /// after the pass when the observer wants every output.
-fn compile(
+fn compile<S: Source>(
     schedule: &Schedule,
-    members: &[Member],
+    members: &[Member<S>],
     store: &Store,
     keep: &dyn Fn(&VarRef) -> bool,
 ) -> (Vec<Batch>, Vec<Batch>) {
@@ -290,7 +340,12 @@ fn compile(
     (needed, extra)
 }
 
-fn compile_stage(st: &Stage, schedule: &Schedule, members: &[Member], store: &Store) -> Vec<Batch> {
+fn compile_stage<S: Source>(
+    st: &Stage,
+    schedule: &Schedule,
+    members: &[Member<S>],
+    store: &Store,
+) -> Vec<Batch> {
     let mut out = Vec::new();
     for ty in [
         VarType::Real,
@@ -300,7 +355,7 @@ fn compile_stage(st: &Stage, schedule: &Schedule, members: &[Member], store: &St
     ] {
         let (member, set, pairs): (usize, bool, Vec<(u32, usize)>) = match st {
             Stage::Get { member, vars } => {
-                let md = &members[*member].fmu.md;
+                let md = members[*member].fmu.md();
                 let pairs = vars
                     .iter()
                     .filter(|&&v| md.variables[v].ty.family() == ty)
@@ -321,7 +376,7 @@ fn compile_stage(st: &Stage, schedule: &Schedule, members: &[Member], store: &St
                 member,
                 connections,
             } => {
-                let md = &members[*member].fmu.md;
+                let md = members[*member].fmu.md();
                 let pairs = connections
                     .iter()
                     .map(|&c| &schedule.connections[c])
@@ -346,12 +401,47 @@ fn compile_stage(st: &Stage, schedule: &Schedule, members: &[Member], store: &St
     out
 }
 
-struct Runner<'f, 'm> {
-    members: &'m [Member<'f>],
-    inst: Vec<Instance<'f>>,
-    /// The needed batches, then the extra ones ([`compile`]).
+/// Gauss-Seidel: the gets of the outputs wired into member `m`, then the
+/// sets of its inputs.
+fn feed_batches<S: Source>(
+    m: usize,
+    schedule: &Schedule,
+    members: &[Member<S>],
+    store: &Store,
+) -> Vec<Batch> {
+    let into: Vec<usize> = (0..schedule.connections.len())
+        .filter(|&c| schedule.connections[c].to.member == m)
+        .collect();
+    let mut out = Vec::new();
+    for src in 0..members.len() {
+        let vars: Vec<usize> = into
+            .iter()
+            .map(|&c| schedule.connections[c].from)
+            .filter(|f| f.member == src)
+            .map(|f| f.var)
+            .collect();
+        if !vars.is_empty() {
+            let get = Stage::Get { member: src, vars };
+            out.extend(compile_stage(&get, schedule, members, store));
+        }
+    }
+    let set = Stage::Set {
+        member: m,
+        connections: into,
+    };
+    out.extend(compile_stage(&set, schedule, members, store));
+    out
+}
+
+struct Runner<'f, 'm, S: Source> {
+    members: &'m [Member<'f, S>],
+    inst: Vec<S::Unit<'f>>,
+    /// The needed batches, then the extra ones ([`compile`]), then (Gauss-
+    /// Seidel) the feeds of each member.
     batches: Vec<Batch>,
     n_needed: usize,
+    /// Gauss-Seidel: the batches that feed member m before its step.
+    feeds: Vec<std::ops::Range<usize>>,
     store: Store,
     clock: Clock,
     /// Clock ticks in each member's fmi2DoStep.
@@ -371,7 +461,7 @@ struct Runner<'f, 'm> {
 /// A failed call: which member, and the error.
 type Fail = (usize, CallError);
 
-impl<'f> Runner<'f, '_> {
+impl<S: Source> Runner<'_, '_, S> {
     fn drain_log(&mut self) {
         for (m, inst) in self.inst.iter().enumerate() {
             for msg in inst.take_log() {
@@ -387,7 +477,7 @@ impl<'f> Runner<'f, '_> {
     }
 
     fn set_parameters(&mut self, m: usize) -> Result<(), CallError> {
-        let md = &self.members[m].fmu.md;
+        let md = self.members[m].fmu.md();
         for (var, v) in &self.members[m].parameters {
             let vr = [md.variables[*var].vr];
             let inst = &mut self.inst[m];
@@ -539,8 +629,8 @@ const TIMING_EVERY: u64 = 8;
 /// before the first step (instantiation, parameters, initialisation) are
 /// returned as Err; a failure during stepping ends the run with an Outcome,
 /// after the observer has seen every communication point reached.
-pub fn run(
-    members: &[Member],
+pub fn run<S: Source>(
+    members: &[Member<S>],
     schedule: &Schedule,
     settings: &Settings,
     observer: &mut dyn Observer,
@@ -570,13 +660,27 @@ pub fn run(
     let (mut batches, extra) = compile(schedule, members, &store, &|r| {
         demand.is_none() || keep.contains(r)
     });
+    if settings.ordering == Ordering::GaussSeidel {
+        // No feedthrough pass: the point reads outputs only; each member's
+        // inputs are fed right before its step.
+        batches.retain(|b| !b.set);
+    }
     let n_needed = batches.len();
     batches.extend(extra);
+    let mut feeds = Vec::new();
+    if settings.ordering == Ordering::GaussSeidel {
+        for m in 0..members.len() {
+            let first = batches.len();
+            batches.extend(feed_batches(m, schedule, members, &store));
+            feeds.push(first..batches.len());
+        }
+    }
     let mut r = Runner {
         members,
         inst,
         batches,
         n_needed,
+        feeds,
         store,
         clock: Clock::start(),
         in_fmu: vec![0; members.len()],
@@ -587,12 +691,12 @@ pub fn run(
         buf_int: Vec::new(),
         buf_str: Vec::new(),
     };
-    let init_err = |r: &mut Runner, m: usize, e: CallError| {
+    let init_err = |r: &mut Runner<S>, m: usize, e: CallError| {
         r.drain_log();
         format!(
             "initialisation of {} ({}): {}",
             members[m].role,
-            members[m].fmu.path.display(),
+            members[m].fmu.origin(),
             e.message
         )
     };
@@ -648,14 +752,20 @@ pub fn run(
         let mut t1 = r.clock.now();
         observer_ticks += r.clock.span(t0, t1);
         end_time = t;
-        if k == n {
+        if k == n || observer.done() {
             break;
         }
         let h = (time_of(k + 1)).min(settings.stop) - t;
         let mut failed = None;
         steps_timed += timing as u64;
         for m in 0..members.len() {
-            let res = r.inst[m].do_step(t, h);
+            let res = match r.feeds.get(m) {
+                Some(feed) => r
+                    .batches_in(feed.clone(), timing.then_some(false))
+                    .map_err(|(_, e)| e),
+                None => Ok(()),
+            }
+            .and_then(|_| r.inst[m].do_step(t, h));
             if timing {
                 let t2 = r.clock.now();
                 r.in_fmu[m] += r.clock.span(t1, t2);

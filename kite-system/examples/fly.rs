@@ -1,16 +1,46 @@
 //! Fly the three FMUs and print a trace: the tool of the gains and
-//! communication-step study (documented in the crate's README section of
-//! the FMU documentation).
+//! communication-step study (documented in the controller's FMU
+//! documentation).
 //!
-//! [TRACE=seconds] [KITE_MASTER=gauss-seidel] cargo run --release -p fmu-controller --example fly -- [h] [duration] [name=value ...]
+//! [TRACE=seconds] [KITE_MASTER=gauss-seidel] cargo run --release -p kite-system --example fly -- [h] [duration] [name=value ...]
 //! where name is `ctrl:<var>`, `plant:<var>` or `flow:<var>` (Real
 //! parameters), e.g. `ctrl:moment.roll.kp=3e5`.
 
-#[path = "../tests/system/mod.rs"]
-#[allow(dead_code)]
-mod system;
+use fmi_master::master::{Demand, Observer, Outcome, Store};
+use fmi_master::md::VarType;
+use fmi_master::scenario::Value;
+use kite_system::{flight::fly, Setup, System};
 
-use system::{flight::fly, Setup, System, Value, CTRL, PLANT};
+/// Prints the named outputs every `every` communication points.
+struct Trace {
+    slots: Vec<(VarType, usize)>,
+    lap: (VarType, usize),
+    every: u64,
+}
+
+impl Observer for Trace {
+    fn demand(&self) -> Option<Demand> {
+        let mut always = self.slots.clone();
+        always.push(self.lap);
+        Some(Demand {
+            every: u64::MAX,
+            always,
+        })
+    }
+
+    fn sample(&mut self, k: u64, t: f64, store: &Store) {
+        if k == 0 || (k - 1) % self.every != 0 {
+            return;
+        }
+        let v: Vec<String> = self
+            .slots
+            .iter()
+            .map(|&s| format!("{:.4}", store.value_f64(s)))
+            .collect();
+        let lap = store.value_f64(self.lap);
+        println!("{t:.2} {} lap={lap}", v.join(" "));
+    }
+}
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -22,18 +52,18 @@ fn main() {
         let (who, name) = k.split_once(':').expect("ctrl:|plant:|flow:");
         let name: &'static str = Box::leak(name.to_string().into_boxed_str());
         let val = match v {
-            "true" => Value::Bool(true),
-            "false" => Value::Bool(false),
+            "true" => Value::Boolean(true),
+            "false" => Value::Boolean(false),
             _ => match v.parse::<f64>() {
                 Ok(x)
                     if name.contains("seed")
                         || name.contains("links")
                         || name.contains("n_frequencies") =>
                 {
-                    Value::Int(x as i32)
+                    Value::Integer(x as i32)
                 }
                 Ok(x) => Value::Real(x),
-                Err(_) => Value::Str(Box::leak(v.to_string().into_boxed_str())),
+                Err(_) => Value::String(v.to_string()),
             },
         };
         match who {
@@ -68,39 +98,29 @@ fn main() {
             "kite.alpha",
             "kite.beta",
         ];
-        let vc: Vec<u32> = names_c.iter().map(|n| sys.vr(CTRL, n)).collect();
-        let vp: Vec<u32> = names_p.iter().map(|n| sys.vr(PLANT, n)).collect();
+        let store = sys.layout();
+        let slot = |n: &&str| store.numeric(n).unwrap_or_else(|| panic!("no output `{n}`"));
         let every = (std::env::var("TRACE")
             .unwrap()
             .parse::<f64>()
             .unwrap_or(1.0)
             / h)
-            .round() as usize;
-        let (mut bc, mut bp) = (vec![0.0; vc.len()], vec![0.0; vp.len()]);
-        let steps = (duration / h).round() as usize;
+            .round() as u64;
+        let mut trace = Trace {
+            slots: names_c.iter().chain(&names_p).map(slot).collect(),
+            lap: slot(&"path.lap"),
+            every: every.max(1),
+        };
         println!("t {} {}", names_c.join(" "), names_p.join(" "));
-        for k in 0..steps {
-            if let Err(e) = sys.step() {
-                println!("stopped: {e}");
-                break;
-            }
-            if k % every.max(1) == 0 {
-                sys.get(CTRL, &vc, &mut bc);
-                sys.get(PLANT, &vp, &mut bp);
-                let f = |v: &[f64]| {
-                    v.iter()
-                        .map(|x| format!("{x:.4}"))
-                        .collect::<Vec<_>>()
-                        .join(" ")
-                };
-                let lap = sys.integer(CTRL, "path.lap");
-                println!("{:.2} {} {} lap={lap}", sys.t, f(&bc), f(&bp));
-            }
+        match sys.run(duration, &mut trace).map(|r| r.outcome) {
+            Ok(Outcome::Completed) => {}
+            Ok(o) => println!("stopped: {o:?}"),
+            Err(e) => println!("stopped: {e}"),
         }
         return;
     }
     let t0 = std::time::Instant::now();
-    let s = fly(&mut sys, duration, 1, usize::MAX);
+    let s = fly(&sys, duration, 1, usize::MAX);
     println!(
         "h={h} t={:.0}s laps={} rms={:.2}deg max={:.2}deg drift_max={:.3}m power={:.0}W flow={:.3} Cp={:.3} lost={:?} wall={:.1}s",
         s.time, s.laps, s.rms_angle_deg, s.max_angle_deg, s.max_drift_per_lap(), s.mean_power, s.mean_flow_speed,

@@ -131,7 +131,7 @@ generationTool=\"kitesim {}\">\n",
 
 /// Write the .ssp archive (through a temporary name).
 pub fn write(p: &Prepared, path: &Path) -> Result<(), String> {
-    let tmp = crate::results::partial(path);
+    let tmp = crate::record::partial(path);
     let err = |e: String| format!("{}: {e}", path.display());
     let file = std::fs::File::create(&tmp).map_err(|e| err(e.to_string()))?;
     let mut zip = zip::ZipWriter::new(file);
