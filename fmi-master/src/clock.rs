@@ -1,6 +1,6 @@
 //! A cheap clock to attribute the run's wall time to each FMU call.
 //!
-//! A step of the kite system is ~10 us; the master brackets every FMU call
+//! A communication step of a small system takes ~10 us; the master brackets every FMU call
 //! with two reads at one communication point in eight, and the observer at
 //! every point ([`crate::master`]). `Instant::now` costs ~20-25 ns (vDSO
 //! clock_gettime); the time-stamp counter on x86_64 is cheaper on bare

@@ -152,7 +152,7 @@ impl Fmu {
         let mut zip =
             zip::ZipArchive::new(file).map_err(|e| err(format!("not a valid FMU zip: {e}")))?;
         let dir = tempfile::Builder::new()
-            .prefix("kitesim-fmu-")
+            .prefix("fmi-master-fmu-")
             .tempdir()
             .map_err(|e| err(format!("cannot create a temporary directory: {e}")))?;
         zip.extract(dir.path())

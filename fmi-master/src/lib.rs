@@ -1,7 +1,7 @@
 //! fmi-master: a fixed-step FMI 2.0 Co-Simulation master for any FMUs
 //! wired by name (every input is fed by the one output of another FMU with
-//! the same name). It knows no particular system: a study (kitesim's) adds
-//! its observers, files and scenario keys on top.
+//! the same name). It knows no particular system: a study adds its
+//! observers, files and scenario keys on top.
 //!
 //! - [`fmu`]: unpack, read the modelDescription ([`md`]), load the binary,
 //!   call the C ABI (the variadic logger is a small C shim, `c/logger.c`);

@@ -39,8 +39,9 @@ impl InProcess {
         for r in info.resources {
             let src = root.join(r);
             let name = src.file_name().unwrap_or_default();
-            std::fs::copy(&src, resources.path().join(name))
-                .map_err(|e| format!("{}: resource {}: {e}", info.model_identifier, src.display()))?;
+            std::fs::copy(&src, resources.path().join(name)).map_err(|e| {
+                format!("{}: resource {}: {e}", info.model_identifier, src.display())
+            })?;
         }
         Ok(InProcess {
             md,

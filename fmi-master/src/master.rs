@@ -5,22 +5,18 @@
 //! master first resolves the coupled outputs at t_k in the dependency order
 //! of [`crate::system::Schedule`]: state-only outputs are read, fed to the
 //! inputs they connect to, then outputs with direct feedthrough from those
-//! inputs are read, and so on (for the kite: plant query points -> flow at
-//! those points -> plant; plant state -> controller commands -> plant). Then
-//! every FMU steps from t_k to t_k + h with its inputs held (zero-order
-//! hold), in any order, since no FMU sees another's t_{k+1} values.
+//! inputs are read, and so on. Then every FMU steps from t_k to t_k + h
+//! with its inputs held (zero-order hold), in any order, since no FMU sees
+//! another's t_{k+1} values.
 //!
-//! Why Jacobi and not Gauss-Seidel: (1) the result does not depend on the
-//! order of the FMUs, so a user's replacement controller or flow field sees
-//! exactly what ours saw; (2) each input is the source's value at the same
-//! instant t_k, which is what a sampled controller on real hardware sees;
-//! (3) Gauss-Seidel would buy nothing for this system: the flow FMU is an
-//! algebraic function of (t, position), resolved exactly at t_k by the
-//! feedthrough pass, and the controller is a sampled system by design; the
-//! only coupling Gauss-Seidel would tighten (controller seeing the plant's
-//! t_{k+1} state) changes the loop delay by one step, which the step study
-//! bounds anyway. (4) The stepping is simple to reproduce bit for bit in
-//! another master (tests/python/fmpy_loop.py does).
+//! Why Jacobi is the default: (1) the result does not depend on the order
+//! of the FMUs, so a replacement FMU sees exactly what the one it replaces
+//! saw; (2) each input is the source's value at the same instant t_k,
+//! which is what a sampled system on real hardware sees; (3) an FMU that
+//! is an algebraic function of its inputs is resolved exactly at t_k by the
+//! feedthrough pass; (4) the stepping is simple to reproduce bit for bit in
+//! another master. [`Ordering::GaussSeidel`] is there to show that a
+//! system does not depend on the master's order.
 //!
 //! Time of step k is `t0 + k*h` (not an accumulated sum), so every master
 //! that does the same gets the same communication points to the last bit.
@@ -210,8 +206,8 @@ pub enum Ordering {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Outcome {
     Completed,
-    /// An FMU returned fmi2Discard (a physical stop, e.g. the kite hit the
-    /// seabed): the run ends there.
+    /// An FMU returned fmi2Discard (e.g. a physical stop of its model):
+    /// the run ends there.
     Discarded {
         time: f64,
         role: String,

@@ -103,7 +103,6 @@ impl Recorder {
             None => Ok(()),
         }
     }
-
 }
 
 impl Observer for Recorder {

@@ -179,7 +179,12 @@ pub fn execute(
     let every = (p.output_interval / p.settings.step).round().max(1.0) as u64;
     // The store's columns are known before the run.
     let layout = master::layout(&members);
-    let mut rec = Recorder::new(opts.csv.then_some(csv_tmp.as_path()), every, &layout, series)?;
+    let mut rec = Recorder::new(
+        opts.csv.then_some(csv_tmp.as_path()),
+        every,
+        &layout,
+        series,
+    )?;
     let progress_on = opts.progress && std::io::stderr().is_terminal();
     let mut bar = Progress::new(progress_on, p.settings.stop);
     let report = master::run(
@@ -215,7 +220,10 @@ pub fn execute(
 
 /// The run's entries of summary.json: the scenario, how it ended, the
 /// settings, parameters, FMUs and timing.
-pub fn summary_json(p: &Prepared, r: &master::Report) -> serde_json::Map<String, serde_json::Value> {
+pub fn summary_json(
+    p: &Prepared,
+    r: &master::Report,
+) -> serde_json::Map<String, serde_json::Value> {
     let (status, message, at, role) = match &r.outcome {
         Outcome::Completed => ("completed", String::new(), None, None),
         Outcome::Discarded {

@@ -40,14 +40,9 @@ pub struct Format {
     pub keys: &'static [&'static str],
 }
 
-/// The keys every scenario file may have.
-const KEYS: [&str; 5] = [
-    "description",
-    "stop_time",
-    "step",
-    "output_interval",
-    "fmus",
-];
+/// The keys every scenario file may have, in the order error messages
+/// list them: these four, a format's own keys, then the tables.
+const KEYS: [&str; 4] = ["description", "stop_time", "step", "output_interval"];
 
 /// role -> parameter name -> value (with where it was written).
 type Tables = BTreeMap<String, BTreeMap<String, toml::Spanned<toml::Value>>>;
@@ -75,9 +70,9 @@ impl<'de> DeserializeSeed<'de> for Key<'_> {
         let key = String::deserialize(d)?;
         let known = KEYS
             .iter()
-            .chain(&["parameters"])
-            .chain(self.0.layers)
-            .chain(self.0.keys);
+            .chain(self.0.keys)
+            .chain(&["fmus", "parameters"])
+            .chain(self.0.layers);
         if known.clone().any(|k| *k == key) {
             return Ok(key);
         }
@@ -292,8 +287,7 @@ impl Scenario {
     /// Drop the settings of `layer`, so those parameters keep the FMUs'
     /// defaults.
     pub fn drop_layer(&mut self, layer: &str) {
-        self.settings
-            .retain(|s| s.layer.as_deref() != Some(layer));
+        self.settings.retain(|s| s.layer.as_deref() != Some(layer));
     }
 
     /// Apply `--fmu ROLE=PATH`.
@@ -456,3 +450,42 @@ fn parse_text(t: &str, ty: VarType) -> Result<Value, String> {
     }
 }
 
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const STUDY: Format = Format {
+        default_fmus: &[("a", "A.fmu")],
+        layers: &["variant"],
+        keys: &["note"],
+    };
+
+    fn load(text: &str) -> Result<Scenario, String> {
+        let d = tempfile::tempdir().unwrap();
+        let p = d.path().join("s.toml");
+        std::fs::write(&p, text).unwrap();
+        Scenario::load(&p, Path::new("/fmu"), &STUDY)
+    }
+
+    #[test]
+    fn a_format_adds_keys_and_layers() {
+        let s = load("description = \"x\"\nstop_time = 1.0\nnote = 3\n[parameters.a]\nk = 1\n[variant.a]\nm = 2\n").unwrap();
+        assert_eq!(s.fmus, [("a".to_string(), PathBuf::from("/fmu/A.fmu"))]);
+        assert_eq!(s.output_interval, DEFAULT_INTERVAL);
+        assert_eq!(s.extra["note"].value, toml::Value::Integer(3));
+        assert!(s.extra["note"].origin.ends_with("s.toml:3"));
+        let layers: Vec<_> = s.settings.iter().map(|x| x.layer.clone()).collect();
+        assert_eq!(layers, [None, Some("variant".to_string())]);
+        let mut s = s;
+        s.drop_layer("variant");
+        assert_eq!(s.settings.len(), 1);
+        let e = load("description = \"x\"\nstop_time = 1.0\nnotes = 3\n").unwrap_err();
+        assert!(e.contains("s.toml:3: unknown field `notes`"), "{e}");
+        assert!(
+            e.contains("`output_interval`, `note`, `fmus`, `parameters`, `variant`"),
+            "{e}"
+        );
+        let e = load("description = \"x\"\n").unwrap_err();
+        assert!(e.contains("missing field `stop_time`"), "{e}");
+    }
+}

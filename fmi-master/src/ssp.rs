@@ -41,17 +41,17 @@ fn fmu_file(p: &Prepared, m: usize) -> String {
     }
 }
 
-/// The SystemStructure.ssd text.
-pub fn ssd(p: &Prepared) -> String {
+/// The SystemStructure.ssd text; `tool` is its generationTool.
+pub fn ssd(p: &Prepared, tool: &str) -> String {
     let mut s = String::new();
     s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     s += &format!(
         "<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" \
 xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" \
 xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"{}\" \
-generationTool=\"kitesim {}\">\n",
+generationTool=\"{}\">\n",
         esc(&p.scenario.name),
-        env!("CARGO_PKG_VERSION")
+        esc(tool)
     );
     s += &format!(
         "  <ssd:System name=\"{}\" description=\"{}\">\n    <ssd:Elements>\n",
@@ -130,7 +130,7 @@ generationTool=\"kitesim {}\">\n",
 }
 
 /// Write the .ssp archive (through a temporary name).
-pub fn write(p: &Prepared, path: &Path) -> Result<(), String> {
+pub fn write(p: &Prepared, path: &Path, tool: &str) -> Result<(), String> {
     let tmp = crate::record::partial(path);
     let err = |e: String| format!("{}: {e}", path.display());
     let file = std::fs::File::create(&tmp).map_err(|e| err(e.to_string()))?;
@@ -139,7 +139,7 @@ pub fn write(p: &Prepared, path: &Path) -> Result<(), String> {
         .compression_method(zip::CompressionMethod::Deflated);
     zip.start_file("SystemStructure.ssd", opts)
         .map_err(|e| err(e.to_string()))?;
-    zip.write_all(ssd(p).as_bytes())
+    zip.write_all(ssd(p, tool).as_bytes())
         .map_err(|e| err(e.to_string()))?;
     let mut done = Vec::new();
     for m in 0..p.fmus.len() {

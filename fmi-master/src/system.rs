@@ -256,12 +256,12 @@ mod tests {
         md::parse(&s).unwrap()
     }
 
-    fn plant() -> ModelDescription {
-        // q depends on state only; speed feeds through from flow (index 1).
+    fn body() -> ModelDescription {
+        // q depends on state only; speed feeds through from field (index 1).
         fake(
             "P",
             &[
-                ("flow", "input", "Real", "m/s", None),
+                ("field", "input", "Real", "m/s", None),
                 ("ctrl", "input", "Real", "rad", None),
                 ("q", "output", "Real", "m", Some("")),
                 ("speed", "output", "Real", "m/s", Some("1")),
@@ -269,17 +269,17 @@ mod tests {
         )
     }
 
-    fn flow() -> ModelDescription {
+    fn source() -> ModelDescription {
         fake(
             "F",
             &[
                 ("q", "input", "Real", "m", None),
-                ("flow", "output", "Real", "m/s", Some("1")),
+                ("field", "output", "Real", "m/s", Some("1")),
             ],
         )
     }
 
-    fn controller() -> ModelDescription {
+    fn pilot() -> ModelDescription {
         fake(
             "C",
             &[
@@ -291,8 +291,8 @@ mod tests {
 
     #[test]
     fn feedthrough_is_resolved_in_dependency_order() {
-        let (p, f, c) = (plant(), flow(), controller());
-        let s = wire(&[("plant", &p), ("flow", &f), ("controller", &c)]).unwrap();
+        let (p, f, c) = (body(), source(), pilot());
+        let s = wire(&[("body", &p), ("source", &f), ("pilot", &c)]).unwrap();
         assert_eq!(s.connections.len(), 4);
         let order: Vec<String> = s
             .stages
@@ -305,8 +305,8 @@ mod tests {
                 } => format!("set{member}:{}", connections.len()),
             })
             .collect();
-        // q (level 0) -> flow.q (1) -> flow.flow (1) -> plant.flow (2) ->
-        // plant.speed (2) -> controller.speed (3) -> ctrl (3) -> plant.ctrl (4)
+        // q (level 0) -> source.q (1) -> source.field (1) -> body.field (2) ->
+        // body.speed (2) -> pilot.speed (3) -> ctrl (3) -> body.ctrl (4)
         assert_eq!(
             order,
             [
@@ -318,13 +318,13 @@ mod tests {
 
     #[test]
     fn interface_errors_name_the_variables() {
-        let p = plant();
-        let f = flow();
-        let e = wire(&[("plant", &p), ("flow", &f)]).unwrap_err();
-        assert!(e.contains("input `ctrl` of plant is not connected"), "{e}");
-        let twice = fake("G", &[("flow", "output", "Real", "m/s", Some(""))]);
-        let e = wire(&[("plant", &p), ("flow", &f), ("gust", &twice)]).unwrap_err();
-        assert_eq!(e, "output `flow` is offered twice: by flow and by gust");
+        let p = body();
+        let f = source();
+        let e = wire(&[("body", &p), ("source", &f)]).unwrap_err();
+        assert!(e.contains("input `ctrl` of body is not connected"), "{e}");
+        let twice = fake("G", &[("field", "output", "Real", "m/s", Some(""))]);
+        let e = wire(&[("body", &p), ("source", &f), ("gust", &twice)]).unwrap_err();
+        assert_eq!(e, "output `field` is offered twice: by source and by gust");
         let c_deg = fake(
             "C",
             &[
@@ -332,8 +332,8 @@ mod tests {
                 ("ctrl", "output", "Real", "deg", Some("")),
             ],
         );
-        let e = wire(&[("plant", &p), ("flow", &f), ("controller", &c_deg)]).unwrap_err();
-        assert!(e.contains(r#"unit mismatch: output `ctrl` of controller has unit "deg", input `ctrl` of plant has unit "rad""#), "{e}");
+        let e = wire(&[("body", &p), ("source", &f), ("pilot", &c_deg)]).unwrap_err();
+        assert!(e.contains(r#"unit mismatch: output `ctrl` of pilot has unit "deg", input `ctrl` of body has unit "rad""#), "{e}");
         let c_int = fake(
             "C",
             &[
@@ -341,22 +341,27 @@ mod tests {
                 ("ctrl", "output", "Integer", "", Some("")),
             ],
         );
-        let e = wire(&[("plant", &p), ("flow", &f), ("controller", &c_int)]).unwrap_err();
-        assert!(e.contains("type mismatch: output `ctrl` of controller is Integer, input `ctrl` of plant is Real"), "{e}");
+        let e = wire(&[("body", &p), ("source", &f), ("pilot", &c_int)]).unwrap_err();
+        assert!(
+            e.contains(
+                "type mismatch: output `ctrl` of pilot is Integer, input `ctrl` of body is Real"
+            ),
+            "{e}"
+        );
     }
 
     #[test]
     fn algebraic_loops_are_named() {
-        // The plant's q feeding through from flow closes q -> flow -> q.
+        // The body's q feeding through from the field closes q -> field -> q.
         let p = fake(
             "P",
             &[
-                ("flow", "input", "Real", "m/s", None),
+                ("field", "input", "Real", "m/s", None),
                 ("q", "output", "Real", "m", None),
             ],
         );
-        let f = flow();
-        let e = wire(&[("plant", &p), ("flow", &f)]).unwrap_err();
-        assert!(e.starts_with("algebraic loop through direct feedthrough: plant.q -> plant.flow -> flow.flow -> flow.q -> plant.q"), "{e}");
+        let f = source();
+        let e = wire(&[("body", &p), ("source", &f)]).unwrap_err();
+        assert!(e.starts_with("algebraic loop through direct feedthrough: body.q -> body.field -> source.field -> source.q -> body.q"), "{e}");
     }
 }

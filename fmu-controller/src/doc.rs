@@ -71,7 +71,7 @@ with no relocation and no jump of <code>s*</code> above <code>path.max_jump</cod
 <h3>Gains and communication step (study)</h3>
 <p>The reference gains were tuned for a continuous-time model. The loop was flown with the three
 FMUs at their defaults (constant 1.43 m/s, 125 m, seabed), 600 s, with
-<code>cargo run --release -p fmu-controller --example fly -- H 600 [ctrl:NAME=VALUE]</code>
+<code>cargo run --release -p kite-system --example fly -- H 600 [ctrl:NAME=VALUE]</code>
 (numbers after the first lap):</p>
 <table>
 <tr><th>communication step h</th><th>result</th></tr>

@@ -35,8 +35,9 @@
 //! stiffness (`moment.yaw.kp` = 2e5 N m/rad, why in `src/vars.rs`); the default
 //! communication step is 10 ms. The study behind both (steps from 1 ms to
 //! 100 ms, gain variations) is in the FMU's documentation (`src/doc.rs`) and is
-//! reproduced with `cargo run --release -p fmu-controller --example fly`.
-//! The closed-loop tests (`tests/closed_loop.rs`) fly the three FMUs.
+//! reproduced with `cargo run --release -p kite-system --example fly`.
+//! The closed-loop tests (`kite-system/tests/closed_loop.rs`) fly the three
+//! FMUs.
 
 // `!(x > 0.0)` is deliberate throughout: it rejects NaN as well.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]

@@ -21,7 +21,6 @@ pub mod adcp;
 pub mod coherence;
 pub mod field;
 pub mod grid;
-pub mod plane;
 pub mod profile;
 pub mod spectrum;
 pub mod turbulence;

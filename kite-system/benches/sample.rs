@@ -24,12 +24,12 @@ use criterion::measurement::Measurement;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use fmi_export::local::Local;
 use fmi_export::Kind;
-use fmu_controller::{KiteController, DEFAULT_STEP};
-use std::path::Path;
-use std::sync::OnceLock;
 use fmi_master::master::{Demand, Observer, Store};
 use fmi_master::md::VarType;
+use fmu_controller::{KiteController, DEFAULT_STEP};
 use kite_system::{Setup, System};
+use std::path::Path;
+use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
 const INPUTS: [&str; 17] = [

@@ -99,7 +99,11 @@ fn main() {
             "kite.beta",
         ];
         let store = sys.layout();
-        let slot = |n: &&str| store.numeric(n).unwrap_or_else(|| panic!("no output `{n}`"));
+        let slot = |n: &&str| {
+            store
+                .numeric(n)
+                .unwrap_or_else(|| panic!("no output `{n}`"))
+        };
         let every = (std::env::var("TRACE")
             .unwrap()
             .parse::<f64>()

@@ -52,7 +52,10 @@ impl System {
             InProcess::new::<KiteController>(root)?,
         ];
         let mut parameters: [Vec<(usize, Value)>; 3] = Default::default();
-        for (u, set) in [&setup.plant, &setup.flow, &setup.ctrl].into_iter().enumerate() {
+        for (u, set) in [&setup.plant, &setup.flow, &setup.ctrl]
+            .into_iter()
+            .enumerate()
+        {
             let md = fmi_master::unit::Source::md(&fmus[u]);
             for (name, v) in set {
                 let i = md

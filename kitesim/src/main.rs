@@ -87,6 +87,9 @@ enum Command {
     },
 }
 
+/// The SSP files' generationTool.
+const TOOL: &str = concat!("kitesim ", env!("CARGO_PKG_VERSION"));
+
 /// `println!` that ignores a closed stdout (e.g. piped into `head`).
 macro_rules! say {
     ($($t:tt)*) => {{
@@ -150,7 +153,7 @@ fn dispatch(cmd: Command) -> Result<ExitCode, String> {
                     csv: true,
                 },
             )?;
-            ssp::write(&p, &out.join("system.ssp"))?;
+            ssp::write(&p, &out.join("system.ssp"), TOOL)?;
             let t = &f.summary["timing"];
             say!("{}: {}", p.scenario.name, run::describe(&f));
             say!(
@@ -209,7 +212,7 @@ fn dispatch(cmd: Command) -> Result<ExitCode, String> {
             }
             let cache = FmuCache::default();
             let p = run::prepare(s, &cache, common.stop, common.step)?;
-            ssp::write(&p, &out)?;
+            ssp::write(&p, &out, TOOL)?;
             say!("wrote {}", out.display());
             Ok(ExitCode::SUCCESS)
         }

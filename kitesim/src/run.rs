@@ -63,7 +63,11 @@ pub fn execute(p: &Prepared, opts: &Options) -> Result<Finished, String> {
             ("laps_used", json!(means.laps_used)),
             (
                 "lap_mean_power_kw",
-                json!(laps.laps.iter().map(|l| l.mean_power_kw).collect::<Vec<_>>()),
+                json!(laps
+                    .laps
+                    .iter()
+                    .map(|l| l.mean_power_kw)
+                    .collect::<Vec<_>>()),
             ),
             ("lap_details", json!(laps.laps)),
         ]

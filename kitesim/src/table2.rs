@@ -113,7 +113,9 @@ fn run_case(
     )?;
     let line = run::describe(&f);
     match f.outcome {
-        fmi_master::master::Outcome::Completed => Ok((f.means.flow_mps, f.means.power_kw, f.laps, line)),
+        fmi_master::master::Outcome::Completed => {
+            Ok((f.means.flow_mps, f.means.power_kw, f.laps, line))
+        }
         _ => Err(line),
     }
 }

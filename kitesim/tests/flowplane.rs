@@ -42,3 +42,29 @@ fn fig3_samples_the_flow_fmu_on_the_y_z_plane() {
     let png = std::fs::read(d.path().join("fig3_flow_plane.png")).unwrap();
     assert_eq!(&png[1..4], b"PNG");
 }
+
+/// Each value of the plane is the flow at that point (the FMU queried at
+/// that one point by a fresh instance): rows are z, columns y.
+#[test]
+fn the_plane_holds_the_flow_at_each_point() {
+    let path = common::fmu_dir().join("OceanFlow.fmu");
+    let flow = FmuCache::default().get(&path).unwrap();
+    let var = |n: &str| flow.md.variables.iter().position(|v| v.name == n).unwrap();
+    let parameters = [
+        (var("profile"), Value::String("constant".into())),
+        (var("turbulence.enabled"), Value::Boolean(true)),
+    ];
+    let (ys, zs) = ([-10.0, -5.0, 0.0, 5.0, 10.0], [20.0, 25.0, 30.0]);
+    let u = kitesim::flowplane::sample(&*flow, &parameters, 3.0, &ys, &zs)
+        .unwrap()
+        .unwrap();
+    assert_eq!((u.len(), u[0].len()), (3, 5));
+    let one = kitesim::flowplane::sample(&*flow, &parameters, 3.0, &[5.0], &[25.0])
+        .unwrap()
+        .unwrap();
+    assert!((u[1][3] - one[0][0]).abs() <= 5e-7, "{u:?} {one:?}");
+    assert!(
+        u.iter().flatten().all(|x| x.is_finite() && *x > 0.0),
+        "{u:?}"
+    );
+}

@@ -1,6 +1,6 @@
 """An independent co-simulation master in Python over fmpy's FMU2Slave.
 
-It re-implements kitesim's documented stepping (kitesim/src/master.rs):
+It re-implements kitesim's documented stepping (fmi-master/src/master.rs):
 wire inputs to the same-named outputs, resolve the outputs at every
 communication point in feedthrough order (state-only outputs first, then
 those that depend on inputs just set), then step every FMU from t_k = k*h
