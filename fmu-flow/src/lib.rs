@@ -22,7 +22,6 @@ pub mod coherence;
 pub mod field;
 pub mod grid;
 pub mod params;
-pub mod plane;
 pub mod profile;
 pub mod spectrum;
 pub mod turbulence;

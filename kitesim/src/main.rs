@@ -2,9 +2,11 @@
 //! non-zero exit code.
 
 use clap::{Args, Parser, Subcommand};
+use fmi_master::master::Outcome;
+use fmi_master::scenario::Scenario;
+use fmi_master::ssp;
 use kitesim::run::{self, FmuCache, Options};
-use kitesim::scenario::Scenario;
-use kitesim::{master::Outcome, scenario_dir, scenario_path, ssp, table2};
+use kitesim::{scenario_dir, scenario_path, table2};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -85,6 +87,9 @@ enum Command {
     },
 }
 
+/// The SSP files' generationTool.
+const TOOL: &str = concat!("kitesim ", env!("CARGO_PKG_VERSION"));
+
 /// `println!` that ignores a closed stdout (e.g. piped into `head`).
 macro_rules! say {
     ($($t:tt)*) => {{
@@ -107,7 +112,7 @@ fn main() -> ExitCode {
 fn load(arg: &str, c: &Common) -> Result<Scenario, String> {
     let dir = c.scenarios.clone().unwrap_or_else(scenario_dir);
     let fmu_dir = c.fmu_dir.clone().unwrap_or_else(kitesim::fmu_dir);
-    let mut s = Scenario::load(&scenario_path(arg, &dir)?, &fmu_dir)?;
+    let mut s = kitesim::scenario::load(&scenario_path(arg, &dir)?, &fmu_dir)?;
     for f in &c.fmus {
         s.replace_fmu(f)?;
     }
@@ -148,7 +153,7 @@ fn dispatch(cmd: Command) -> Result<ExitCode, String> {
                     csv: true,
                 },
             )?;
-            ssp::write(&p, &out.join("system.ssp"))?;
+            ssp::write(&p, &out.join("system.ssp"), TOOL)?;
             let t = &f.summary["timing"];
             say!("{}: {}", p.scenario.name, run::describe(&f));
             say!(
@@ -207,7 +212,7 @@ fn dispatch(cmd: Command) -> Result<ExitCode, String> {
             }
             let cache = FmuCache::default();
             let p = run::prepare(s, &cache, common.stop, common.step)?;
-            ssp::write(&p, &out)?;
+            ssp::write(&p, &out, TOOL)?;
             say!("wrote {}", out.display());
             Ok(ExitCode::SUCCESS)
         }
@@ -223,7 +228,7 @@ fn list(dir: &std::path::Path) -> Result<ExitCode, String> {
     names.sort();
     for p in names {
         // Listing needs no FMU: resolve FMU names against a dummy dir.
-        match Scenario::load(&p, std::path::Path::new(".")) {
+        match kitesim::scenario::load(&p, std::path::Path::new(".")) {
             Ok(s) => say!("{:<16} {}", s.name, s.description),
             Err(e) => say!(
                 "{:<16} (invalid: {e})",
