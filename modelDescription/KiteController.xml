@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KiteController" guid="{98aa3d4b-cd81-684c-beab-55b999d944b6}" description="Hierarchical flight controller (path following, tangent roll, desired moments, control allocation) and intra-cycle spooling controller of the ocean kite (Reed et al., section 4, eq. 14-31)" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KiteController" guid="{26b83632-d1ed-0d2b-8d1c-64efd1bc7762}" description="Hierarchical flight controller (path following, tangent roll, desired moments, control allocation) and intra-cycle spooling controller of the ocean kite (Reed et al., section 4, eq. 14-31)" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KiteController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -164,144 +164,144 @@
       <Real unit="kg/m3" start="1000.0"/>
     </ScalarVariable>
     <!-- 36 -->
-    <ScalarVariable name="vehicle.portWing.ac_x" valueReference="35" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.portWing.ac_x" valueReference="35" description="portWing aerodynamic centre, body x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.44372"/>
     </ScalarVariable>
     <!-- 37 -->
-    <ScalarVariable name="vehicle.portWing.ac_y" valueReference="36" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.portWing.ac_y" valueReference="36" description="portWing aerodynamic centre, body y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-2.5"/>
     </ScalarVariable>
     <!-- 38 -->
-    <ScalarVariable name="vehicle.portWing.ac_z" valueReference="37" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.portWing.ac_z" valueReference="37" description="portWing aerodynamic centre, body z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0873"/>
     </ScalarVariable>
     <!-- 39 -->
-    <ScalarVariable name="vehicle.portWing.roll" valueReference="38" description="rotation of the surface frame about body x (dihedral; -90 deg for the fin)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.portWing.roll" valueReference="38" description="portWing surface frame rotation about body x (dihedral; -pi/2 for the fin)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="-0.03490658503988659"/>
     </ScalarVariable>
     <!-- 40 -->
-    <ScalarVariable name="vehicle.portWing.area" valueReference="39" description="reference area of its table coefficients" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.portWing.area" valueReference="39" description="portWing reference area of its coefficients (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" start="10.0"/>
     </ScalarVariable>
     <!-- 41 -->
-    <ScalarVariable name="vehicle.stbdWing.ac_x" valueReference="40" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.stbdWing.ac_x" valueReference="40" description="stbdWing aerodynamic centre, body x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.44372"/>
     </ScalarVariable>
     <!-- 42 -->
-    <ScalarVariable name="vehicle.stbdWing.ac_y" valueReference="41" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.stbdWing.ac_y" valueReference="41" description="stbdWing aerodynamic centre, body y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="2.5"/>
     </ScalarVariable>
     <!-- 43 -->
-    <ScalarVariable name="vehicle.stbdWing.ac_z" valueReference="42" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.stbdWing.ac_z" valueReference="42" description="stbdWing aerodynamic centre, body z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0873"/>
     </ScalarVariable>
     <!-- 44 -->
-    <ScalarVariable name="vehicle.stbdWing.roll" valueReference="43" description="rotation of the surface frame about body x (dihedral; -90 deg for the fin)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.stbdWing.roll" valueReference="43" description="stbdWing surface frame rotation about body x (dihedral; -pi/2 for the fin)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.03490658503988659"/>
     </ScalarVariable>
     <!-- 45 -->
-    <ScalarVariable name="vehicle.stbdWing.area" valueReference="44" description="reference area of its table coefficients" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.stbdWing.area" valueReference="44" description="stbdWing reference area of its coefficients (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" start="10.0"/>
     </ScalarVariable>
     <!-- 46 -->
-    <ScalarVariable name="vehicle.hStab.ac_x" valueReference="45" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.hStab.ac_x" valueReference="45" description="hStab aerodynamic centre, body x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="6.125"/>
     </ScalarVariable>
     <!-- 47 -->
-    <ScalarVariable name="vehicle.hStab.ac_y" valueReference="46" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.hStab.ac_y" valueReference="46" description="hStab aerodynamic centre, body y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 48 -->
-    <ScalarVariable name="vehicle.hStab.ac_z" valueReference="47" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.hStab.ac_z" valueReference="47" description="hStab aerodynamic centre, body z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 49 -->
-    <ScalarVariable name="vehicle.hStab.roll" valueReference="48" description="rotation of the surface frame about body x (dihedral; -90 deg for the fin)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.hStab.roll" valueReference="48" description="hStab surface frame rotation about body x (dihedral; -pi/2 for the fin)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 50 -->
-    <ScalarVariable name="vehicle.hStab.area" valueReference="49" description="reference area of its table coefficients" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.hStab.area" valueReference="49" description="hStab reference area of its coefficients (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" start="10.0"/>
     </ScalarVariable>
     <!-- 51 -->
-    <ScalarVariable name="vehicle.vStab.ac_x" valueReference="50" description="aerodynamic centre, body frame (x aft)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.vStab.ac_x" valueReference="50" description="vStab aerodynamic centre, body x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="6.40295"/>
     </ScalarVariable>
     <!-- 52 -->
-    <ScalarVariable name="vehicle.vStab.ac_y" valueReference="51" description="aerodynamic centre, body frame (y starboard)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.vStab.ac_y" valueReference="51" description="vStab aerodynamic centre, body y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 53 -->
-    <ScalarVariable name="vehicle.vStab.ac_z" valueReference="52" description="aerodynamic centre, body frame (z up)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.vStab.ac_z" valueReference="52" description="vStab aerodynamic centre, body z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.0"/>
     </ScalarVariable>
     <!-- 54 -->
-    <ScalarVariable name="vehicle.vStab.roll" valueReference="53" description="rotation of the surface frame about body x (dihedral; -90 deg for the fin)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.vStab.roll" valueReference="53" description="vStab surface frame rotation about body x (dihedral; -pi/2 for the fin)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="-1.5707963267948966"/>
     </ScalarVariable>
     <!-- 55 -->
-    <ScalarVariable name="vehicle.vStab.area" valueReference="54" description="reference area of its table coefficients" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.vStab.area" valueReference="54" description="vStab reference area of its coefficients (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" start="10.0"/>
     </ScalarVariable>
     <!-- 56 -->
-    <ScalarVariable name="vehicle.aileron.dCL_a2" valueReference="55" description="dCL = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="-6.4e-8"/>
+    <ScalarVariable name="vehicle.aileron.limit" valueReference="55" description="aileron deflection limit (symmetric)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.5235987755982988"/>
     </ScalarVariable>
     <!-- 57 -->
-    <ScalarVariable name="vehicle.aileron.dCL_a1" valueReference="56" description="dCL = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.018974"/>
+    <ScalarVariable name="vehicle.aileron.dCL_a2" valueReference="56" description="aileron lift increment a2 of a2*d^2 + a1*d, d in degrees" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="-6.4e-8"/>
     </ScalarVariable>
     <!-- 58 -->
-    <ScalarVariable name="vehicle.aileron.dCD_a2" valueReference="57" description="dCD = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="4.84e-5"/>
+    <ScalarVariable name="vehicle.aileron.dCL_a1" valueReference="57" description="aileron lift increment a1 (per degree)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.018974"/>
     </ScalarVariable>
     <!-- 59 -->
-    <ScalarVariable name="vehicle.aileron.dCD_a1" valueReference="58" description="dCD = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.00035"/>
+    <ScalarVariable name="vehicle.aileron.dCD_a2" valueReference="58" description="aileron drag increment a2 (per degree^2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="4.84e-5"/>
     </ScalarVariable>
     <!-- 60 -->
-    <ScalarVariable name="vehicle.aileron.limit" valueReference="59" description="deflection limit (symmetric)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.5235987755982988"/>
+    <ScalarVariable name="vehicle.aileron.dCD_a1" valueReference="59" description="aileron drag increment a1 (per degree)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.00035"/>
     </ScalarVariable>
     <!-- 61 -->
-    <ScalarVariable name="vehicle.elevator.dCL_a2" valueReference="60" description="dCL = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="6.6e-9"/>
+    <ScalarVariable name="vehicle.elevator.limit" valueReference="60" description="elevator deflection limit (symmetric)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.5235987755982988"/>
     </ScalarVariable>
     <!-- 62 -->
-    <ScalarVariable name="vehicle.elevator.dCL_a1" valueReference="61" description="dCL = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0084464"/>
+    <ScalarVariable name="vehicle.elevator.dCL_a2" valueReference="61" description="elevator lift increment a2 of a2*d^2 + a1*d, d in degrees" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="6.6e-9"/>
     </ScalarVariable>
     <!-- 63 -->
-    <ScalarVariable name="vehicle.elevator.dCD_a2" valueReference="62" description="dCD = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.758e-5"/>
+    <ScalarVariable name="vehicle.elevator.dCL_a1" valueReference="62" description="elevator lift increment a1 (per degree)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0084464"/>
     </ScalarVariable>
     <!-- 64 -->
-    <ScalarVariable name="vehicle.elevator.dCD_a1" valueReference="63" description="dCD = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="-0.0007757"/>
+    <ScalarVariable name="vehicle.elevator.dCD_a2" valueReference="63" description="elevator drag increment a2 (per degree^2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.758e-5"/>
     </ScalarVariable>
     <!-- 65 -->
-    <ScalarVariable name="vehicle.elevator.limit" valueReference="64" description="deflection limit (symmetric)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.5235987755982988"/>
+    <ScalarVariable name="vehicle.elevator.dCD_a1" valueReference="64" description="elevator drag increment a1 (per degree)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="-0.0007757"/>
     </ScalarVariable>
     <!-- 66 -->
-    <ScalarVariable name="vehicle.rudder.dCL_a2" valueReference="65" description="dCL = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="vehicle.rudder.limit" valueReference="65" description="rudder deflection limit (symmetric)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.5235987755982988"/>
     </ScalarVariable>
     <!-- 67 -->
-    <ScalarVariable name="vehicle.rudder.dCL_a1" valueReference="66" description="dCL = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0038157"/>
-    </ScalarVariable>
-    <!-- 68 -->
-    <ScalarVariable name="vehicle.rudder.dCD_a2" valueReference="67" description="dCD = a2 d^2 + a1 d (d in degrees): a2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.178e-5"/>
-    </ScalarVariable>
-    <!-- 69 -->
-    <ScalarVariable name="vehicle.rudder.dCD_a1" valueReference="68" description="dCD = a2 d^2 + a1 d (d in degrees): a1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.rudder.dCL_a2" valueReference="66" description="rudder lift increment a2 of a2*d^2 + a1*d, d in degrees" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
+    <!-- 68 -->
+    <ScalarVariable name="vehicle.rudder.dCL_a1" valueReference="67" description="rudder lift increment a1 (per degree)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0038157"/>
+    </ScalarVariable>
+    <!-- 69 -->
+    <ScalarVariable name="vehicle.rudder.dCD_a2" valueReference="68" description="rudder drag increment a2 (per degree^2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.178e-5"/>
+    </ScalarVariable>
     <!-- 70 -->
-    <ScalarVariable name="vehicle.rudder.limit" valueReference="69" description="deflection limit (symmetric)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.5235987755982988"/>
+    <ScalarVariable name="vehicle.rudder.dCD_a1" valueReference="69" description="rudder drag increment a1 (per degree)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- 71 -->
     <ScalarVariable name="vehicle.surface_file" valueReference="70" description="lift/drag table of the four surfaces (CSV, format of data/kite/surfaces_avl.csv): a file name in the FMU&apos;s resources, or a path (the plant&apos;s rule for its parameter of this name)" causality="parameter" variability="fixed" initial="exact">

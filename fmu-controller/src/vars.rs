@@ -5,7 +5,7 @@ use crate::controller::{Inputs, Output, Params};
 use crate::geometry::V3;
 use fmi_export::{Block, Bool, Context, Declarations, Int, Real, VarRef, Variables};
 use kite_interface::contract::{ctrl_name, WINCH_SPEED};
-use kite_interface::VehicleParams;
+use kite_interface::{ControlParams, SurfaceParams, VehicleParams};
 use kite_vehicle::{SurfaceId, SurfaceTable, Vehicle, AILERON, CONTROL_NAMES, ELEVATOR, RUDDER};
 
 /// Default yaw stiffness, N m per rad of side-slip (see `MomentParams`).
@@ -45,47 +45,6 @@ pub(crate) fn non_negative(x: f64) -> Result<(), String> {
     }
 }
 
-/// One surface of the allocation's model (`vehicle.<surface>.*`).
-#[derive(Clone, Debug, PartialEq, Variables)]
-pub struct SurfaceVars {
-    /// aerodynamic centre, body frame (x aft)
-    #[var(name = "ac_x", unit = "m")]
-    pub x: f64,
-    /// aerodynamic centre, body frame (y starboard)
-    #[var(name = "ac_y", unit = "m")]
-    pub y: f64,
-    /// aerodynamic centre, body frame (z up)
-    #[var(name = "ac_z", unit = "m")]
-    pub z: f64,
-    /// rotation of the surface frame about body x (dihedral; -90 deg for the
-    /// fin)
-    #[var(name = "roll", unit = "rad")]
-    pub roll: f64,
-    /// reference area of its table coefficients
-    #[var(name = "area", unit = "m2")]
-    pub area: f64,
-}
-
-/// One control of the allocation's model (`vehicle.<control>.*`).
-#[derive(Clone, Debug, PartialEq, Variables)]
-pub struct ControlVars {
-    /// dCL = a2 d^2 + a1 d (d in degrees): a2
-    #[var(name = "dCL_a2", unit = "1")]
-    pub dcl_a2: f64,
-    /// dCL = a2 d^2 + a1 d (d in degrees): a1
-    #[var(name = "dCL_a1", unit = "1")]
-    pub dcl_a1: f64,
-    /// dCD = a2 d^2 + a1 d (d in degrees): a2
-    #[var(name = "dCD_a2", unit = "1")]
-    pub dcd_a2: f64,
-    /// dCD = a2 d^2 + a1 d (d in degrees): a1
-    #[var(name = "dCD_a1", unit = "1")]
-    pub dcd_a1: f64,
-    /// deflection limit (symmetric)
-    #[var(name = "limit", unit = "rad")]
-    pub limit: f64,
-}
-
 /// The allocation's vehicle (`vehicle.*`): the plant's parameters of these
 /// names, defaults the reference kite.
 #[derive(Clone, Debug, PartialEq, Variables)]
@@ -95,9 +54,9 @@ pub struct AllocationVehicle {
     #[var(name = "vehicle.fluid_density", unit = "kg/m3")]
     pub fluid_density: f64,
     #[var(nested, prefix = "vehicle", names = SurfaceId::NAMES)]
-    pub surfaces: [SurfaceVars; 4],
+    pub surfaces: [SurfaceParams; 4],
     #[var(nested, prefix = "vehicle", names = CONTROL_NAMES)]
-    pub controls: [ControlVars; 3],
+    pub controls: [ControlParams; 3],
     /// lift/drag table of the four surfaces (CSV, format of
     /// data/kite/surfaces_avl.csv): a file name in the FMU's resources, or a
     /// path (the plant's rule for its parameter of this name)
@@ -110,20 +69,8 @@ impl Default for AllocationVehicle {
         let v = VehicleParams::default();
         AllocationVehicle {
             fluid_density: v.fluid_density,
-            surfaces: v.surfaces.map(|s| SurfaceVars {
-                x: s.ac_x,
-                y: s.ac_y,
-                z: s.ac_z,
-                roll: s.roll,
-                area: s.area,
-            }),
-            controls: v.controls.map(|c| ControlVars {
-                dcl_a2: c.dcl_a2,
-                dcl_a1: c.dcl_a1,
-                dcd_a2: c.dcd_a2,
-                dcd_a1: c.dcd_a1,
-                limit: c.limit,
-            }),
+            surfaces: v.surfaces,
+            controls: v.controls,
             surface_file: v.surface_file,
         }
     }
@@ -133,17 +80,12 @@ impl AllocationVehicle {
     /// The vehicle (the reference kite's mass properties, which the
     /// allocation does not use), validated.
     pub fn vehicle(&self) -> Result<Vehicle, String> {
-        let mut p = VehicleParams {
+        let p = VehicleParams {
             fluid_density: self.fluid_density,
+            surfaces: self.surfaces.clone(),
+            controls: self.controls.clone(),
             ..VehicleParams::default()
         };
-        for (s, v) in p.surfaces.iter_mut().zip(&self.surfaces) {
-            (s.ac_x, s.ac_y, s.ac_z, s.roll, s.area) = (v.x, v.y, v.z, v.roll, v.area);
-        }
-        for (c, v) in p.controls.iter_mut().zip(&self.controls) {
-            (c.dcl_a2, c.dcl_a1, c.dcd_a2, c.dcd_a1, c.limit) =
-                (v.dcl_a2, v.dcl_a1, v.dcd_a2, v.dcd_a1, v.limit);
-        }
         let v = p.vehicle();
         v.validate()
             .map_err(|e| format!("vehicle.* parameters: {e}"))?;
