@@ -7,7 +7,8 @@
 //!   `cargo xtask fmu fmu-flow` packages only the crates named;
 //! - `md`:   regenerate the committed `modelDescription/*.xml` from the Rust
 //!   declarations (a test fails while they differ);
-//! - `test`: everything: package, Rust tests, Python tests in `.venv`;
+//! - `test`: everything: fmt and clippy checks, package, Rust tests,
+//!   Python tests in `.venv`;
 //! - `run`:  the main job: package, then run the standard scenario.
 
 mod discover;
@@ -161,6 +162,21 @@ fn venv_python(root: &Path) -> Result<PathBuf, String> {
 }
 
 fn test(ws: &Workspace) -> Result<(), String> {
+    // Style first: they take seconds and fail the most often.
+    let mut fmt = cargo(&ws.root);
+    fmt.args(["fmt", "--all", "--check"]);
+    run(fmt)?;
+    let mut clippy = cargo(&ws.root);
+    clippy.args([
+        "clippy",
+        "--release",
+        "--workspace",
+        "--all-targets",
+        "--",
+        "-D",
+        "warnings",
+    ]);
+    run(clippy)?;
     package(ws, &[])?;
     let mut rust = cargo(&ws.root);
     rust.args(["test", "--workspace", "--release"]);
@@ -170,7 +186,10 @@ fn test(ws: &Workspace) -> Result<(), String> {
     pytest
         .current_dir(&ws.root)
         .env("KITE_FMU_DIR", ws.target.join("fmu"))
-        .args(["-m", "pytest", "-q", "tests/python"]);
+        .args(["-m", "pytest", "-q", "tests/python"])
+        // pytest's own temporary folders under target/, emptied at each
+        // run, so that the tests leave nothing in the system's /tmp.
+        .arg(format!("--basetemp={}", ws.target.join("pytest").display()));
     run(pytest)
 }
 
