@@ -326,7 +326,7 @@ pub(crate) mod tests {
     use crate::path::Lemniscate;
     use crate::pid::PidGains;
 
-    /// The reference controller (REFERENCE_KITE.md) for unit tests.
+    /// The reference controller (docs/REFERENCE_KITE.md) for unit tests.
     pub(crate) fn params() -> Params {
         let pid = |kp, kd| PidGains {
             kp,

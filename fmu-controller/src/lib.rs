@@ -31,7 +31,7 @@
 //! at `t_k + h`) are computed when the master reads them.
 //!
 //! ## Defaults, gains and communication step
-//! Defaults are the reference code's (REFERENCE_KITE.md) except the yaw
+//! Defaults are the reference code's (docs/REFERENCE_KITE.md) except the yaw
 //! stiffness (`moment.yaw.kp` = 2e5 N m/rad, why in `src/vars.rs`); the default
 //! communication step is 10 ms. The study behind both (steps from 1 ms to
 //! 100 ms, gain variations) is in the FMU's documentation (`src/doc.rs`) and is

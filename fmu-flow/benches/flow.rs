@@ -141,7 +141,7 @@ fn msr125_points(t: f64) -> [f64; 3 * N_QUERY] {
         125.0 * el.cos() * az.sin(),
         125.0 * el.sin(),
     ];
-    // Aerodynamic centres of REFERENCE_KITE.md (body x aft, y starboard, z
+    // Aerodynamic centres of docs/REFERENCE_KITE.md (body x aft, y starboard, z
     // up), with the body axes taken along the ground axes.
     let acs = [
         [0.44372, -2.5, 0.0873],

@@ -159,7 +159,7 @@ fn a_time_offset_outside_the_data_is_an_error() {
 }
 
 /// The CNAPS file: 1000 hourly profiles, 9 depths, and the per-depth means
-/// listed in REFERENCE_KITE.md (computed there from the same file).
+/// listed in docs/REFERENCE_KITE.md (computed there from the same file).
 #[test]
 fn cnaps_means_by_depth_match_the_reference() {
     let t = ProfileTable::read(&data().join(fmu_flow::CNAPS_FILE), false).unwrap();

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 pub use kite_interface::{MAX_LINKS, N_QUERY};
 
-/// Lumped-mass tether (REFERENCE_KITE.md "Tether").
+/// Lumped-mass tether (docs/REFERENCE_KITE.md "Tether").
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Variables)]
 pub struct TetherParams {
     /// number of tether links N (query points 6..5+N are their midpoints)

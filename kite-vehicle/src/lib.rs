@@ -7,7 +7,7 @@
 //! hydrodynamic force and moment on the kite.
 //!
 //! ## Body frame (used by every vector in this crate)
-//! The frame of the reference code (`REFERENCE_KITE.md`), so that its
+//! The frame of the reference code (`docs/REFERENCE_KITE.md`), so that its
 //! numbers are used unchanged:
 //! - origin at the centre of mass (CM), which is also the wing's leading
 //!   edge at the root; the tether is attached (bridle) at the CM;

@@ -1,5 +1,5 @@
 //! The vehicle: mass properties, surfaces and control limits (body frame of
-//! the crate doc), with the reference kite of `REFERENCE_KITE.md` as
+//! the crate doc), with the reference kite of `docs/REFERENCE_KITE.md` as
 //! [`Vehicle::default`].
 
 use nalgebra::{Matrix3, Vector3};
@@ -156,7 +156,7 @@ impl std::fmt::Display for VehicleError {
 impl std::error::Error for VehicleError {}
 
 impl Default for Vehicle {
-    /// The reference kite of `REFERENCE_KITE.md`.
+    /// The reference kite of `docs/REFERENCE_KITE.md`.
     fn default() -> Self {
         let (ixx, iyy, izz, ixz) = (6303.080, 2080.666, 8320.370, 81.875);
         let dihedral = 2f64.to_radians();

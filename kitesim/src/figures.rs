@@ -169,7 +169,7 @@ fn path_plot(dir: &Path, p: &Prepared, rec: &Recorder, laps: &[Lap]) -> Result<(
     )
 }
 
-/// The controller's target path from its parameters (REFERENCE_KITE.md:
+/// The controller's target path from its parameters (docs/REFERENCE_KITE.md:
 /// lambda(st) = lambda0 + a sin(st) / (1 + (a/b)^2 cos^2(st)),
 /// phi(st) = phi0 + (a/b)^2 sin(st) cos(st) / (1 + (a/b)^2 cos^2(st))).
 fn booth_target(p: &Prepared) -> Option<Vec<(f64, f64)>> {

@@ -13,7 +13,7 @@ use fmi_master::md::VarType;
 use serde::Serialize;
 
 /// Fluid density and kite reference area of the paper's Table 1 (A_r =
-/// 10 m^2; sea water 1000 kg/m^3 as in REFERENCE_KITE.md), for the power
+/// 10 m^2; sea water 1000 kg/m^3 as in docs/REFERENCE_KITE.md), for the power
 /// coefficient P / (0.5 rho A v^3) that compares cases with different flow.
 pub const RHO: f64 = 1000.0;
 pub const AREA: f64 = 10.0;

@@ -1,6 +1,6 @@
 """Turn radius of the target figure-8 on the sphere (a check of scenario paths).
 
-The path is the KiteController's Lemniscate of Booth (REFERENCE_KITE.md,
+The path is the KiteController's Lemniscate of Booth (docs/REFERENCE_KITE.md,
 "Flight controller"; fmu-controller/src/path.rs), with k = (a/b)^2:
 
     lambda(t) = lambda0 + a sin t / (1 + k cos^2 t)

@@ -4,7 +4,7 @@
 //!
 //! With unspooled length `L`, every link has rest length `L/N` (spooling
 //! changes all links evenly), stiffness `k = N * E*A/L` and damping
-//! `c = N * 2*zeta*sqrt(E*A/L * m_kite)` (REFERENCE_KITE.md). A link's
+//! `c = N * 2*zeta*sqrt(E*A/L * m_kite)` (docs/REFERENCE_KITE.md). A link's
 //! tension `T = max(0, k*(l - L/N) + c*dl/dt)` when stretched, 0 when
 //! shorter than its rest length: the tether never pushes.
 //! Drag on a link: `0.5*rho*|v|^2*Cd*d*l*|e x v_hat|` along the apparent flow
@@ -224,7 +224,7 @@ mod tests {
 
     #[test]
     fn reference_whole_tether_constants() {
-        // REFERENCE_KITE.md: k = 65,144 N/m, c = 11,771 N s/m at L = 125 m.
+        // docs/REFERENCE_KITE.md: k = 65,144 N/m, c = 11,771 N s/m at L = 125 m.
         let t = TetherParams {
             links: 1,
             ..Default::default()
