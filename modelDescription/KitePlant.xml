@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KitePlant" guid="{e1d47878-1e4c-b7b3-6c8f-6fda781322a0}" description="Rigid ocean kite with per-surface hydrodynamics, lumped-mass tether, winch and power (paper section 2)" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KitePlant" guid="{a535e515-22c6-d56d-36f6-e889784503c7}" description="Rigid ocean kite with per-surface hydrodynamics, lumped-mass tether, winch and power (paper section 2)" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KitePlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -286,7 +286,7 @@
     </ScalarVariable>
     <!-- 65 -->
     <ScalarVariable name="solver.max_step" valueReference="64" description="largest internal integration step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0033333333333333335"/>
+      <Real unit="s" start="0.0033333333333333335" min="1e-6"/>
     </ScalarVariable>
     <!-- 66 -->
     <ScalarVariable name="tether.links" valueReference="65" description="number of tether links N (query points 6..5+N are their midpoints)" causality="parameter" variability="fixed" initial="exact">

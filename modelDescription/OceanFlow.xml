@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OceanFlow" guid="{0ee2e2ad-0e71-8d3d-217a-03017eaf3ad8}" description="Ocean current at the kite&apos;s query points: low-frequency profile (CNAPS, synthetic ADCP, constant or a file) plus the spectral turbulence of eq. 3-13" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OceanFlow" guid="{92f0bbdf-0071-aee6-c6ce-1e8821f3a37d}" description="Ocean current at the kite&apos;s query points: low-frequency profile (CNAPS, synthetic ADCP, constant or a file) plus the spectral turbulence of eq. 3-13" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="OceanFlow" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -857,11 +857,11 @@
     </ScalarVariable>
     <!-- 210 -->
     <ScalarVariable name="turbulence.ny" valueReference="209" description="grid nodes along y" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="31" min="1" max="100000"/>
+      <Integer start="31" min="1" max="5000"/>
     </ScalarVariable>
     <!-- 211 -->
     <ScalarVariable name="turbulence.nz" valueReference="210" description="grid nodes along z" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="11" min="1" max="100000"/>
+      <Integer start="11" min="1" max="5000"/>
     </ScalarVariable>
     <!-- 212 -->
     <ScalarVariable name="turbulence.seed" valueReference="211" description="seed of the random phases (ChaCha20)" causality="parameter" variability="fixed" initial="exact">

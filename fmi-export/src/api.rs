@@ -734,9 +734,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
             }
             let bytes = slice(buf as *const u8, size, "serializedState")?;
             let sim: Sim<M> = state::deserialize(bytes, &inst.guid)?;
-            if !sim.values.matches(&inst.decl) {
-                return Err("the state's variables do not match this FMU".into());
-            }
+            state::check_decoded(&sim, &inst.decl)?;
             *s = Box::into_raw(Box::new(Snapshot::new(sim, &inst.guid))) as *mut c_void;
             Ok(OK)
         },

@@ -175,6 +175,14 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// write the outputs at `t + h` (or call [`Context::defer_outputs`] to
     /// have them written by `update_outputs` when they are read).
     fn do_step(&mut self, ctx: &mut Context, t: f64, h: f64) -> Result<(), StepFailure>;
+
+    /// Check the invariants of a model decoded from a serialized FMU state
+    /// (lengths, finiteness) before it is used: its bytes may have been
+    /// changed and re-checksummed. The layer has already checked the
+    /// variable handles and values. An `Err` rejects the state.
+    fn check_state(&self) -> Result<(), String> {
+        Ok(())
+    }
 }
 
 /// The GUID of a model: a hash of its interface, so that it changes whenever

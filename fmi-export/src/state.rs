@@ -8,7 +8,9 @@
 //! with a message instead of being trusted.
 
 use crate::instance::Sim;
+use crate::vars::{Causality, Declarations, Kind};
 use crate::Model;
+use serde::Serialize;
 
 const MAGIC: &[u8; 8] = b"KFMUST01";
 
@@ -95,4 +97,66 @@ impl<'a> Reader<'a> {
         self.pos = end;
         Ok(s)
     }
+}
+
+/// Check a decoded state before it is used: the checksum only proves that
+/// the bytes are the ones written, not that they were written by this FMU
+/// (the format is documented, so anyone can recompute it). A state must have
+/// this FMU's storage shape and variable handles (an index into the values
+/// taken from the bytes would otherwise be trusted), a finite time, and
+/// parameters and inputs that `fmi2Set*` would have accepted.
+pub(crate) fn check_decoded<M: Model>(sim: &Sim<M>, decl: &Declarations) -> Result<(), String> {
+    if !sim.values.matches(decl) {
+        return Err("the state's variables do not match this FMU".into());
+    }
+    if handles(&sim.model)? != handles(&M::new(&mut Declarations::new()))? {
+        return Err("the state's variable handles do not match this FMU".into());
+    }
+    sim.model.check_state()?;
+    if !sim.time.is_finite() || sim.stop_time.is_some_and(|t| !t.is_finite()) {
+        return Err(format!(
+            "the state's time {} or stop time {:?} is not finite",
+            sim.time, sim.stop_time
+        ));
+    }
+    for v in decl.variables() {
+        if !matches!(v.causality, Causality::Parameter | Causality::Input) {
+            continue;
+        }
+        let x = match v.kind {
+            Kind::Real => sim.values.real_slot(v.slot),
+            Kind::Integer => sim.values.int_slot(v.slot) as f64,
+            _ => continue,
+        };
+        if !x.is_finite() || v.min.is_some_and(|lo| x < lo) || v.max.is_some_and(|hi| x > hi) {
+            return Err(format!(
+                "the state's `{}` (value reference {}) = {x} is not finite or outside its range",
+                v.name, v.vr
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Every variable handle (`{vr, slot}`) inside `model`, in order. Handles
+/// are serialized with the model, so a changed state can carry any index.
+fn handles<M: Serialize>(model: &M) -> Result<Vec<(u64, u64)>, String> {
+    fn walk(v: &serde_json::Value, out: &mut Vec<(u64, u64)>) {
+        match v {
+            serde_json::Value::Object(o) => {
+                let vr = o.get("vr").and_then(|x| x.as_u64());
+                let slot = o.get("slot").and_then(|x| x.as_u64());
+                match (vr, slot) {
+                    (Some(vr), Some(slot)) if o.len() == 2 => out.push((vr, slot)),
+                    _ => o.values().for_each(|x| walk(x, out)),
+                }
+            }
+            serde_json::Value::Array(a) => a.iter().for_each(|x| walk(x, out)),
+            _ => {}
+        }
+    }
+    let tree = serde_json::to_value(model).map_err(|e| format!("cannot inspect the state: {e}"))?;
+    let mut out = Vec::new();
+    walk(&tree, &mut out);
+    Ok(out)
 }

@@ -153,7 +153,28 @@ fn check(i: &Inputs) -> Result<(), String> {
     finite("kite.p/q/r", i.rates.as_slice())?;
     finite("kite.beta", &[i.beta])?;
     finite("kite.flow_u/v/w", i.flow.as_slice())?;
-    finite("tether.length", &[i.tether_length])
+    finite("tether.length", &[i.tether_length])?;
+    finite_norms(i)
+}
+
+/// Finite inputs whose lengths overflow (`kite.x = 1e308`): the controller
+/// works with the distance, speed and flow speed, so each vector's norm must
+/// be finite too; no kite is 1e154 m away or that fast.
+fn finite_norms(i: &Inputs) -> Result<(), String> {
+    for (name, v) in [
+        ("kite.x/y/z", &i.position),
+        ("kite.vx/vy/vz", &i.velocity),
+        ("kite.p/q/r", &i.rates),
+        ("kite.flow_u/v/w", &i.flow),
+    ] {
+        if !v.norm().is_finite() {
+            return Err(format!(
+                "{name} = {:?}: the vector's length overflows (is not finite)",
+                v.as_slice()
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// Finite input no kite can have: a tether length <= 0 or a kite at the
@@ -183,7 +204,8 @@ impl Core {
         if let Some(why) = degenerate(i) {
             return Ok(self.ignore(p, i, why));
         }
-        let frame = SphereFrame::at(&i.position).expect("checked above");
+        let frame = SphereFrame::at(&i.position)
+            .ok_or_else(|| format!("kite.x/y/z = {:?}: no direction", i.position.as_slice()))?;
         let flow_speed = i.flow.norm();
         let first_sample = self.spool.is_none();
         let spool = *self
@@ -443,5 +465,35 @@ pub(crate) mod tests {
         assert!(drift[3..].iter().all(|&d| d < 0.1), "{starts:?}");
         assert!(drift[4..].iter().all(|&d| d < 0.01), "{starts:?}");
         assert!((starts[6].1 - 125.0).abs() < 0.1, "{starts:?}");
+    }
+
+    /// Finite inputs whose length overflows to inf are an error naming the
+    /// input, not a panic (the sphere frame of an infinite radius).
+    #[test]
+    fn huge_finite_inputs_are_an_error_naming_them() {
+        let p = params();
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../data/kite/surfaces_avl.csv");
+        let table = kite_vehicle::SurfaceTable::from_csv_path(path).unwrap();
+        let surfaces = SurfaceModel::new(kite_vehicle::Vehicle::default(), table);
+        let base = Inputs {
+            position: V3::new(100.0, 0.0, 50.0),
+            velocity: V3::new(0.0, 5.0, 0.0),
+            euler: [0.0; 3],
+            rates: V3::zeros(),
+            beta: 0.0,
+            flow: V3::new(1.5, 0.0, 0.0),
+            tether_length: 125.0,
+        };
+        let cases = [
+            ("kite.x/y/z", Inputs { position: V3::new(1e308, 0.0, 0.0), ..base }),
+            ("kite.x/y/z", Inputs { position: V3::new(0.0, -1e308, 1e308), ..base }),
+            ("kite.vx/vy/vz", Inputs { velocity: V3::new(1e308, 1e308, 0.0), ..base }),
+            ("kite.flow_u/v/w", Inputs { flow: V3::new(-1e308, 0.0, -1e308), ..base }),
+        ];
+        for (name, i) in cases {
+            let e = Core::default().sample(&p, &surfaces, &i, Some(0.01)).unwrap_err();
+            assert!(e.starts_with(name) && e.contains("overflows"), "{e}");
+        }
+        assert!(Core::default().sample(&p, &surfaces, &base, None).is_ok());
     }
 }

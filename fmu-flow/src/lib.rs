@@ -129,6 +129,7 @@ pub fn build_field(p: &Params, resources: Option<&Path>) -> Result<Field, String
         .check_time(0.0)
         .map_err(|e| format!("profile.time_offset: {e}"))?;
     if let Some(s) = &p.turbulence {
+        turbulence::check_budget(s)?;
         let z = (0..s.grid.len()).map(|j| s.grid.node(j).1);
         let u_ref = Field::node_speeds(&field.profile, p.origin_depth, p.time_offset, z)?;
         field.turbulence = Some(turbulence::Turbulence::new(s, &u_ref)?);
@@ -418,9 +419,9 @@ impl Model for OceanFlow {
             y_max: real(d, "turbulence.y_max", 150.0, "m", "inlet-plane grid: highest ground y"),
             z_min: real(d, "turbulence.z_min", 0.0, "m", "inlet-plane grid: lowest ground z"),
             z_max: real(d, "turbulence.z_max", 100.0, "m", "inlet-plane grid: highest ground z"),
-            ny: d.integer("turbulence.ny").parameter(31).min(1).max(100_000)
+            ny: d.integer("turbulence.ny").parameter(31).min(1).max(turbulence::MAX_AXIS_NODES)
                 .description("grid nodes along y").build(),
-            nz: d.integer("turbulence.nz").parameter(11).min(1).max(100_000)
+            nz: d.integer("turbulence.nz").parameter(11).min(1).max(turbulence::MAX_AXIS_NODES)
                 .description("grid nodes along z").build(),
             seed: d.integer("turbulence.seed").parameter(1)
                 .description("seed of the random phases (ChaCha20)").build(),

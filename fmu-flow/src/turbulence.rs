@@ -124,6 +124,49 @@ pub fn memory_bytes(n: usize, lines: usize) -> f64 {
     8.0 * (n * n + 1.5 * n * (n + 1.0) + 16.0 * n + 6.0 * n * lines)
 }
 
+/// Declared maximum of `turbulence.ny` and `turbulence.nz`: one line over a
+/// single row of this many nodes is 4.2e10 operations and 0.5 GiB, inside
+/// both budgets below; [`check_budget`] bounds their product.
+pub const MAX_AXIS_NODES: i32 = 5000;
+
+/// Floating-point operations the set-up may take: a factorisation of
+/// `n^3 / 3` per line. At the ~2.5 GFLOP/s of one core that is about 20 s, so
+/// that `fmi2ExitInitializationMode` returns in bounded time.
+pub const WORK_LIMIT_FLOPS: f64 = 5e10;
+
+/// Floating-point operations of the set-up of `n` nodes and `lines` lines
+/// (the factorisations; lines of an uncorrelated grid skip theirs, so this
+/// is an upper bound).
+pub fn work_flops(n: usize, lines: usize) -> f64 {
+    let n = n as f64;
+    lines as f64 * n * n * n / 3.0
+}
+
+/// The memory and work budgets, checked from the settings alone, before
+/// anything of the grid's size is allocated (the mean speeds per node are the
+/// first such allocation).
+pub fn check_budget(s: &Settings) -> Result<(), String> {
+    let (n, lines) = (s.grid.len(), s.band.n);
+    let nodes = format!("{} x {} nodes and {lines} frequencies", s.grid.y.n, s.grid.z.n);
+    let fewer = "use fewer nodes (turbulence.ny, turbulence.nz) or frequencies (turbulence.n_frequencies)";
+    let need = memory_bytes(n, lines);
+    if need > MEMORY_LIMIT_BYTES {
+        return Err(format!(
+            "turbulence: {nodes} need {:.0} MiB, above the limit of {:.0} MiB; {fewer}",
+            need / 1048576.0,
+            MEMORY_LIMIT_BYTES / 1048576.0
+        ));
+    }
+    let work = work_flops(n, lines);
+    if work > WORK_LIMIT_FLOPS {
+        return Err(format!(
+            "turbulence: {nodes} need {work:.1e} floating-point operations to set up, above the \
+             limit of {WORK_LIMIT_FLOPS:.0e}; {fewer}"
+        ));
+    }
+    Ok(())
+}
+
 impl Turbulence {
     /// Generate the field for `s` with node mean speeds `u_ref` (m/s, one per
     /// grid node, from the low-frequency profile at the nodes' depths).
@@ -131,17 +174,7 @@ impl Turbulence {
         let n = s.grid.len();
         assert_eq!(u_ref.len(), n, "one mean speed per node");
         let lines = s.band.n;
-        let need = memory_bytes(n, lines);
-        if need > MEMORY_LIMIT_BYTES {
-            return Err(format!(
-                "turbulence: {} x {} nodes and {lines} frequencies need {:.0} MiB, above the limit of {:.0} MiB; \
-                 use fewer nodes (turbulence.ny, turbulence.nz) or frequencies (turbulence.n_frequencies)",
-                s.grid.y.n,
-                s.grid.z.n,
-                need / 1048576.0,
-                MEMORY_LIMIT_BYTES / 1048576.0
-            ));
-        }
+        check_budget(s)?;
         let freqs = s.band.frequencies();
         let amp: Vec<f64> = s
             .band

@@ -484,6 +484,31 @@ fn bad_grids_are_errors_not_panics() {
         .contains("turbulence.f_min"));
 }
 
+/// The budgets are checked from the settings, before anything of the
+/// grid's size exists: 1e10 nodes (the declared maximum before it was
+/// bounded) would otherwise abort on allocating their mean speeds.
+#[test]
+fn budgets_are_checked_before_allocating() {
+    let mut p = Params::with_profile("constant");
+    p.turbulence = Some(settings(
+        48,
+        Axis::new("y", 0.0, 1e3, 100_000).unwrap(),
+        Axis::new("z", 0.0, 1e3, 100_000).unwrap(),
+        1,
+    ));
+    let e = build_field(&p, None).unwrap_err();
+    assert!(e.contains("MiB") && e.contains("limit"), "{e}");
+    // 583 nodes and 6687 lines fit in memory but would factorise for minutes.
+    p.turbulence = Some(settings(
+        6687,
+        Axis::new("y", 0.0, 1e3, 53).unwrap(),
+        Axis::new("z", 0.0, 1e3, 11).unwrap(),
+        1,
+    ));
+    let e = build_field(&p, None).unwrap_err();
+    assert!(e.contains("floating-point operations") && e.contains("turbulence.n_frequencies"), "{e}");
+}
+
 #[test]
 fn phasors_by_rotation_match_direct_sines() {
     // 300 lines: 19 blocks of up to 16, so every position in a block occurs.

@@ -34,7 +34,24 @@ struct RealParam {
     desc: String,
     get: Box<dyn Fn(&Params) -> f64>,
     set: Setter,
+    /// Declared minimum, where a range is needed for the value to work.
+    min: Option<f64>,
 }
+
+impl RealParam {
+    fn with_min(self, min: f64) -> Self {
+        RealParam {
+            min: Some(min),
+            ..self
+        }
+    }
+}
+
+/// Smallest `solver.max_step`, s: 200 times below RK4's stable step of
+/// 2e-4 s (the stiffest setting, BENCHMARKS.md), so every step that
+/// integrates correctly is allowed, and a 1 s communication step stays
+/// within [`crate::plant::MAX_SUBSTEPS`] sub-steps.
+pub const MIN_MAX_STEP: f64 = 1e-6;
 
 type Setter = Box<dyn Fn(&mut Params, f64)>;
 
@@ -46,6 +63,7 @@ macro_rules! rp {
             desc: $desc.to_string(),
             get: Box::new(move |$p: &Params| $field),
             set: Box::new(move |$p: &mut Params, v: f64| $field = v),
+            min: None,
         }
     };
 }
@@ -70,6 +88,7 @@ fn real_params() -> Vec<RealParam> {
                 p.vehicle.inertia[(0, 2)] = -v;
                 p.vehicle.inertia[(2, 0)] = -v;
             }),
+            min: None,
         },
         rp!("vehicle.fluid_density", "kg/m3", "water density (kite, buoyancy and tether)", |p| p.vehicle.fluid_density),
         rp!("vehicle.buoyancy_factor", "1", "buoyancy / weight (1 = neutrally buoyant)", |p| p.vehicle.buoyancy_factor),
@@ -158,7 +177,8 @@ fn real_params() -> Vec<RealParam> {
         rp!("winch.max_accel", "m/s2", "limit of |d winch.speed/dt| (0 = none)", |p| p.winch.max_accel),
         rp!("site.origin_depth", "m", "depth of the ground-frame origin below the sea surface: depth = origin_depth - z; set it to the flow FMU's origin_depth", |p| p.site.origin_depth),
         rp!("site.water_depth", "m", "depth of the seabed below the sea surface (>= site.origin_depth)", |p| p.site.water_depth),
-        rp!("solver.max_step", "s", "largest internal integration step", |p| p.solver.max_step),
+        rp!("solver.max_step", "s", "largest internal integration step", |p| p.solver.max_step)
+            .with_min(MIN_MAX_STEP),
     ]);
     v
 }
@@ -395,11 +415,15 @@ impl Model for KitePlant {
         let reals = real_params()
             .iter()
             .map(|s| {
-                d.real(&s.name)
+                let b = d
+                    .real(&s.name)
                     .parameter((s.get)(&defaults))
                     .unit(s.unit)
-                    .description(&s.desc)
-                    .build()
+                    .description(&s.desc);
+                match s.min {
+                    Some(min) => b.min(min).build(),
+                    None => b.build(),
+                }
             })
             .collect();
         let links = d
@@ -571,6 +595,10 @@ impl Model for KitePlant {
     fn update_outputs(&mut self, ctx: &mut Context) -> Result<(), String> {
         self.write_feedthrough(ctx);
         Ok(())
+    }
+
+    fn check_state(&self) -> Result<(), String> {
+        self.plant.as_ref().map_or(Ok(()), Plant::check_state)
     }
 
     fn do_step(&mut self, ctx: &mut Context, _t: f64, h: f64) -> Result<(), StepFailure> {

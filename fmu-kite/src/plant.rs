@@ -804,7 +804,7 @@ impl Plant {
     /// beyond that the step fails with an error naming the diverging state
     /// component, instead of passing on a finite but absurd state.
     pub fn advance(&mut self, u: &Inputs, h: f64) -> Result<(), String> {
-        let n = substeps(h, self.params.solver.max_step);
+        let n = bounded_substeps(h, self.params.solver.max_step)?;
         let dt = h / n as f64;
         for _ in 0..n {
             self.checked_substep(u, dt, 0)?;
@@ -975,12 +975,75 @@ fn kite_hydro_jacobian(
     out
 }
 
+impl Plant {
+    /// Check a plant decoded from an FMU state before it is used: valid
+    /// parameters, a state vector and link blocks of the size its tether
+    /// links need (the integrator indexes them by link), finite values.
+    pub fn check_state(&self) -> Result<(), String> {
+        self.params.validate()?;
+        let n = self.params.tether.links;
+        let size = Layout { n }.size();
+        if self.y.len() != size {
+            return Err(format!(
+                "the plant state has {} components; tether.links = {n} needs {size}",
+                self.y.len()
+            ));
+        }
+        if let Some(i) = self.y.iter().position(|x| !x.is_finite()) {
+            return Err(format!("plant state component {i} is {}", self.y[i]));
+        }
+        let w = &self.work;
+        for (name, blocks) in [
+            ("stiff", &w.stiff),
+            ("damp", &w.damp),
+            ("drag", &w.drag),
+            ("pivot_inv", &w.pivot_inv),
+            ("off", &w.off),
+            ("elim", &w.elim),
+        ] {
+            if blocks.len() != n {
+                return Err(format!(
+                    "the plant's {name} blocks are {}; tether.links = {n} needs {n}",
+                    blocks.len()
+                ));
+            }
+        }
+        if ![w.node_mass, w.kite_mass, w.step, w.age]
+            .iter()
+            .all(|x| x.is_finite())
+        {
+            return Err("the plant's iteration matrix data is not finite".into());
+        }
+        Ok(())
+    }
+}
+
 /// Number of equal sub-steps of at most `max_step` in a communication step
 /// `h`. A ratio within 1e-9 above a whole number counts as that number: masters
 /// form h_k = t_{k+1} - t_k, which lands a few ulps above or below h, and the
 /// sub-step count must not flip between 3 and 4 on such rounding.
 pub(crate) fn substeps(h: f64, max_step: f64) -> usize {
     ((h / max_step) * (1.0 - 1e-9)).ceil().max(1.0) as usize
+}
+
+/// Most sub-steps one communication step may take: a DoStep must return
+/// in bounded time, and a sub-step costs 1-10 us (1 to [`crate::MAX_LINKS`]
+/// links, BENCHMARKS.md), so this is at most a few seconds of CPU.
+pub const MAX_SUBSTEPS: f64 = 1e6;
+
+/// [`substeps`], or an error naming `solver.max_step` when `h / max_step`
+/// exceeds [`MAX_SUBSTEPS`] (checked in floating point, before the count
+/// could saturate to a loop that never ends).
+pub(crate) fn bounded_substeps(h: f64, max_step: f64) -> Result<usize, String> {
+    if !(h / max_step <= MAX_SUBSTEPS) {
+        return Err(format!(
+            "a communication step of {h:e} s needs {:e} sub-steps of solver.max_step = {max_step:e} s, \
+             more than the {MAX_SUBSTEPS:e} one step may take: use shorter communication steps or a \
+             larger solver.max_step",
+            h / max_step
+        ));
+    }
+    Ok(substeps(h, max_step))
 }
 
 #[cfg(test)]
@@ -993,5 +1056,15 @@ mod substep_tests {
         }
         assert_eq!(super::substeps(0.0101, m), 4);
         assert_eq!(super::substeps(1e-4, m), 1);
+    }
+
+    #[test]
+    fn a_step_beyond_the_sub_step_budget_is_an_error_not_an_endless_loop() {
+        let m = crate::DEFAULT_INTERNAL_STEP;
+        assert_eq!(super::bounded_substeps(0.01, m), Ok(3));
+        for (h, max_step) in [(0.01, 1e-300), (1e9, m), (1e308, m), (f64::INFINITY, m)] {
+            let e = super::bounded_substeps(h, max_step).unwrap_err();
+            assert!(e.contains("solver.max_step"), "{e}");
+        }
     }
 }
