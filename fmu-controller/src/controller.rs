@@ -485,13 +485,39 @@ pub(crate) mod tests {
             tether_length: 125.0,
         };
         let cases = [
-            ("kite.x/y/z", Inputs { position: V3::new(1e308, 0.0, 0.0), ..base }),
-            ("kite.x/y/z", Inputs { position: V3::new(0.0, -1e308, 1e308), ..base }),
-            ("kite.vx/vy/vz", Inputs { velocity: V3::new(1e308, 1e308, 0.0), ..base }),
-            ("kite.flow_u/v/w", Inputs { flow: V3::new(-1e308, 0.0, -1e308), ..base }),
+            (
+                "kite.x/y/z",
+                Inputs {
+                    position: V3::new(1e308, 0.0, 0.0),
+                    ..base
+                },
+            ),
+            (
+                "kite.x/y/z",
+                Inputs {
+                    position: V3::new(0.0, -1e308, 1e308),
+                    ..base
+                },
+            ),
+            (
+                "kite.vx/vy/vz",
+                Inputs {
+                    velocity: V3::new(1e308, 1e308, 0.0),
+                    ..base
+                },
+            ),
+            (
+                "kite.flow_u/v/w",
+                Inputs {
+                    flow: V3::new(-1e308, 0.0, -1e308),
+                    ..base
+                },
+            ),
         ];
         for (name, i) in cases {
-            let e = Core::default().sample(&p, &surfaces, &i, Some(0.01)).unwrap_err();
+            let e = Core::default()
+                .sample(&p, &surfaces, &i, Some(0.01))
+                .unwrap_err();
             assert!(e.starts_with(name) && e.contains("overflows"), "{e}");
         }
         assert!(Core::default().sample(&p, &surfaces, &base, None).is_ok());

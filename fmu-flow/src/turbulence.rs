@@ -147,8 +147,12 @@ pub fn work_flops(n: usize, lines: usize) -> f64 {
 /// first such allocation).
 pub fn check_budget(s: &Settings) -> Result<(), String> {
     let (n, lines) = (s.grid.len(), s.band.n);
-    let nodes = format!("{} x {} nodes and {lines} frequencies", s.grid.y.n, s.grid.z.n);
-    let fewer = "use fewer nodes (turbulence.ny, turbulence.nz) or frequencies (turbulence.n_frequencies)";
+    let nodes = format!(
+        "{} x {} nodes and {lines} frequencies",
+        s.grid.y.n, s.grid.z.n
+    );
+    let fewer =
+        "use fewer nodes (turbulence.ny, turbulence.nz) or frequencies (turbulence.n_frequencies)";
     let need = memory_bytes(n, lines);
     if need > MEMORY_LIMIT_BYTES {
         return Err(format!(

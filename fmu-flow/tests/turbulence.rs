@@ -506,7 +506,10 @@ fn budgets_are_checked_before_allocating() {
         1,
     ));
     let e = build_field(&p, None).unwrap_err();
-    assert!(e.contains("floating-point operations") && e.contains("turbulence.n_frequencies"), "{e}");
+    assert!(
+        e.contains("floating-point operations") && e.contains("turbulence.n_frequencies"),
+        "{e}"
+    );
 }
 
 #[test]

@@ -1035,12 +1035,13 @@ pub const MAX_SUBSTEPS: f64 = 1e6;
 /// exceeds [`MAX_SUBSTEPS`] (checked in floating point, before the count
 /// could saturate to a loop that never ends).
 pub(crate) fn bounded_substeps(h: f64, max_step: f64) -> Result<usize, String> {
-    if !(h / max_step <= MAX_SUBSTEPS) {
+    let ratio = h / max_step;
+    if ratio.is_nan() || ratio > MAX_SUBSTEPS {
         return Err(format!(
             "a communication step of {h:e} s needs {:e} sub-steps of solver.max_step = {max_step:e} s, \
              more than the {MAX_SUBSTEPS:e} one step may take: use shorter communication steps or a \
              larger solver.max_step",
-            h / max_step
+            ratio
         ));
     }
     Ok(substeps(h, max_step))

@@ -21,7 +21,10 @@ fn a_max_step_below_its_declared_minimum_is_rejected_when_set() {
     let mut k = plant();
     let e = k.set_real("solver.max_step", 1e-300).unwrap_err();
     assert_eq!(e.status, Status::Error);
-    assert!(e.message.contains("solver.max_step") && e.message.contains("range"), "{e}");
+    assert!(
+        e.message.contains("solver.max_step") && e.message.contains("range"),
+        "{e}"
+    );
 }
 
 /// `ceil(h / max_step)` saturated to usize::MAX sub-steps: DoStep never
@@ -29,7 +32,8 @@ fn a_max_step_below_its_declared_minimum_is_rejected_when_set() {
 #[test]
 fn a_step_beyond_the_sub_step_budget_is_an_error_not_a_hang() {
     let mut k = plant();
-    k.set_real("solver.max_step", fmu_kite::fmu::MIN_MAX_STEP).unwrap();
+    k.set_real("solver.max_step", fmu_kite::fmu::MIN_MAX_STEP)
+        .unwrap();
     k.init(0.0).unwrap();
     let start = Instant::now();
     let e = k.step(0.0, 10.0).unwrap_err();
@@ -48,7 +52,11 @@ fn crc32(data: &[u8]) -> u32 {
     for &b in data {
         c ^= b as u32;
         for _ in 0..8 {
-            c = if c & 1 != 0 { (c >> 1) ^ 0xEDB8_8320 } else { c >> 1 };
+            c = if c & 1 != 0 {
+                (c >> 1) ^ 0xEDB8_8320
+            } else {
+                c >> 1
+            };
         }
     }
     !c
@@ -104,5 +112,8 @@ fn a_changed_state_with_a_valid_checksum_never_panics() {
             k.restore_state(&state).unwrap();
         }
     }
-    assert!(rejected > 0 && stepped > 0, "{rejected} rejected, {stepped} stepped");
+    assert!(
+        rejected > 0 && stepped > 0,
+        "{rejected} rejected, {stepped} stepped"
+    );
 }

@@ -60,11 +60,14 @@ class Model:
         self.stop = float(de.get("stopTime", "10")) if de is not None else 10.0
         self.categories = [c.get("name") for c in root.iter("Category")]
         self.vars = []
+        # A test model's documented hooks that panic on purpose (to test the
+        # layer's catch_unwind) are not fuzzed, and their panic (reached
+        # through a changed state) is not a bug.
+        self.panic_hooks = []
         for sv in root.find("ModelVariables"):
-            # A test model's documented hooks that panic on purpose (to test
-            # the layer's catch_unwind) are not inputs to fuzz.
             desc = sv.get("description", "")
             if desc.startswith("test hook") and "panic" in desc:
+                self.panic_hooks.append(sv.get("name"))
                 continue
             t = sv[0]
             v = {
@@ -517,11 +520,15 @@ class Runner:
             for i, c in enumerate(calls):
                 status = self.call(c)
                 self.calls += 1
-                if status == FATAL:
+                if status == FATAL and not self.hook_panicked():
                     raise Bug("fmi2Fatal", f"call {i} ({c[0]}) returned fmi2Fatal")
         finally:
             for slot in list(self.insts):
                 self.f["FreeInstance"](self.insts.pop(slot))
+
+    def hook_panicked(self):
+        last = self.log[-1][1] if self.log else ""
+        return any(f"panic): {name} " in last for name in self.m.panic_hooks)
 
     def arr(self, typ, xs, n):
         if xs is None:

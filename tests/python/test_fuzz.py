@@ -12,7 +12,9 @@ the sequence (drops calls while it still fails the same way) and prints
 the seed and a ready-to-paste reproduction.
 
 FUZZ_SEED (default 1) makes a run reproducible; FUZZ_SECONDS (default 100)
-is the budget over the four FMUs (FUZZ_SECONDS=3600 for a long run).
+is the budget over the four FMUs (FUZZ_SECONDS=3600 for a long run);
+FUZZ_KEEP_GOING=1 goes on after a failure and reports every one at the end
+(the first few shrunk).
 """
 import json
 import os
@@ -38,6 +40,8 @@ HANG = float(os.environ.get("FUZZ_HANG", "30"))
 BATCH = 10.0  # seconds of sequences per subprocess
 MEMORY_GIB = 3.0
 SHRINK_SECONDS = 120.0
+KEEP_GOING = os.environ.get("FUZZ_KEEP_GOING", "") not in ("", "0")
+SHRUNK = 3  # failures shrunk per FMU
 
 
 def run_job(job, timeout):
@@ -131,27 +135,33 @@ def test_fuzz_c_api(model, tmp_path):
     budget = SECONDS / len(MODELS)
     start = time.monotonic()
     first = sequences = calls = 0
-    while time.monotonic() - start < budget:
+    failures = []
+    while time.monotonic() - start < budget and (KEEP_GOING or not failures):
         seconds = min(BATCH, budget - (time.monotonic() - start))
         job = {"unpacked": unpacked, "seed": SEED, "first": first, "seconds": seconds, "memory_gib": MEMORY_GIB}
         fail, done, n = run_job(job, HANG)
         sequences, calls = sequences + done, calls + n
-        if fail is not None:
-            break
         first += done
+        if fail is not None:
+            fail["after"] = time.monotonic() - start
+            failures.append(fail)
+            first = fail["index"] + 1
     elapsed = time.monotonic() - start
     print(f"{model}: seed {SEED}, {sequences} sequences, {calls} calls in {elapsed:.1f} s "
-          f"({calls / max(elapsed, 1e-9):.0f} calls/s)")
-    if fail is None:
+          f"({calls / max(elapsed, 1e-9):.0f} calls/s), {len(failures)} failures")
+    if not failures:
         return
     sys.path.insert(0, str(HERE))
     from fuzz_worker import Model, sequence
 
-    bad = sequence(SEED, model, fail["index"], Model(unpacked))
-    small = shrink(unpacked, bad, fail["kind"])
-    pytest.fail(
-        f"{model}: {fail['kind']} in sequence {fail['index']} of FUZZ_SEED={SEED} "
-        f"after {elapsed:.1f} s ({sequences} sequences before it)\n{json.dumps(fail['detail'])[:3000]}\n"
-        f"shrunk from {len(bad)} to {len(small)} calls; reproduce with:\n\n{snippet(model, small)}",
-        pytrace=False,
-    )
+    reports = []
+    for fail in failures[:SHRUNK]:
+        bad = sequence(SEED, model, fail["index"], Model(unpacked))
+        small = shrink(unpacked, bad, fail["kind"])
+        reports.append(
+            f"{model}: {fail['kind']} in sequence {fail['index']} of FUZZ_SEED={SEED} "
+            f"after {fail['after']:.1f} s\n{json.dumps(fail['detail'])[:3000]}\n"
+            f"shrunk from {len(bad)} to {len(small)} calls; reproduce with:\n\n{snippet(model, small)}"
+        )
+    more = [f"{f['kind']} in sequence {f['index']}" for f in failures[SHRUNK:]]
+    pytest.fail("\n\n".join(reports) + (f"\n\nand: {', '.join(more)}" if more else ""), pytrace=False)
