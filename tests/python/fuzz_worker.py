@@ -44,6 +44,8 @@ FMI2_FUNCTIONS = """GetTypesPlatform GetVersion SetDebugLogging Instantiate Free
 # Serialized state layout (fmi-export/src/state.rs):
 # MAGIC(8) | guid length u32 | guid | payload length u64 | CRC-32 u32 | payload
 STATE_MAGIC = b"KFMUST01"
+# Where a worker's stderr goes, in the unpacked FMU's folder.
+STDERR_FILE = "fuzz-worker-stderr.txt"
 
 # ------------------------------------------------------------ the model
 
@@ -684,7 +686,10 @@ class Runner:
         if not n:
             return
         vals = (ctypes.c_double * n)()
-        if self.f["GetReal"](c_, (ctypes.c_uint * n)(*self.outputs), n, vals) != OK:
+        status = self.f["GetReal"](c_, (ctypes.c_uint * n)(*self.outputs), n, vals)
+        if status == FATAL and not self.hook_panicked():
+            raise Bug("fmi2Fatal", "fmi2GetReal of the outputs after an OK step returned fmi2Fatal")
+        if status != OK:
             return
         for vr, x in zip(self.outputs, vals):
             if not math.isfinite(x):
@@ -709,12 +714,21 @@ def worker(job):
     model = Model(job["unpacked"])
     _, fns = load(job["unpacked"], model.identifier)
     runner = Runner(model, fns)
+    # The FMU's stderr (a Rust panic message is written there even when the
+    # panic is caught and returns no status, as in fmi2FreeInstance) goes to
+    # a file read after every sequence, so a panic is put on its sequence.
+    err = open(os.path.join(job["unpacked"], STDERR_FILE), "w+b")
+    os.dup2(err.fileno(), 2)
     end = time.monotonic() + job.get("seconds", 0)
     i = job.get("first", 0)
     while True:
         calls = job["calls"] if "calls" in job else sequence(job["seed"], model.identifier, i, model)
         try:
             runner.run(calls)
+            err.seek(0)
+            text = err.read().decode("utf-8", "replace")
+            if "panicked at" in text:
+                raise Bug("panic on stderr", text[text.index("panicked at"):][:1500])
         except Bug as e:
             kind, why = e.args
             print("F " + json.dumps({"index": i, "kind": kind, "why": why, "log": runner.log[-5:]}), flush=True)

@@ -22,6 +22,7 @@ import pathlib
 import select
 import subprocess
 import sys
+import tempfile
 import time
 import zipfile
 
@@ -78,13 +79,17 @@ def run_job(job, timeout):
                 fail = {"kind": info["kind"], "detail": info}
     proc.wait()
     err = proc.stderr.read().decode("utf-8", "replace")
+    err_file = pathlib.Path(job["unpacked"]) / "fuzz-worker-stderr.txt"
+    if err_file.exists():
+        err += err_file.read_text("utf-8", "replace")
+        err_file.unlink()
     proc.stdout.close()
     proc.stderr.close()
     if fail is None:
         if "panicked at" in err:
-            fail = {"kind": "panic on stderr", "detail": err[-2000:]}
+            fail = {"kind": "panic on stderr", "detail": err[err.index("panicked at"):][:2000]}
         elif proc.returncode < 0:
-            fail = {"kind": f"signal {-proc.returncode}", "detail": err[-2000:]}
+            fail = {"kind": f"signal {-proc.returncode}", "detail": err[:2000]}
         elif proc.returncode != 0:
             fail = {"kind": f"exit {proc.returncode}", "detail": err[-2000:]}
     elif fail["kind"] == "hang":
@@ -128,10 +133,15 @@ def snippet(model, calls):
 
 
 @pytest.mark.parametrize("model", MODELS)
-def test_fuzz_c_api(model, tmp_path):
-    with zipfile.ZipFile(fmu_path(model)) as z:
-        z.extractall(tmp_path)
-    unpacked = str(tmp_path)
+def test_fuzz_c_api(model):
+    # Unpacked into a folder removed at the end, also on failure.
+    with tempfile.TemporaryDirectory(prefix="fuzz-") as unpacked:
+        with zipfile.ZipFile(fmu_path(model)) as z:
+            z.extractall(unpacked)
+        fuzz(model, unpacked)
+
+
+def fuzz(model, unpacked):
     budget = SECONDS / len(MODELS)
     start = time.monotonic()
     first = sequences = calls = 0
