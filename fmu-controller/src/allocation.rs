@@ -34,6 +34,15 @@ pub struct SurfaceModel {
 }
 
 impl SurfaceModel {
+    /// Check a surface model decoded from an FMU state before it is used:
+    /// the allocation clamps to the vehicle's deflection limits, which must
+    /// be valid (non-negative, finite) as when it was built.
+    pub fn check(&self) -> Result<(), String> {
+        self.vehicle
+            .validate()
+            .map_err(|e| format!("the state's vehicle: {e}"))
+    }
+
     pub fn new(vehicle: Vehicle, table: SurfaceTable) -> SurfaceModel {
         let axes = surface_axes(&vehicle);
         SurfaceModel {

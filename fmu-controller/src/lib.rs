@@ -172,6 +172,10 @@ impl Model for KiteController {
         self.publish_sample(ctx)
     }
 
+    fn check_state(&self) -> Result<(), String> {
+        self.surfaces.as_ref().map_or(Ok(()), SurfaceModel::check)
+    }
+
     fn do_step(&mut self, ctx: &mut Context, _t: f64, h: f64) -> Result<(), StepFailure> {
         let run = |m: &mut Self, ctx: &mut Context| -> Result<(), String> {
             // The pending sample is this point's if nothing was set since

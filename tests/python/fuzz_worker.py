@@ -727,8 +727,12 @@ def worker(job):
             runner.run(calls)
             err.seek(0)
             text = err.read().decode("utf-8", "replace")
-            if "panicked at" in text:
-                raise Bug("panic on stderr", text[text.index("panicked at"):][:1500])
+            err.seek(0)
+            err.truncate()
+            for panic in text.split("panicked at")[1:]:
+                message = "\n".join(panic.splitlines()[:2])
+                if not any(f"{name} = " in message for name in model.panic_hooks):
+                    raise Bug("panic on stderr", ("panicked at" + panic)[:1500])
         except Bug as e:
             kind, why = e.args
             print("F " + json.dumps({"index": i, "kind": kind, "why": why, "log": runner.log[-5:]}), flush=True)
