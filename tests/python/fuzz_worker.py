@@ -212,9 +212,11 @@ def var_of(model, vr):
     return {"min": None, "max": None, "start": None, "description": "", "type": "?"}
 
 
-def set_call(rng, model, slot, typ=None, causalities=("parameter", "input")):
+def set_call(rng, model, slot, typ=None, causalities=("parameter", "input"), single=False):
     typ = typ or rng.choice(["Real", "Real", "Real", "Integer", "Boolean", "String"])
     vrs, null_n = pick_vrs(rng, model, typ, causalities)
+    if single and vrs:
+        vrs = vrs[:1]
     op = {"Real": "setR", "Integer": "setI", "Boolean": "setB", "String": "setS"}[typ]
     if vrs is None:
         return [op, slot, None, null_n, None]
@@ -322,8 +324,11 @@ def lifecycle(rng, model):
         calls.append(["debug", s, 1, rng.sample(model.categories, rng.randrange(1, 3))])
     if rng.random() < 0.9:
         calls.append(setup_call(rng, model, s))
-    for _ in range(rng.randrange(0, 8)):
-        calls.append(set_call(rng, model, s, causalities=("parameter",)))
+    # Few parameters, one value each: one extreme value at a time, so that
+    # the initialization it leads to is usually reached rather than another
+    # bad value's error.
+    for _ in range(rng.choice([0, 1, 1, 1, 2, 2, 3, 6])):
+        calls.append(set_call(rng, model, s, causalities=("parameter",), single=True))
     calls.append(["enter", s])
     for _ in range(rng.randrange(0, 3)):
         calls.append(rng.choice([set_call(rng, model, s), get_call(rng, model, s)]))
