@@ -34,9 +34,10 @@ HERE = pathlib.Path(__file__).resolve().parent
 MODELS = ["KitePlant", "OceanFlow", "KiteController", "MassSpringDamper"]
 SEED = os.environ.get("FUZZ_SEED", "1")
 SECONDS = float(os.environ.get("FUZZ_SECONDS", "100"))
-# A sequence is a few dozen calls; the slowest legitimate one (a turbulence
-# grid near the memory budget, a long step with the smallest sub-step)
-# takes a few seconds.
+# A sequence is a few dozen calls. The slowest legitimate calls are bounded
+# by the FMUs' budgets: a turbulence set-up at OceanFlow's work limit (5e10
+# operations, ~20 s on one idle core) and a step at KitePlant's 1e6
+# sub-steps (a few seconds); anything slower is a hang.
 HANG = float(os.environ.get("FUZZ_HANG", "30"))
 BATCH = 10.0  # seconds of sequences per subprocess
 MEMORY_GIB = 3.0
