@@ -121,6 +121,7 @@ pub fn build_field(p: &Params, resources: Option<&Path>) -> Result<Field, String
         .check_time(0.0)
         .map_err(|e| format!("profile.time_offset: {e}"))?;
     if let Some(s) = &p.turbulence {
+        turbulence::check_budget(s)?;
         let z = (0..s.grid.len()).map(|j| s.grid.node(j).1);
         let u_ref = Field::node_speeds(&field.profile, p.origin_depth, p.time_offset, z)?;
         field.turbulence = Some(turbulence::Turbulence::new(s, &u_ref)?);

@@ -82,10 +82,10 @@ pub struct TurbulenceParams {
     #[var(name = "z_max", unit = "m", default = 100.0)]
     pub z_max: f64,
     /// grid nodes along y
-    #[var(name = "ny", default = 31usize, min = 1, max = 100_000)]
+    #[var(name = "ny", default = 31usize, min = 1, max = turbulence::MAX_AXIS_NODES)]
     pub ny: usize,
     /// grid nodes along z
-    #[var(name = "nz", default = 11usize, min = 1, max = 100_000)]
+    #[var(name = "nz", default = 11usize, min = 1, max = turbulence::MAX_AXIS_NODES)]
     pub nz: usize,
     /// seed of the random phases (ChaCha20)
     #[var(name = "seed", default = 1)]

@@ -255,6 +255,10 @@ impl Model for KitePlant {
         Ok(())
     }
 
+    fn check_state(&self) -> Result<(), String> {
+        self.plant.as_ref().map_or(Ok(()), Plant::check_state)
+    }
+
     fn do_step(&mut self, ctx: &mut Context, _t: f64, h: f64) -> Result<(), StepFailure> {
         let u = self.inputs(ctx);
         let plant = self

@@ -127,6 +127,12 @@ impl Method {
     }
 }
 
+/// Smallest `solver.max_step`, s: 200 times below RK4's stable step of
+/// 2e-4 s (the stiffest setting), so every step that integrates correctly
+/// is allowed, and a 1 s communication step stays within
+/// [`crate::integrate::MAX_SUBSTEPS`] sub-steps.
+pub const MIN_MAX_STEP: f64 = 1e-6;
+
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Variables)]
 pub struct Solver {
     /// 0 = ROS2 (2nd-order Rosenbrock-W, implicit in the tether), 1 =
@@ -140,6 +146,7 @@ pub struct Solver {
         name = "solver.max_step",
         unit = "s",
         default = crate::DEFAULT_INTERNAL_STEP,
+        min = MIN_MAX_STEP,
         check = positive,
         description = "largest internal integration step"
     )]

@@ -95,6 +95,27 @@ impl Plant {
         }
     }
 
+    /// Check a plant decoded from an FMU state before it is used: valid
+    /// parameters, a state vector and Jacobian blocks of the size its
+    /// tether links need (the integrator indexes them by link), finite
+    /// values.
+    pub fn check_state(&self) -> Result<(), String> {
+        self.params.validate()?;
+        let size = self.layout().size();
+        if self.y.len() != size {
+            return Err(format!(
+                "the plant state has {} components; tether.links = {} needs {size}",
+                self.y.len(),
+                self.links()
+            ));
+        }
+        if let Some(i) = self.y.iter().position(|x| !x.is_finite()) {
+            return Err(format!("plant state component {i} is {}", self.y[i]));
+        }
+        self.jacobian.check(self.links())?;
+        self.stepper.check()
+    }
+
     pub fn links(&self) -> usize {
         self.params.tether.links
     }
@@ -186,6 +207,9 @@ impl Plant {
             jacobian: &mut self.jacobian,
         };
         let max_step = self.params.solver.max_step;
+        crate::integrate::bounded_substeps(h, max_step).map_err(|e| {
+            format!("{e}: use shorter communication steps or a larger solver.max_step")
+        })?;
         let done = self
             .stepper
             .advance::<I, _>(&mut equations, &mut self.y, h, max_step);

@@ -97,6 +97,25 @@ pub fn substeps(h: f64, max_step: f64) -> usize {
     ((h / max_step) * (1.0 - 1e-9)).ceil().max(1.0) as usize
 }
 
+/// Most sub-steps one communication step may take: a step must return in
+/// bounded time, and a sub-step of the plant costs 1-10 us (1 to 27 tether
+/// links), so this is at most a few seconds of CPU.
+pub const MAX_SUBSTEPS: f64 = 1e6;
+
+/// [`substeps`], or an error when `h / max_step` exceeds [`MAX_SUBSTEPS`]
+/// (checked in floating point, before the count could saturate to a loop
+/// that never ends).
+pub fn bounded_substeps(h: f64, max_step: f64) -> Result<usize, String> {
+    let ratio = h / max_step;
+    if ratio.is_nan() || ratio > MAX_SUBSTEPS {
+        return Err(format!(
+            "a communication step of {h:e} s needs {ratio:e} sub-steps of at most {max_step:e} s, \
+             more than the {MAX_SUBSTEPS:e} one step may take"
+        ));
+    }
+    Ok(substeps(h, max_step))
+}
+
 fn is_finite(y: &[f64]) -> bool {
     y.iter().fold(true, |ok, v| ok & v.is_finite())
 }
@@ -122,12 +141,20 @@ impl Stepper {
         h: f64,
         max_step: f64,
     ) -> Result<(), StepError> {
-        let n = substeps(h, max_step);
+        let n = bounded_substeps(h, max_step).map_err(StepError::Failed)?;
         let dt = h / n as f64;
         for _ in 0..n {
             self.checked_substep::<I, S>(sys, y, dt, 0)?;
         }
         Ok(())
+    }
+
+    /// Whether a decoded stepper can be used: its W bookkeeping is finite.
+    pub fn check(&self) -> Result<(), String> {
+        match self.step.is_finite() && self.age.is_finite() {
+            true => Ok(()),
+            false => Err("the integrator's W step or age is not finite".into()),
+        }
     }
 
     /// The state at the start of the last sub-step.
@@ -255,5 +282,15 @@ mod tests {
         }
         assert_eq!(super::substeps(0.0101, m), 4);
         assert_eq!(super::substeps(1e-4, m), 1);
+    }
+
+    #[test]
+    fn a_step_beyond_the_sub_step_budget_is_an_error_not_an_endless_loop() {
+        let m = crate::DEFAULT_INTERNAL_STEP;
+        assert_eq!(super::bounded_substeps(0.01, m), Ok(3));
+        for (h, max_step) in [(0.01, 1e-300), (1e9, m), (1e308, m), (f64::INFINITY, m)] {
+            let e = super::bounded_substeps(h, max_step).unwrap_err();
+            assert!(e.contains("sub-steps"), "{e}");
+        }
     }
 }

@@ -9,7 +9,10 @@ mod implicit_euler;
 mod rk4;
 mod ros2;
 
-pub use guard::{substeps, Divergence, StepError, Stepper, MAX_HALVINGS, W_REFRESH};
+pub use guard::{
+    bounded_substeps, substeps, Divergence, StepError, Stepper, MAX_HALVINGS, MAX_SUBSTEPS,
+    W_REFRESH,
+};
 pub use implicit_euler::ImplicitEuler;
 pub use rk4::Rk4;
 pub use ros2::Ros2;

@@ -80,6 +80,32 @@ impl Jacobian {
         }
     }
 
+    /// Whether a decoded Jacobian fits `n` links: the solves index its
+    /// blocks by link, so a changed FMU state must not reach them with
+    /// other lengths.
+    pub fn check(&self, n: usize) -> Result<(), String> {
+        let blocks = [
+            ("stiff", &self.stiff),
+            ("damp", &self.damp),
+            ("drag", &self.drag),
+            ("pivot_inv", &self.pivot_inv),
+            ("off", &self.off),
+            ("elim", &self.elim),
+        ];
+        for (name, b) in blocks {
+            if b.len() != n {
+                return Err(format!(
+                    "the plant's {name} blocks are {}; tether.links = {n} needs {n}",
+                    b.len()
+                ));
+            }
+        }
+        match self.node_mass.is_finite() && self.kite_mass.is_finite() {
+            true => Ok(()),
+            false => Err("the plant's iteration matrix masses are not finite".into()),
+        }
+    }
+
     /// The translational masses (`rigid_body::body_masses`).
     pub fn record_masses(&mut self, (node, kite): (f64, f64)) {
         (self.node_mass, self.kite_mass) = (node, kite);
