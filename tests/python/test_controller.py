@@ -4,6 +4,7 @@ spooling mode at once) and with bad input (an error status for NaN, the
 documented safe command for a zero tether or a kite behind the winch; never
 NaN commands)."""
 import math
+import shutil
 
 import numpy as np
 import pytest
@@ -61,8 +62,11 @@ class Slave:
         return self.s.getReal([self.vr[n] for n in names])
 
     def close(self):
-        self.s.terminate()
-        self.s.freeInstance()
+        try:
+            self.s.terminate()
+            self.s.freeInstance()
+        finally:
+            shutil.rmtree(self.dir, ignore_errors=True)
 
 
 def on_path(s):
@@ -132,6 +136,7 @@ def test_nan_input_is_an_error_not_nan(fmu):
             c.set(kite__vx=float("nan"))
     finally:
         c.s.freeInstance()
+        shutil.rmtree(c.dir, ignore_errors=True)
 
 
 def test_kite_behind_the_winch_gets_the_safe_command(fmu):

@@ -182,15 +182,25 @@ fn test(ws: &Workspace) -> Result<(), String> {
     rust.args(["test", "--workspace", "--release"]);
     run(rust)?;
     let py = venv_python(&ws.root)?;
+    // Every temporary file of the Python tests and what they start (fmpy's
+    // unpacked FMUs, kitesim's) goes under target/, emptied before and
+    // after, so that the tests leave nothing in the system's /tmp even
+    // where a library does not clean up after a failed call.
+    let tmp = ws.target.join("pytest-tmp");
+    let _ = std::fs::remove_dir_all(&tmp);
+    std::fs::create_dir_all(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
     let mut pytest = Command::new(py);
     pytest
         .current_dir(&ws.root)
+        .env("TMPDIR", &tmp)
         .env("KITE_FMU_DIR", ws.target.join("fmu"))
         .args(["-m", "pytest", "-q", "tests/python"])
         // pytest's own temporary folders under target/, emptied at each
         // run, so that the tests leave nothing in the system's /tmp.
         .arg(format!("--basetemp={}", ws.target.join("pytest").display()));
-    run(pytest)
+    let result = run(pytest);
+    let _ = std::fs::remove_dir_all(&tmp);
+    result
 }
 
 fn run_main(ws: &Workspace) -> Result<(), String> {
