@@ -160,7 +160,7 @@
       <Real unit="m/s" start="0.1"/>
     </ScalarVariable>
     <!-- 35 -->
-    <ScalarVariable name="vehicle.fluid_density" valueReference="34" description="water density of the allocation&apos;s surface model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.fluid_density" valueReference="34" description="water density (kite, buoyancy and tether)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" start="1000.0"/>
     </ScalarVariable>
     <!-- 36 -->
@@ -304,7 +304,7 @@
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- 71 -->
-    <ScalarVariable name="vehicle.surface_file" valueReference="70" description="lift/drag table of the four surfaces (CSV, format of data/kite/surfaces_avl.csv): a file name in the FMU&apos;s resources, or a path (the plant&apos;s rule for its parameter of this name)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.surface_file" valueReference="70" description="lift/drag table of the four surfaces (CSV, format of data/kite/surfaces_avl.csv): a file name in the FMU&apos;s resources, or a path" causality="parameter" variability="fixed" initial="exact">
       <String start="surfaces_avl.csv"/>
     </ScalarVariable>
     <!-- 72 -->

@@ -297,7 +297,7 @@
       <Integer start="0" min="0" max="2"/>
     </ScalarVariable>
     <!-- 68 -->
-    <ScalarVariable name="vehicle.surface_file" valueReference="67" description="surface coefficient table: a file name in the FMU&apos;s resources, or a path" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.surface_file" valueReference="67" description="lift/drag table of the four surfaces (CSV, format of data/kite/surfaces_avl.csv): a file name in the FMU&apos;s resources, or a path" causality="parameter" variability="fixed" initial="exact">
       <String start="surfaces_avl.csv"/>
     </ScalarVariable>
     <!-- 69 -->

@@ -1,4 +1,4 @@
-//! `#[derive(Variables)]`: an FMU's parameters declared once, as a plain
+//! `#[derive(Variables)]`: an FMU's parameters, inputs or outputs declared once, as a
 //! struct (re-exported as `fmi_export::Variables`; the traits it implements
 //! are in `fmi_export::params`).
 //!
@@ -16,21 +16,29 @@
 //! ```
 //!
 //! A field is a scalar (`f64`, `i32`, `usize`, `bool`, `String`, an
-//! `fmi_export::params::IntEnum`), a nested struct that derives `Variables`
-//! (`nested`, its names under `prefix`), or an array of them named by a list
-//! (`names`: element `i` is under `prefix.names[i]`, and `{label}` in its
-//! descriptions reads `names[i]`). The field's doc comment is the
-//! description unless `description = ".."` is given. Scalar keys: `name`
-//! (under the enclosing prefix), `unit`, `default`, `min`, `max`, `tunable`,
-//! `check` (a `fn(T) -> Result<(), String>`; its error `why` becomes
-//! `"<full name> = <value>: <why>"`). Struct key: `#[vars(validate = path)]`, a
-//! `fn(&Self, &Scope) -> Result<(), String>` for what a range cannot say,
-//! and `#[vars(custom_default)]` when the struct writes its own `Default`.
+//! `fmi_export::params::IntEnum`), an array of scalars named by a list
+//! (`names`; `{label}` in the description reads `labels[i]`, else the
+//! name), a nested struct that derives `Variables` (`nested`, its names
+//! under `prefix`), an array of them named by a list (`nested, names`:
+//! element `i` is under `prefix.names[i]`, and `{label}` in its descriptions
+//! reads `names[i]`) or an indexed array (`nested, indexed`: element `i` is
+//! under `prefix[i]`, from 1, and `{i}` in its descriptions reads `i`). The
+//! field's doc comment is the description unless `description = ".."` is
+//! given. Scalar keys: `name` (under the enclosing prefix), `unit`,
+//! `default`, `min`, `max`, `tunable`, `check` (a `fn(T) -> Result<(),
+//! String>`; its error `why` becomes `"<full name> = <value>: <why>"`), or
+//! `like = Other.field` (the variable `Other` declares in that field: same
+//! name, unit, range and description). Struct key: `#[vars(validate =
+//! path)]`, a `fn(&Self, &Scope) -> Result<(), String>` for what a range
+//! cannot say, and `#[vars(custom_default)]` when the struct writes its own
+//! `Default`. Whether the fields are parameters, inputs or outputs is the
+//! declaring `fmi_export::Block`'s choice.
 //!
 //! Generated: `Default` (from `default`, else the type's default), the
-//! `fmi_export::params::Variables` impl (declaration, read and checks, all
-//! in field order) and a `pub const FIELD: &str` with each scalar's name
-//! relative to the prefix, for the messages of `validate`.
+//! `fmi_export::params::Variables` impl (declaration, read, write and
+//! checks, all in field order), and for each scalar a `pub const FIELD:
+//! &str` with its name relative to the prefix, for the messages of
+//! `validate`, and the hidden `__var_field()` that `like` reads.
 
 use proc_macro::TokenStream;
 use proc_macro2::TokenStream as Tokens;
@@ -60,6 +68,9 @@ struct FieldSpec {
     prefix: Option<LitStr>,
     label: Option<LitStr>,
     names: Option<Expr>,
+    labels: Option<Expr>,
+    indexed: bool,
+    like: Option<syn::ExprField>,
     description: Option<LitStr>,
 }
 
@@ -82,6 +93,9 @@ fn field_spec(f: &syn::Field) -> syn::Result<FieldSpec> {
                 "prefix" => s.prefix = Some(m.value()?.parse()?),
                 "label" => s.label = Some(m.value()?.parse()?),
                 "names" => s.names = Some(m.value()?.parse()?),
+                "labels" => s.labels = Some(m.value()?.parse()?),
+                "like" => s.like = Some(m.value()?.parse()?),
+                "indexed" => s.indexed = true,
                 "description" => s.description = Some(m.value()?.parse()?),
                 "tunable" => s.tunable = true,
                 "nested" => s.nested = true,
@@ -138,6 +152,212 @@ fn struct_spec(input: &DeriveInput) -> syn::Result<StructSpec> {
     Ok(s)
 }
 
+/// The generated code of one field, by generated function.
+#[derive(Default)]
+struct Parts {
+    declare: Vec<Tokens>,
+    read: Vec<Tokens>,
+    check: Vec<Tokens>,
+    write: Vec<Tokens>,
+    items: Vec<Tokens>,
+}
+
+fn root() -> Tokens {
+    quote!(::fmi_export::params)
+}
+
+/// A nested struct, an array of them named by `names`, or an `indexed`
+/// array (element `i` under `prefix[i]`, from 1).
+fn nested(p: &mut Parts, fid: &syn::Ident, ty: &syn::Type, s: &FieldSpec) {
+    let root = root();
+    let prefix = s.prefix.as_ref().map(|p| p.value()).unwrap_or_default();
+    let label = match &s.label {
+        Some(l) => quote!(#l),
+        None => quote!(scope.label()),
+    };
+    let (iter, iter_mut, sub) = if let Some(names) = &s.names {
+        (
+            quote!(self.#fid.iter().zip(#names)),
+            quote!(#fid.iter_mut().zip(#names)),
+            quote!(scope.nested(#prefix, n, n)),
+        )
+    } else if s.indexed {
+        (
+            quote!(self.#fid.iter().zip(1usize..)),
+            quote!(#fid.iter_mut().zip(1usize..)),
+            quote!(scope.indexed(#prefix, n, #label)),
+        )
+    } else {
+        let sub = quote!(scope.nested(#prefix, "", #label));
+        p.declare
+            .push(quote!(#root::Variables::declare_in(&self.#fid, d, &#sub);));
+        p.read
+            .push(quote!(let #fid = #root::Variables::read_in(c, &#sub)?;));
+        p.check
+            .push(quote!(#root::Variables::check_in(&self.#fid, &#sub)?;));
+        p.write
+            .push(quote!(#root::Variables::write_in(&self.#fid, w);));
+        return;
+    };
+    p.declare.push(quote! {
+        for (x, n) in #iter { #root::Variables::declare_in(x, d, &#sub); }
+    });
+    p.read.push(quote! {
+        let mut #fid: #ty = ::core::array::from_fn(|_| ::core::default::Default::default());
+        for (x, n) in #iter_mut { *x = #root::Variables::read_in(c, &#sub)?; }
+    });
+    p.check.push(quote! {
+        for (x, n) in #iter { #root::Variables::check_in(x, &#sub)?; }
+    });
+    p.write.push(quote! {
+        for x in self.#fid.iter() { #root::Variables::write_in(x, w); }
+    });
+}
+
+/// What a scalar's declaration says: name, description, unit, range and
+/// tunability, as expressions (a `like` field reads another's).
+struct ScalarInfo {
+    name: Tokens,
+    desc: Tokens,
+    unit: Tokens,
+    min: Tokens,
+    max: Tokens,
+    tunable: Tokens,
+}
+
+fn scalar_info(f: &syn::Field, s: &FieldSpec) -> syn::Result<ScalarInfo> {
+    if let Some(like) = &s.like {
+        let base = &like.base;
+        let syn::Member::Named(member) = &like.member else {
+            return Err(syn::Error::new_spanned(like, "like = Struct.field"));
+        };
+        let info = format_ident!("__var_{}", member);
+        let v = quote!(#base::#info());
+        return Ok(ScalarInfo {
+            name: quote!(#v.name),
+            desc: quote!(#v.description),
+            unit: quote!(#v.unit),
+            min: quote!(#v.min),
+            max: quote!(#v.max),
+            tunable: quote!(#v.tunable),
+        });
+    }
+    let name = match (&s.name, &s.names) {
+        (Some(n), _) => n.value(),
+        // An array: its elements' names are `names`.
+        (None, Some(_)) => String::new(),
+        (None, None) => {
+            return Err(syn::Error::new_spanned(
+                f,
+                "a scalar field needs #[var(name = \"..\")], `names`, `like` or `nested`",
+            ))
+        }
+    };
+    let desc = match &s.description {
+        Some(d) => d.value(),
+        None => doc_text(&f.attrs),
+    };
+    let unit = s.unit.as_ref().map(|u| u.value()).unwrap_or_default();
+    let opt = |e: &Option<Expr>| match e {
+        Some(e) => quote!(::core::option::Option::Some((#e) as f64)),
+        None => quote!(::core::option::Option::None),
+    };
+    let tunable = s.tunable;
+    Ok(ScalarInfo {
+        name: quote!(#name),
+        desc: quote!(#desc),
+        unit: quote!(#unit),
+        min: opt(&s.min),
+        max: opt(&s.max),
+        tunable: quote!(#tunable),
+    })
+}
+
+/// One scalar variable, or an array of them named by `names` (`{label}`
+/// in the description reads `labels[i]`, else the name).
+fn scalar(p: &mut Parts, f: &syn::Field, fid: &syn::Ident, s: &FieldSpec) -> syn::Result<()> {
+    let root = root();
+    let ty = &f.ty;
+    let ScalarInfo {
+        name,
+        desc,
+        unit,
+        min,
+        max,
+        tunable,
+    } = scalar_info(f, s)?;
+    let declare_one = |x: Tokens, name: Tokens, desc: Tokens| {
+        quote! {
+            if scope.declares(#root::kind_of(#x)) {
+                let name = scope.name(#name);
+                let description = scope.describe(#desc);
+                #root::Scalar::declare(#x, d, &#root::Spec {
+                    name: &name,
+                    description: &description,
+                    unit: #unit,
+                    min: #min,
+                    max: #max,
+                    tunable: #tunable,
+                    causality: scope.causality(),
+                });
+            }
+        }
+    };
+    let check_one = |x: Tokens, name: Tokens| match &s.check {
+        Some(chk) => quote! {
+            if let ::core::result::Result::Err(why) = #chk(::core::clone::Clone::clone(#x)) {
+                return ::core::result::Result::Err(::std::format!(
+                    "{} = {}: {}", scope.name(#name), #x, why
+                ));
+            }
+        },
+        None => quote!(),
+    };
+    if let Some(names) = &s.names {
+        let label = match &s.labels {
+            Some(l) => quote!((#l)[i]),
+            None => quote!(n),
+        };
+        let one = declare_one(
+            quote!(x),
+            quote!(n),
+            quote!(&::std::string::String::from(#desc).replace("{label}", #label)),
+        );
+        let chk = check_one(quote!(x), quote!(n));
+        p.declare.push(quote! {
+            for (i, (x, n)) in self.#fid.iter().zip(#names).enumerate() { let _ = i; #one }
+        });
+        p.read.push(quote! {
+            let mut #fid: #ty = ::core::array::from_fn(|_| ::core::default::Default::default());
+            for (x, n) in #fid.iter_mut().zip(#names) { *x = #root::Scalar::read(c, scope, n)?; }
+        });
+        p.check
+            .push(quote!(for (x, n) in self.#fid.iter().zip(#names) { #chk }));
+        p.write
+            .push(quote!(for x in self.#fid.iter() { #root::Scalar::write(x, w); }));
+        return Ok(());
+    }
+    p.declare
+        .push(declare_one(quote!(&self.#fid), name.clone(), desc.clone()));
+    p.read
+        .push(quote!(let #fid = <#ty as #root::Scalar>::read(c, scope, #name)?;));
+    p.check.push(check_one(quote!(&self.#fid), name.clone()));
+    p.write.push(quote!(#root::Scalar::write(&self.#fid, w);));
+    if s.like.is_none() {
+        let cname = format_ident!("{}", fid.to_string().to_uppercase());
+        let info = format_ident!("__var_{}", fid);
+        p.items.push(quote! {
+            #[doc = concat!("Name of `", stringify!(#fid), "` under the enclosing prefix.")]
+            pub const #cname: &'static str = #name;
+            #[doc(hidden)]
+            pub fn #info() -> #root::VarInfo {
+                #root::VarInfo { name: #name, description: #desc, unit: #unit, min: #min, max: #max, tunable: #tunable }
+            }
+        });
+    }
+    Ok(())
+}
+
 fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
     let ident = &input.ident;
     let Data::Struct(data) = &input.data else {
@@ -150,104 +370,33 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
         ));
     };
     let st = struct_spec(input)?;
-    let root = quote!(::fmi_export::params);
-    let (mut declare, mut read, mut check, mut defaults, mut consts, mut idents) =
-        (vec![], vec![], vec![], vec![], vec![], vec![]);
+    let root = root();
+    let mut p = Parts::default();
+    let (mut defaults, mut idents) = (vec![], vec![]);
     for f in &fields.named {
         let fid = f.ident.clone().expect("named field");
-        let ty = &f.ty;
         let s = field_spec(f)?;
         idents.push(fid.clone());
-        defaults.push(match &s.default {
-            Some(e) => quote!(#fid: ::core::convert::Into::into(#e)),
-            None => quote!(#fid: ::core::default::Default::default()),
+        defaults.push(match (&s.default, &s.like) {
+            (Some(e), _) => quote!(#fid: ::core::convert::Into::into(#e)),
+            (None, Some(like)) => {
+                let (base, member) = (&like.base, &like.member);
+                quote!(#fid: <#base as ::core::default::Default>::default().#member)
+            }
+            // An array of any length (`Default` stops at 32 elements).
+            (None, None) if s.indexed || s.names.is_some() => {
+                quote!(#fid: ::core::array::from_fn(|_| ::core::default::Default::default()))
+            }
+            (None, None) => quote!(#fid: ::core::default::Default::default()),
         });
         if s.nested {
-            let prefix = s.prefix.as_ref().map(|p| p.value()).unwrap_or_default();
-            if let Some(names) = &s.names {
-                declare.push(quote! {
-                    for (x, n) in self.#fid.iter().zip(#names) {
-                        #root::Variables::declare_in(x, d, &scope.nested(#prefix, n, n));
-                    }
-                });
-                read.push(quote! {
-                    let mut #fid: #ty = ::core::default::Default::default();
-                    for (x, n) in #fid.iter_mut().zip(#names) {
-                        *x = #root::Variables::read_in(c, &scope.nested(#prefix, n, n))?;
-                    }
-                });
-                check.push(quote! {
-                    for (x, n) in self.#fid.iter().zip(#names) {
-                        #root::Variables::check_in(x, &scope.nested(#prefix, n, n))?;
-                    }
-                });
-            } else {
-                let label = match &s.label {
-                    Some(l) => quote!(#l),
-                    None => quote!(scope.label()),
-                };
-                declare.push(quote! {
-                    #root::Variables::declare_in(&self.#fid, d, &scope.nested(#prefix, "", #label));
-                });
-                read.push(quote! {
-                    let #fid = #root::Variables::read_in(c, &scope.nested(#prefix, "", #label))?;
-                });
-                check.push(quote! {
-                    #root::Variables::check_in(&self.#fid, &scope.nested(#prefix, "", #label))?;
-                });
-            }
-            continue;
-        }
-        let Some(name) = &s.name else {
-            return Err(syn::Error::new_spanned(
-                &fid,
-                "a scalar field needs #[var(name = \"..\")] (or `nested`)",
-            ));
-        };
-        let desc = match &s.description {
-            Some(d) => d.value(),
-            None => doc_text(&f.attrs),
-        };
-        let unit = s.unit.as_ref().map(|u| u.value()).unwrap_or_default();
-        let opt = |e: &Option<Expr>| match e {
-            Some(e) => quote!(::core::option::Option::Some((#e) as f64)),
-            None => quote!(::core::option::Option::None),
-        };
-        let (min, max, tunable) = (opt(&s.min), opt(&s.max), s.tunable);
-        let cname = format_ident!("{}", fid.to_string().to_uppercase());
-        consts.push(quote! {
-            #[doc = concat!("Name of `", stringify!(#fid), "` under the enclosing prefix.")]
-            pub const #cname: &'static str = #name;
-        });
-        declare.push(quote! {
-            if scope.declares(<#ty as #root::Scalar>::KIND) {
-                let name = scope.name(#name);
-                let description = scope.describe(#desc);
-                #root::Scalar::declare(&self.#fid, d, &#root::Spec {
-                    name: &name,
-                    description: &description,
-                    unit: #unit,
-                    min: #min,
-                    max: #max,
-                    tunable: #tunable,
-                });
-            }
-        });
-        read.push(quote! {
-            let #fid = <#ty as #root::Scalar>::read(c, scope, #name)?;
-        });
-        if let Some(chk) = &s.check {
-            check.push(quote! {
-                if let ::core::result::Result::Err(why) = #chk(::core::clone::Clone::clone(&self.#fid)) {
-                    return ::core::result::Result::Err(::std::format!(
-                        "{} = {}: {}", scope.name(#name), self.#fid, why
-                    ));
-                }
-            });
+            nested(&mut p, &fid, &f.ty, &s);
+        } else {
+            scalar(&mut p, f, &fid, &s)?;
         }
     }
     if let Some(v) = &st.validate {
-        check.push(quote!(#v(self, scope)?;));
+        p.check.push(quote!(#v(self, scope)?;));
     }
     let default_impl = if st.custom_default {
         quote!()
@@ -260,10 +409,28 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
             }
         }
     };
+    let Parts {
+        declare,
+        read,
+        check,
+        write,
+        items,
+    } = p;
+    // Each field's read in a block of its own, so that a field called `c`
+    // or `scope` (bound as a local by the reads before) shadows nothing.
+    let read = read.iter().zip(&idents).map(|(r, fid)| {
+        quote! {
+            let #fid = {
+                let (c, scope) = (&mut *__cursor, __scope);
+                #r
+                #fid
+            };
+        }
+    });
     Ok(quote! {
         #default_impl
         impl #ident {
-            #(#consts)*
+            #(#items)*
         }
         #[automatically_derived]
         #[allow(clippy::unnecessary_cast)]
@@ -272,8 +439,8 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
                 #(#declare)*
             }
             fn read_in(
-                c: &mut #root::Cursor<'_>,
-                scope: &#root::Scope<'_>,
+                __cursor: &mut #root::Cursor<'_>,
+                __scope: &#root::Scope<'_>,
             ) -> ::core::result::Result<Self, ::std::string::String> {
                 #(#read)*
                 ::core::result::Result::Ok(#ident { #(#idents),* })
@@ -281,6 +448,9 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
             fn check_in(&self, scope: &#root::Scope<'_>) -> ::core::result::Result<(), ::std::string::String> {
                 #(#check)*
                 ::core::result::Result::Ok(())
+            }
+            fn write_in(&self, w: &mut #root::Writer<'_>) {
+                #(#write)*
             }
         }
     })

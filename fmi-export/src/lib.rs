@@ -30,6 +30,7 @@ pub mod xml;
 
 pub use logging::Category;
 pub use params::{Block, Variables};
+pub use state::{edit_payload, payload};
 pub use vars::Kind;
 pub use vars::{Bool, Declarations, Int, Real, Str, Values, VarRef};
 
@@ -174,7 +175,8 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// Check the invariants of a model decoded from a serialized FMU state
     /// (lengths, finiteness) before it is used: its bytes may have been
     /// changed and re-checksummed. The layer has already checked the
-    /// variable handles and values. An `Err` rejects the state.
+    /// storage shape and the parameter and input values. An `Err` rejects
+    /// the state.
     fn check_state(&self) -> Result<(), String> {
         Ok(())
     }

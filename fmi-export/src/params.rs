@@ -1,51 +1,97 @@
-//! Parameter structs: each parameter written once, as a field of a plain
+//! Variable structs: each variable written once, as a field of a plain
 //! struct with `#[derive(Variables)]` (see `fmi_export_derive`), and the
-//! declaration, the start value, the typed read and the checks all come
-//! from that field.
+//! declaration, the start value, the typed read and write and the checks
+//! all come from that field.
 //!
-//! A model declares a struct with [`Block::declare`] in [`crate::Model::new`]
-//! and reads it back, checked, with [`Block::read`]. The block is two
-//! counters: a struct's variables are declared in one go, so its values sit
-//! in consecutive slots of each base type, and the read walks the fields in
-//! the order the declaration did. A block costs nothing to keep, holds no
-//! handle per variable, and is the same for every instance of a model.
+//! A model declares a struct in [`crate::Model::new`] as parameters
+//! ([`Block::declare`]), inputs ([`Block::inputs`]) or outputs
+//! ([`Block::outputs`]), reads it back, checked, with [`Block::read`] and
+//! writes outputs with [`Block::write`]. The block is two counters: a
+//! struct's variables are declared in one go, so its values sit in
+//! consecutive slots of each base type (and take consecutive value
+//! references), and a read or write walks the fields in the order the
+//! declaration did. A block costs nothing to keep, holds no handle per
+//! variable, and is the same for every instance of a model.
 
-use crate::vars::{Declarations, Kind, Values};
+use crate::vars::{Causality, Declarations, Kind, Values};
 use std::marker::PhantomData;
+use std::ops::Range;
 
 pub use fmi_export_derive::Variables;
 
 /// Where a struct's variables sit: the prefix of their names, the text of
-/// `{label}` in their descriptions, and which base type is being declared.
-/// A chain of borrowed parts, so that reading a block allocates nothing
-/// (the full name is built only for a declaration or a message).
-#[derive(Clone, Copy, Debug, Default)]
+/// `{label}` (and the index `{i}`) in their descriptions, their causality
+/// and which base type is being declared. A chain of borrowed parts, so
+/// that reading a block allocates nothing (the full name is built only for
+/// a declaration or a message).
+#[derive(Clone, Copy, Debug)]
 pub struct Scope<'a> {
     parent: Option<&'a Scope<'a>>,
     prefix: &'a str,
     element: &'a str,
+    /// Element `i` of an indexed array: named `prefix[i]`.
+    index: Option<usize>,
     label: &'a str,
+    causality: Causality,
     only: Option<Kind>,
 }
 
+impl Default for Scope<'_> {
+    fn default() -> Self {
+        Scope::of(Causality::Parameter, None)
+    }
+}
+
 impl<'a> Scope<'a> {
+    fn of(causality: Causality, only: Option<Kind>) -> Self {
+        Scope {
+            parent: None,
+            prefix: "",
+            element: "",
+            index: None,
+            label: "",
+            causality,
+            only,
+        }
+    }
     /// The full name of `name` under this scope's prefix.
     pub fn name(&self, name: &str) -> String {
-        let mut parts = vec![name];
+        let mut parts = vec![name.to_string()];
         let mut s = Some(self);
         while let Some(x) = s {
-            parts.extend([x.element, x.prefix]);
+            match x.index {
+                Some(i) => parts.push(format!("{}[{i}]", x.prefix)),
+                None => parts.extend([x.element.to_string(), x.prefix.to_string()]),
+            }
             s = x.parent;
         }
-        let parts: Vec<&str> = parts.into_iter().rev().filter(|p| !p.is_empty()).collect();
+        let parts: Vec<String> = parts.into_iter().rev().filter(|p| !p.is_empty()).collect();
         parts.join(".")
     }
-    /// `text` with `{label}` replaced.
+    /// `text` with `{label}` and `{i}` (the nearest array index) replaced.
     pub fn describe(&self, text: &str) -> String {
-        text.replace("{label}", self.label)
+        let text = text.replace("{label}", self.label);
+        match self.nearest_index() {
+            Some(i) => text.replace("{i}", &i.to_string()),
+            None => text,
+        }
+    }
+    fn nearest_index(&self) -> Option<usize> {
+        let mut s = Some(self);
+        while let Some(x) = s {
+            if x.index.is_some() {
+                return x.index;
+            }
+            s = x.parent;
+        }
+        None
     }
     pub fn label(&self) -> &'a str {
         self.label
+    }
+    /// The causality of the variables declared in this scope.
+    pub fn causality(&self) -> Causality {
+        self.causality
     }
     /// A nested struct's scope: under `prefix.element`, with `label`.
     pub fn nested<'b>(&'b self, prefix: &'b str, element: &'b str, label: &'b str) -> Scope<'b> {
@@ -53,8 +99,17 @@ impl<'a> Scope<'a> {
             parent: Some(self),
             prefix,
             element,
+            index: None,
             label,
-            only: self.only,
+            ..*self
+        }
+    }
+    /// Element `index` of an indexed array of structs: under
+    /// `prefix[index]`, with `label` (whose `{i}` reads `index`).
+    pub fn indexed<'b>(&'b self, prefix: &'b str, index: usize, label: &'b str) -> Scope<'b> {
+        Scope {
+            index: Some(index),
+            ..self.nested(prefix, "", label)
         }
     }
     /// Does this pass declare variables of base type `kind`?
@@ -75,24 +130,30 @@ pub struct Spec<'a> {
     pub min: Option<f64>,
     pub max: Option<f64>,
     pub tunable: bool,
+    /// Parameter, input (`self` is the start) or output (no start).
+    pub causality: Causality,
 }
 
 /// A field type that is one FMI variable.
 pub trait Scalar: Sized {
     const KIND: Kind;
-    /// Declare a parameter with `self` as its start value.
+    /// Declare the variable, `self` holding its start value.
     fn declare(&self, d: &mut Declarations, spec: &Spec);
     /// The next value of this base type; `scope` and `name` for the
     /// message when the value does not fit the type.
     fn read(c: &mut Cursor, scope: &Scope, name: &str) -> Result<Self, String>;
+    /// Write `self` as the next value of this base type.
+    fn write(&self, w: &mut Writer);
 }
 
-/// A struct of parameters (implemented by `#[derive(Variables)]`).
+/// A struct of variables (implemented by `#[derive(Variables)]`).
 pub trait Variables: Sized {
     /// Declare every variable in field order, `self` holding the starts.
     fn declare_in(&self, d: &mut Declarations, scope: &Scope);
     /// Read the values back in the same order.
     fn read_in(c: &mut Cursor, scope: &Scope) -> Result<Self, String>;
+    /// Write the values in the same order.
+    fn write_in(&self, w: &mut Writer);
     /// The field checks and the struct's `validate`, nested ones included.
     fn check_in(&self, scope: &Scope) -> Result<(), String>;
 }
@@ -135,21 +196,59 @@ impl Cursor<'_> {
     }
 }
 
+/// Writes a block's values in declaration order.
+pub struct Writer<'a> {
+    v: &'a mut Values,
+    next: [u32; 4],
+}
+
+impl Writer<'_> {
+    fn take(&mut self, kind: Kind) -> u32 {
+        let s = self.next[kind as usize];
+        self.next[kind as usize] += 1;
+        s
+    }
+    pub fn real(&mut self, x: f64) {
+        let s = self.take(Kind::Real);
+        self.v.set_real_slot(s, x)
+    }
+    pub fn integer(&mut self, x: i32) {
+        let s = self.take(Kind::Integer);
+        self.v.set_int_slot(s, x)
+    }
+    pub fn boolean(&mut self, x: bool) {
+        let s = self.take(Kind::Boolean);
+        self.v.set_bool_slot(s, x)
+    }
+    pub fn string(&mut self, x: &str) {
+        let s = self.take(Kind::String);
+        self.v.set_string_slot(s, x.to_string())
+    }
+}
+
 /// Where the variables of one `T` were declared.
 pub struct Block<T> {
     start: [u32; 4],
+    /// Their value references (declared in one go: consecutive).
+    vrs: Range<u32>,
+    /// The prefix of their names.
+    prefix: &'static str,
     _t: PhantomData<fn() -> T>,
 }
 
 impl<T> Clone for Block<T> {
     fn clone(&self) -> Self {
-        *self
+        Block {
+            start: self.start,
+            vrs: self.vrs.clone(),
+            prefix: self.prefix,
+            _t: PhantomData,
+        }
     }
 }
-impl<T> Copy for Block<T> {}
 impl<T> std::fmt::Debug for Block<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Block {:?}", self.start)
+        write!(f, "Block {:?} {:?}", self.start, self.vrs)
     }
 }
 
@@ -160,32 +259,68 @@ impl<T: Variables + Default> Block<T> {
     }
     /// Declare `T`'s fields with the starts `defaults`.
     pub fn declare_with(d: &mut Declarations, defaults: &T) -> Self {
-        Self::declare_only(d, defaults, None)
+        Self::declare_as(d, defaults, Causality::Parameter, "")
+    }
+    /// Declare `T`'s fields as parameters named `prefix.<name>`.
+    pub fn declare_under(d: &mut Declarations, prefix: &'static str) -> Self {
+        Self::declare_as(d, &T::default(), Causality::Parameter, prefix)
+    }
+    /// Declare `T`'s fields as inputs, `T::default()` their starts.
+    pub fn inputs(d: &mut Declarations) -> Self {
+        Self::declare_as(d, &T::default(), Causality::Input, "")
+    }
+    /// Declare `T`'s fields as outputs that depend directly on the inputs
+    /// `depends_on` (value references; see
+    /// [`Declarations::set_dependencies`] for one output's own).
+    pub fn outputs(d: &mut Declarations, depends_on: &[u32]) -> Self {
+        let b = Self::declare_as(d, &T::default(), Causality::Output, "");
+        for vr in b.vrs() {
+            d.set_dependencies(vr, depends_on);
+        }
+        b
     }
     /// Declare all Reals first, then Integers, Booleans and Strings (each
     /// in field order), for interfaces ordered that way.
     pub fn declare_by_kind(d: &mut Declarations) -> Self {
         let defaults = T::default();
-        let start = d.counts();
+        let (start, vr0) = (d.counts(), d.variables().len() as u32);
         for k in [Kind::Real, Kind::Integer, Kind::Boolean, Kind::String] {
-            Self::declare_only(d, &defaults, Some(k));
+            defaults.declare_in(d, &Scope::of(Causality::Parameter, Some(k)));
         }
+        Self::at(start, vr0, d, "")
+    }
+    fn declare_as(
+        d: &mut Declarations,
+        defaults: &T,
+        causality: Causality,
+        prefix: &'static str,
+    ) -> Self {
+        let (start, vr0) = (d.counts(), d.variables().len() as u32);
+        let scope = Scope {
+            prefix,
+            ..Scope::of(causality, None)
+        };
+        defaults.declare_in(d, &scope);
+        Self::at(start, vr0, d, prefix)
+    }
+    fn at(start: [u32; 4], vr0: u32, d: &Declarations, prefix: &'static str) -> Self {
         Block {
             start,
+            vrs: vr0..d.variables().len() as u32,
+            prefix,
             _t: PhantomData,
         }
     }
-    fn declare_only(d: &mut Declarations, defaults: &T, only: Option<Kind>) -> Self {
-        let start = d.counts();
-        let scope = Scope {
-            only,
-            ..Scope::default()
-        };
-        defaults.declare_in(d, &scope);
-        Block {
-            start,
-            _t: PhantomData,
-        }
+    /// The value references of the block's variables.
+    pub fn vrs(&self) -> Range<u32> {
+        self.vrs.clone()
+    }
+    /// Write `t` as the block's values (outputs).
+    pub fn write(&self, v: &mut Values, t: &T) {
+        t.write_in(&mut Writer {
+            v,
+            next: self.start,
+        });
     }
     /// The values of the block, checked.
     pub fn read(&self, v: &Values) -> Result<T, String> {
@@ -193,7 +328,10 @@ impl<T: Variables + Default> Block<T> {
             v,
             next: self.start,
         };
-        let scope = Scope::default();
+        let scope = Scope {
+            prefix: self.prefix,
+            ..Scope::default()
+        };
         let t = T::read_in(&mut c, &scope)?;
         t.check_in(&scope)?;
         Ok(t)
@@ -207,41 +345,57 @@ pub fn declarations_of<T: Variables + Default>() -> Declarations {
     d
 }
 
-fn set_unit_range<'a>(b: crate::vars::RealBuilder<'a>, s: &Spec) -> crate::vars::RealBuilder<'a> {
-    let mut b = b;
-    if !s.unit.is_empty() {
-        b = b.unit(s.unit);
-    }
-    if let Some(m) = s.min {
-        b = b.min(m);
-    }
-    if let Some(m) = s.max {
-        b = b.max(m);
-    }
-    b
+/// The builder `b` made a parameter (tunable if asked), an input (both
+/// with the start `start`) or an output, as the scope says.
+macro_rules! with_causality {
+    ($b:expr, $s:expr, $start:expr) => {
+        match $s.causality {
+            Causality::Input => $b.input($start),
+            Causality::Output => $b.output(),
+            _ => {
+                let b = $b.parameter($start);
+                if $s.tunable {
+                    b.tunable()
+                } else {
+                    b
+                }
+            }
+        }
+    };
 }
 
 impl Scalar for f64 {
     const KIND: Kind = Kind::Real;
     fn declare(&self, d: &mut Declarations, s: &Spec) {
-        let b = d.real(s.name).parameter(*self).description(s.description);
-        let b = set_unit_range(b, s);
-        if s.tunable { b.tunable() } else { b }.build();
+        let mut b = with_causality!(d.real(s.name), s, *self).description(s.description);
+        if !s.unit.is_empty() {
+            b = b.unit(s.unit);
+        }
+        if let Some(m) = s.min {
+            b = b.min(m);
+        }
+        if let Some(m) = s.max {
+            b = b.max(m);
+        }
+        b.build();
     }
     fn read(c: &mut Cursor, _: &Scope, _: &str) -> Result<Self, String> {
         Ok(c.real())
     }
+    fn write(&self, w: &mut Writer) {
+        w.real(*self)
+    }
 }
 
 fn declare_int(v: i32, d: &mut Declarations, s: &Spec) {
-    let mut b = d.integer(s.name).parameter(v).description(s.description);
+    let mut b = with_causality!(d.integer(s.name), s, v).description(s.description);
     if let Some(m) = s.min {
         b = b.min(m as i32);
     }
     if let Some(m) = s.max {
         b = b.max(m as i32);
     }
-    if s.tunable { b.tunable() } else { b }.build();
+    b.build();
 }
 
 impl Scalar for i32 {
@@ -251,6 +405,9 @@ impl Scalar for i32 {
     }
     fn read(c: &mut Cursor, _: &Scope, _: &str) -> Result<Self, String> {
         Ok(c.integer())
+    }
+    fn write(&self, w: &mut Writer) {
+        w.integer(*self)
     }
 }
 
@@ -264,6 +421,9 @@ impl Scalar for usize {
         let v = c.integer();
         usize::try_from(v).map_err(|_| format!("{} = {v} must be positive", scope.name(name)))
     }
+    fn write(&self, w: &mut Writer) {
+        w.integer(i32::try_from(*self).unwrap_or(i32::MAX))
+    }
 }
 
 impl<E: IntEnum> Scalar for E {
@@ -275,29 +435,53 @@ impl<E: IntEnum> Scalar for E {
         let v = c.integer();
         E::from_code(v).ok_or_else(|| format!("{} = {v}: must be {}", scope.name(name), E::codes()))
     }
+    fn write(&self, w: &mut Writer) {
+        w.integer(self.code())
+    }
 }
 
 impl Scalar for bool {
     const KIND: Kind = Kind::Boolean;
     fn declare(&self, d: &mut Declarations, s: &Spec) {
-        let b = d
-            .boolean(s.name)
-            .parameter(*self)
-            .description(s.description);
-        if s.tunable { b.tunable() } else { b }.build();
+        with_causality!(d.boolean(s.name), s, *self)
+            .description(s.description)
+            .build();
     }
     fn read(c: &mut Cursor, _: &Scope, _: &str) -> Result<Self, String> {
         Ok(c.boolean())
+    }
+    fn write(&self, w: &mut Writer) {
+        w.boolean(*self)
     }
 }
 
 impl Scalar for String {
     const KIND: Kind = Kind::String;
     fn declare(&self, d: &mut Declarations, s: &Spec) {
-        let b = d.string(s.name).parameter(self).description(s.description);
-        if s.tunable { b.tunable() } else { b }.build();
+        with_causality!(d.string(s.name), s, self)
+            .description(s.description)
+            .build();
     }
     fn read(c: &mut Cursor, _: &Scope, _: &str) -> Result<Self, String> {
         Ok(c.string().to_string())
     }
+    fn write(&self, w: &mut Writer) {
+        w.string(self)
+    }
+}
+
+/// The base type of a scalar field (for the generated declarations).
+pub fn kind_of<T: Scalar>(_: &T) -> Kind {
+    T::KIND
+}
+
+/// One scalar field's declaration, for a field of another struct that
+/// declares the same variable (`#[var(like = Struct.field)]`).
+pub struct VarInfo {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub unit: &'static str,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub tunable: bool,
 }

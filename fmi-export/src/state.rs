@@ -10,7 +10,6 @@
 use crate::instance::Sim;
 use crate::vars::{Causality, Declarations, Kind};
 use crate::Model;
-use serde::Serialize;
 
 const MAGIC: &[u8; 8] = b"KFMUST01";
 
@@ -40,6 +39,32 @@ fn tag_of(guid: &str) -> u64 {
     guid.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
         (h ^ b as u64).wrapping_mul(0x100_0000_01b3)
     })
+}
+
+/// Where the payload of the serialized state `bytes` starts, if its header
+/// is complete.
+fn payload_start(bytes: &[u8]) -> Option<usize> {
+    let glen = u32::from_le_bytes(bytes.get(8..12)?.try_into().ok()?) as usize;
+    let start = (8 + 4 + 8 + 4usize).checked_add(glen)?;
+    (bytes.len() >= start).then_some(start)
+}
+
+/// The payload of the serialized state `bytes` (`None`: no complete header).
+pub fn payload(bytes: &[u8]) -> Option<&[u8]> {
+    Some(&bytes[payload_start(bytes)?..])
+}
+
+/// `bytes` with `edit` applied to its payload and the checksum recomputed
+/// (`None`: no complete header). The format is documented, so anyone can do
+/// this: tests and fuzzers use it to show that a decoded state is checked,
+/// not trusted.
+pub fn edit_payload(bytes: &[u8], edit: impl FnOnce(&mut [u8])) -> Option<Vec<u8>> {
+    let start = payload_start(bytes)?;
+    let mut out = bytes.to_vec();
+    edit(&mut out[start..]);
+    let crc = crc32fast::hash(&out[start..]);
+    out[start - 4..start].copy_from_slice(&crc.to_le_bytes());
+    Some(out)
 }
 
 pub(crate) fn serialize<M: Model>(sim: &Sim<M>, guid: &str) -> Result<Vec<u8>, String> {
@@ -102,15 +127,13 @@ impl<'a> Reader<'a> {
 /// Check a decoded state before it is used: the checksum only proves that
 /// the bytes are the ones written, not that they were written by this FMU
 /// (the format is documented, so anyone can recompute it). A state must have
-/// this FMU's storage shape and variable handles (an index into the values
-/// taken from the bytes would otherwise be trusted), a finite time, and
-/// parameters and inputs that `fmi2Set*` would have accepted.
+/// this FMU's storage shape, a finite time, a model state its own check
+/// accepts, and parameters and inputs that `fmi2Set*` would have accepted.
+/// Variable handles cannot be in it: they do not serialize (a model
+/// rebuilds them by declaring again), so no index comes from the bytes.
 pub(crate) fn check_decoded<M: Model>(sim: &Sim<M>, decl: &Declarations) -> Result<(), String> {
     if !sim.values.matches(decl) {
         return Err("the state's variables do not match this FMU".into());
-    }
-    if handles(&sim.model)? != handles(&M::new(&mut Declarations::new()))? {
-        return Err("the state's variable handles do not match this FMU".into());
     }
     sim.model.check_state()?;
     if !sim.time.is_finite() || sim.stop_time.is_some_and(|t| !t.is_finite()) {
@@ -136,28 +159,4 @@ pub(crate) fn check_decoded<M: Model>(sim: &Sim<M>, decl: &Declarations) -> Resu
         }
     }
     Ok(())
-}
-
-/// Every variable handle (`{vr, slot}`) inside `model`, in order. A model
-/// that serializes its handles (this project's FMUs rebuild theirs instead)
-/// would otherwise let a changed state carry any index.
-fn handles<M: Serialize>(model: &M) -> Result<Vec<(u64, u64)>, String> {
-    fn walk(v: &serde_json::Value, out: &mut Vec<(u64, u64)>) {
-        match v {
-            serde_json::Value::Object(o) => {
-                let vr = o.get("vr").and_then(|x| x.as_u64());
-                let slot = o.get("slot").and_then(|x| x.as_u64());
-                match (vr, slot) {
-                    (Some(vr), Some(slot)) if o.len() == 2 => out.push((vr, slot)),
-                    _ => o.values().for_each(|x| walk(x, out)),
-                }
-            }
-            serde_json::Value::Array(a) => a.iter().for_each(|x| walk(x, out)),
-            _ => {}
-        }
-    }
-    let tree = serde_json::to_value(model).map_err(|e| format!("cannot inspect the state: {e}"))?;
-    let mut out = Vec::new();
-    walk(&tree, &mut out);
-    Ok(out)
 }

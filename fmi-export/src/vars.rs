@@ -46,25 +46,27 @@ pub enum Start {
 }
 
 /// Handle of a Real variable: its value reference and its slot in [`Values`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+/// Handles do not serialize: an FMU state that carried them would let
+/// changed bytes index anywhere; a model declares again to get them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Real {
     pub vr: u32,
     slot: u32,
 }
 /// Handle of an Integer variable.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Int {
     pub vr: u32,
     slot: u32,
 }
 /// Handle of a Boolean variable.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Bool {
     pub vr: u32,
     slot: u32,
 }
 /// Handle of a String variable.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Str {
     pub vr: u32,
     slot: u32,
@@ -305,6 +307,36 @@ impl Declarations {
             }
         }
         v
+    }
+
+    /// The value reference of variable `name`, for declaring dependencies
+    /// (panics when there is none: a model's declarations are fixed, so its
+    /// first test finds the mistake).
+    pub fn vr_of(&self, name: &str) -> u32 {
+        match self.by_name(name) {
+            Some(v) => v.vr,
+            None => panic!("no variable `{name}` declared"),
+        }
+    }
+
+    /// Output `vr` depends directly on the inputs `inputs` only (value
+    /// references; empty: on none), FMI 2.0 section 2.2.8.
+    pub fn set_dependencies(&mut self, vr: u32, inputs: &[u32]) {
+        let not_input = inputs
+            .iter()
+            .find(|&&i| self.get(i).is_none_or(|v| v.causality != Causality::Input));
+        let v = &mut self.vars[vr as usize];
+        assert!(
+            v.causality == Causality::Output,
+            "variable `{}`: only outputs declare dependencies",
+            v.name
+        );
+        assert!(
+            not_input.is_none(),
+            "variable `{}`: depends on {not_input:?}, which is not an input",
+            v.name
+        );
+        v.dependencies = Some(inputs.to_vec());
     }
 
     /// Number of variables of each kind (Real, Integer, Boolean, String).

@@ -13,6 +13,13 @@ use serde::{Deserialize, Serialize};
 /// saw of `Context::outputs_current` (1 or 0).
 #[derive(Clone, Serialize, Deserialize)]
 struct Algebraic {
+    /// Handles do not serialize: declared again after a restore.
+    #[serde(skip, default = "Algebraic::handles")]
+    h: Handles,
+}
+
+#[derive(Clone)]
+struct Handles {
     u: Real,
     gain: Real,
     y: Real,
@@ -21,9 +28,12 @@ struct Algebraic {
 }
 
 impl Algebraic {
+    fn handles() -> Handles {
+        Algebraic::new(&mut Declarations::new()).h
+    }
     fn write(&self, ctx: &mut Context) {
-        ctx.v[self.y] = ctx.v[self.gain] * ctx.v[self.u] + ctx.time;
-        ctx.v[self.updates] += 1;
+        ctx.v[self.h.y] = ctx.v[self.h.gain] * ctx.v[self.h.u] + ctx.time;
+        ctx.v[self.h.updates] += 1;
     }
 }
 
@@ -47,16 +57,17 @@ impl Model for Algebraic {
     }
     fn new(d: &mut Declarations) -> Self {
         let u = d.real("u").input(1.0).build();
-        Algebraic {
+        let h = Handles {
             u,
             gain: d.real("gain").parameter(2.0).tunable().build(),
             y: d.real("y").output().depends_on(&[&u]).build(),
             updates: d.integer("updates").output().depends_on(&[]).build(),
             current: d.integer("current").output().depends_on(&[]).build(),
-        }
+        };
+        Algebraic { h }
     }
     fn initialize(&mut self, ctx: &mut Context) -> Result<(), String> {
-        ctx.v[self.updates] = 0;
+        ctx.v[self.h.updates] = 0;
         self.write(ctx);
         Ok(())
     }
@@ -65,7 +76,7 @@ impl Model for Algebraic {
         Ok(())
     }
     fn do_step(&mut self, ctx: &mut Context, _t: f64, _h: f64) -> Result<(), StepFailure> {
-        ctx.v[self.current] = ctx.outputs_current() as i32;
+        ctx.v[self.h.current] = ctx.outputs_current() as i32;
         ctx.defer_outputs();
         Ok(())
     }

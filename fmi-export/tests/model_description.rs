@@ -7,7 +7,15 @@ use serde::{Deserialize, Serialize};
 /// One model, in interface variants `V` (0 is the base).
 #[derive(Clone, Serialize, Deserialize)]
 struct Probe<const V: u8> {
+    /// Handles do not serialize: declared again after a restore.
+    #[serde(skip, default = "Probe::<V>::fresh_y")]
     y: Real,
+}
+
+impl<const V: u8> Probe<V> {
+    fn fresh_y() -> Real {
+        Self::new(&mut Declarations::new()).y
+    }
 }
 
 impl<const V: u8> Model for Probe<V> {

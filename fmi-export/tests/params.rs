@@ -2,7 +2,7 @@
 //! ranges, descriptions, the read and the checks.
 
 use fmi_export::params::{declarations_of, IntEnum, Scope};
-use fmi_export::vars::{Start, Variability};
+use fmi_export::vars::{Causality, Start, Variability};
 use fmi_export::{Block, Declarations, Kind, Variables};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -164,4 +164,136 @@ fn checks_name_the_variable() {
     let mut t = Top::default();
     t.roll.top = 1.0;
     assert_eq!(bad(t), "pid.roll.kp must be <= pid.roll.top");
+}
+
+/// A point `p[i].*` of an indexed array; `{i}` in a description reads `i`.
+#[derive(Clone, Debug, PartialEq, Variables)]
+struct Point {
+    /// point {i} ({label}), x
+    #[var(name = "x", unit = "m")]
+    x: f64,
+    /// point {i} ({label}), y
+    #[var(name = "y", unit = "m")]
+    y: f64,
+}
+
+/// Inputs with a scalar array, an indexed array, and fields called like
+/// the generated code's own locals.
+#[derive(Clone, Debug, PartialEq, Variables)]
+struct In {
+    /// force along {label}
+    #[var(names = ["f.x", "f.z"], labels = ["x", "z"], unit = "N", default = [1.0, 2.0])]
+    force: [f64; 2],
+    #[var(nested, prefix = "p", indexed, label = "query")]
+    points: [Point; 3],
+    /// a local's name
+    #[var(name = "c", default = 4)]
+    c: i32,
+    /// another
+    #[var(name = "scope", default = true)]
+    scope: bool,
+}
+
+/// Outputs of every base type.
+#[derive(Clone, Debug, PartialEq, Variables)]
+struct Out {
+    /// y
+    #[var(name = "y", unit = "m")]
+    y: f64,
+    /// count
+    #[var(name = "n")]
+    n: i32,
+    /// flag
+    #[var(name = "ok")]
+    ok: bool,
+    /// text
+    #[var(name = "tag")]
+    tag: String,
+}
+
+/// Declares two of `Top`'s variables again, as `Top` does.
+#[derive(Clone, Debug, PartialEq, Variables)]
+struct Subset {
+    #[var(like = Top.length)]
+    length: f64,
+    #[var(like = Top.file)]
+    file: String,
+}
+
+#[test]
+fn inputs_and_outputs_are_declared_read_and_written_in_field_order() {
+    let mut d = Declarations::new();
+    let inputs = Block::<In>::inputs(&mut d);
+    let deps: Vec<u32> = inputs.vrs().collect();
+    let outputs = Block::<Out>::outputs(&mut d, &deps[..1]);
+    d.set_dependencies(d.vr_of("tag"), &[]);
+    let names: Vec<_> = d.variables().iter().map(|v| v.name.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "f.x", "f.z", "p[1].x", "p[1].y", "p[2].x", "p[2].y", "p[3].x", "p[3].y", "c", "scope",
+            "y", "n", "ok", "tag"
+        ]
+    );
+    assert_eq!((inputs.vrs(), outputs.vrs()), (0..10, 10..14));
+    let v = |n: &str| d.by_name(n).unwrap();
+    assert_eq!(v("f.z").description, "force along z");
+    assert_eq!(v("f.z").start, Some(Start::Real(2.0)));
+    assert_eq!(v("p[2].y").description, "point 2 (query), y");
+    assert_eq!(v("c").causality, Causality::Input);
+    assert_eq!(v("y").causality, Causality::Output);
+    assert_eq!(
+        (v("y").start.clone(), v("y").unit.as_deref()),
+        (None, Some("m"))
+    );
+    assert_eq!(v("n").dependencies, Some(vec![0]));
+    assert_eq!(v("tag").dependencies, Some(vec![]));
+
+    let mut values = d.start_values();
+    assert_eq!(inputs.read(&values).unwrap(), In::default());
+    let out = Out {
+        y: 2.5,
+        n: -3,
+        ok: true,
+        tag: "t".into(),
+    };
+    outputs.write(&mut values, &out);
+    assert_eq!(outputs.read(&values).unwrap(), out);
+    assert_eq!(
+        inputs.read(&values).unwrap(),
+        In::default(),
+        "inputs untouched"
+    );
+}
+
+#[test]
+fn a_like_field_is_the_other_structs_declaration() {
+    let d = declarations_of::<Subset>();
+    let top = declarations_of::<Top>();
+    for name in ["a.length", "a.file"] {
+        let (a, b) = (d.by_name(name).unwrap(), top.by_name(name).unwrap());
+        assert_eq!(
+            (&a.description, &a.unit, a.min, a.max, &a.start),
+            (&b.description, &b.unit, b.min, b.max, &b.start)
+        );
+    }
+}
+
+#[test]
+fn a_prefix_applies_to_declarations_and_messages() {
+    let mut d = Declarations::new();
+    let b = Block::<Gains>::declare_under(&mut d, "pid.pitch");
+    assert_eq!(d.variables()[0].name, "pid.pitch.kp");
+    let mut bad = d.start_values();
+    Block::<Gains>::declare_under(&mut Declarations::new(), "pid.pitch")
+        .write(&mut bad, &Gains { kp: -1.0, top: 2.0 });
+    assert_eq!(b.read(&bad).unwrap_err(), "pid.pitch.kp = -1: must be > 0");
+}
+
+#[test]
+#[should_panic(expected = "only outputs declare dependencies")]
+fn dependencies_of_a_non_output_are_a_declaration_error() {
+    let mut d = Declarations::new();
+    Block::<In>::inputs(&mut d);
+    d.set_dependencies(0, &[]);
 }

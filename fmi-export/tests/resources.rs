@@ -18,7 +18,15 @@ use std::path::{Path, PathBuf};
 /// Outputs the number written in `resources/gain.txt`.
 #[derive(Clone, Serialize, Deserialize)]
 struct Reader {
+    /// Handles do not serialize: declared again after a restore.
+    #[serde(skip, default = "Reader::fresh_gain")]
     gain: Real,
+}
+
+impl Reader {
+    fn fresh_gain() -> Real {
+        Self::new(&mut Declarations::new()).gain
+    }
 }
 
 impl Model for Reader {

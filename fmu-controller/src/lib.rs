@@ -55,6 +55,8 @@ pub mod spool;
 mod doc;
 mod vars;
 
+pub use vars::{InputVars, OutputVars};
+
 use allocation::SurfaceModel;
 use controller::{Core, Output};
 use fmi_export::{Context, Declarations, DefaultExperiment, Model, ModelInfo, StepFailure};
@@ -94,7 +96,7 @@ impl KiteController {
     /// as pending.
     fn sample(&mut self, ctx: &Context) -> Result<Output, String> {
         let p = self.vars.params(ctx)?;
-        let inputs = self.vars.inputs(ctx);
+        let inputs = self.vars.inputs(ctx)?;
         let surfaces = self
             .surfaces
             .as_ref()

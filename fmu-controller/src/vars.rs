@@ -3,8 +3,7 @@
 
 use crate::controller::{Inputs, Output, Params};
 use crate::geometry::V3;
-use fmi_export::{Block, Bool, Context, Declarations, Int, Real, VarRef, Variables};
-use kite_interface::contract::{ctrl_name, WINCH_SPEED};
+use fmi_export::{Block, Context, Declarations, Variables};
 use kite_interface::{ControlParams, SurfaceParams, VehicleParams};
 use kite_vehicle::{SurfaceId, SurfaceTable, Vehicle, AILERON, CONTROL_NAMES, ELEVATOR, RUDDER};
 
@@ -45,22 +44,18 @@ pub(crate) fn non_negative(x: f64) -> Result<(), String> {
     }
 }
 
-/// The allocation's vehicle (`vehicle.*`): the plant's parameters of these
-/// names, defaults the reference kite.
+/// The allocation's vehicle (`vehicle.*`, declared under that prefix): the
+/// plant's declarations of these parameters, defaults the reference kite.
 #[derive(Clone, Debug, PartialEq, Variables)]
 #[vars(custom_default)]
 pub struct AllocationVehicle {
-    /// water density of the allocation's surface model
-    #[var(name = "vehicle.fluid_density", unit = "kg/m3")]
+    #[var(like = VehicleParams.fluid_density)]
     pub fluid_density: f64,
-    #[var(nested, prefix = "vehicle", names = SurfaceId::NAMES)]
+    #[var(nested, names = SurfaceId::NAMES)]
     pub surfaces: [SurfaceParams; 4],
-    #[var(nested, prefix = "vehicle", names = CONTROL_NAMES)]
+    #[var(nested, names = CONTROL_NAMES)]
     pub controls: [ControlParams; 3],
-    /// lift/drag table of the four surfaces (CSV, format of
-    /// data/kite/surfaces_avl.csv): a file name in the FMU's resources, or a
-    /// path (the plant's rule for its parameter of this name)
-    #[var(name = "vehicle.surface_file")]
+    #[var(like = VehicleParams.surface_file)]
     pub surface_file: String,
 }
 
@@ -93,130 +88,174 @@ impl AllocationVehicle {
     }
 }
 
-#[derive(Clone)]
-struct InputVars {
-    pos: [Real; 3],
-    vel: [Real; 3],
-    euler: [Real; 3],
-    rates: [Real; 3],
-    beta: Real,
-    flow: [Real; 3],
-    length: Real,
+/// Initial guess of the kite position (the plant's default start: 125 m
+/// of tether at 0.3 rad elevation, downstream), before the first input.
+fn start_position() -> [f64; 3] {
+    let r0 = 125.0f64;
+    [r0 * 0.3f64.cos(), 0.0, r0 * 0.3f64.sin()]
 }
 
-#[derive(Clone)]
-struct OutputVars {
-    aileron: Real,
-    elevator: Real,
-    rudder: Real,
-    winch: Real,
-    s: Real,
-    lap: Int,
-    angle_error: Real,
-    gamma: Real,
-    gamma_des: Real,
-    xi: Real,
-    xi_des: Real,
-    m_roll: Real,
-    m_yaw: Real,
-    width: Real,
-    speed: Real,
-    setpoint: Real,
-    mode: Int,
-    solved: Bool,
-    saturated: Int,
-    safe: Bool,
+/// The inputs: the plant's outputs of these names.
+#[derive(Clone, Debug, PartialEq, Variables)]
+pub struct InputVars {
+    /// kite centre of mass, ground frame
+    #[var(names = ["kite.x", "kite.y", "kite.z"], unit = "m", default = start_position())]
+    pub position: [f64; 3],
+    /// velocity of the centre of mass, ground frame
+    #[var(names = ["kite.vx", "kite.vy", "kite.vz"], unit = "m/s")]
+    pub velocity: [f64; 3],
+    /// {label} angle, z-y-x Euler sequence (body to ground R = Rz(yaw) Ry(pitch) Rx(roll)), body x aft, y starboard, z up
+    #[var(names = ["kite.roll", "kite.pitch", "kite.yaw"], labels = ["roll", "pitch", "yaw"], unit = "rad")]
+    pub euler: [f64; 3],
+    /// body angular rate about body x, y, z
+    #[var(names = ["kite.p", "kite.q", "kite.r"], unit = "rad/s")]
+    pub rates: [f64; 3],
+    /// side-slip at the centre of mass, asin(v_app,y / |v_app|), positive for flow from port
+    #[var(name = "kite.beta", unit = "rad")]
+    pub beta: f64,
+    /// flow velocity at the centre of mass, ground frame
+    #[var(names = ["kite.flow_u", "kite.flow_v", "kite.flow_w"], unit = "m/s")]
+    pub flow: [f64; 3],
+    /// unspooled tether length
+    #[var(name = "tether.length", unit = "m", default = 125.0)]
+    pub tether_length: f64,
 }
 
-/// Handles of every variable: the same for every instance, so not part
+impl InputVars {
+    fn inputs(&self) -> Inputs {
+        Inputs {
+            position: V3::from(self.position),
+            velocity: V3::from(self.velocity),
+            euler: self.euler,
+            rates: V3::from(self.rates),
+            beta: self.beta,
+            flow: V3::from(self.flow),
+            tether_length: self.tether_length,
+        }
+    }
+}
+
+/// The outputs: the commands (the plant's inputs of these names) and the
+/// diagnostics of every level.
+#[derive(Clone, Debug, PartialEq, Variables)]
+pub struct OutputVars {
+    /// aileron deflection; > 0: starboard half-wing +delta, port -delta (rolls the starboard wing up)
+    #[var(name = "ctrl.aileron", unit = "rad")]
+    pub aileron: f64,
+    /// elevator deflection; > 0: more tail lift, nose down
+    #[var(name = "ctrl.elevator", unit = "rad")]
+    pub elevator: f64,
+    /// rudder deflection; > 0: fin lift to starboard, nose to port
+    #[var(name = "ctrl.rudder", unit = "rad")]
+    pub rudder: f64,
+    /// commanded winch speed, positive = spool out
+    #[var(name = "ctrl.winch_speed", unit = "m/s")]
+    pub winch_speed: f64,
+    /// path variable s* of the closest path point (eq. 16), in [0, 1)
+    #[var(name = "path.s", unit = "1")]
+    pub s: f64,
+    /// laps completed (forward crossings of s = 0)
+    #[var(name = "path.lap")]
+    pub lap: i32,
+    /// alpha(s*): angle between the kite and Gamma(s*) seen from the winch
+    #[var(name = "path.angle_error", unit = "rad")]
+    pub angle_error: f64,
+    /// velocity angle of the kite (eq. 18), from local east towards local north
+    #[var(name = "path.gamma", unit = "rad")]
+    pub gamma: f64,
+    /// desired velocity angle gamma(v_des) (eq. 17-18)
+    #[var(name = "path.gamma_des", unit = "rad")]
+    pub gamma_des: f64,
+    /// tangent roll angle (eq. 19), > 0: starboard wing away from the winch
+    #[var(name = "roll.xi", unit = "rad")]
+    pub xi: f64,
+    /// desired tangent roll angle (eq. 20)
+    #[var(name = "roll.xi_des", unit = "rad")]
+    pub xi_des: f64,
+    /// desired hydrodynamic moment about body x (aft)
+    #[var(name = "moment.roll_des", unit = "N.m")]
+    pub roll_des: f64,
+    /// desired hydrodynamic moment about body z (up)
+    #[var(name = "moment.yaw_des", unit = "N.m")]
+    pub yaw_des: f64,
+    /// s_w: half-width in s of the reel-in windows of the lap in progress (eq. 29)
+    #[var(name = "spool.width", unit = "1")]
+    pub width: f64,
+    /// u_spool: nominal spool speed of the lap in progress
+    #[var(name = "spool.speed", unit = "m/s")]
+    pub speed: f64,
+    /// tether-length set-point l_T,SP(s) (eq. 31)
+    #[var(name = "spool.length_setpoint", unit = "m")]
+    pub length_setpoint: f64,
+    /// +1 reeling out, -1 reeling in, 0 spooling off or safe mode
+    #[var(name = "spool.mode")]
+    pub mode: i32,
+    /// the allocation had flow enough to solve eq. 21 (false: aileron and rudder neutral)
+    #[var(name = "alloc.solved")]
+    pub solved: bool,
+    /// bit mask of clipped deflections: 1 aileron, 2 elevator, 4 rudder
+    #[var(name = "alloc.saturated")]
+    pub saturated: i32,
+    /// safe command (neutral surfaces, reel-out elevator, winch held): kite more than 90 deg from the figure-8's centre (behind the winch), or tether.length <= 0 or kite at the winch (input ignored, memory unchanged)
+    #[var(name = "status.safe_mode")]
+    pub safe_mode: bool,
+}
+
+impl OutputVars {
+    fn of(o: &Output) -> Self {
+        OutputVars {
+            aileron: o.deflections[AILERON],
+            elevator: o.deflections[ELEVATOR],
+            rudder: o.deflections[RUDDER],
+            winch_speed: o.winch_speed,
+            s: o.s,
+            lap: o.laps,
+            angle_error: o.angle_error,
+            gamma: o.gamma,
+            gamma_des: o.gamma_des,
+            xi: o.xi,
+            xi_des: o.xi_des,
+            roll_des: o.moment_des[0],
+            yaw_des: o.moment_des[2],
+            width: o.spool_width,
+            speed: o.spool_speed,
+            length_setpoint: o.length_setpoint,
+            mode: o.spool_mode,
+            solved: o.allocation_solved,
+            saturated: o
+                .saturated
+                .iter()
+                .enumerate()
+                .map(|(i, &s)| (s as i32) << i)
+                .sum(),
+            safe_mode: o.safe.is_some(),
+        }
+    }
+}
+
+/// Where every variable sits: the same for every instance, so not part
 /// of the FMU state (rebuilt by declaring again after a state is restored).
 #[derive(Clone)]
 pub struct Vars {
     params: Block<Params>,
     vehicle: Block<AllocationVehicle>,
-    inp: InputVars,
-    out: OutputVars,
-}
-
-fn input(d: &mut Declarations, name: &str, start: f64, unit: &str, text: &str) -> Real {
-    d.real(name)
-        .input(start)
-        .unit(unit)
-        .description(text)
-        .build()
+    inputs: Block<InputVars>,
+    outputs: Block<OutputVars>,
 }
 
 impl Vars {
     pub fn declare(d: &mut Declarations) -> Vars {
         let params = Block::declare(d);
-        let vehicle = Block::declare(d);
-        let xyz = |d: &mut Declarations, p: &str, s: [f64; 3], unit: &str, text: &str| {
-            ["x", "y", "z"]
-                .iter()
-                .zip(s)
-                .map(|(c, s0)| input(d, &format!("{p}{c}"), s0, unit, text))
-                .collect::<Vec<_>>()
-                .try_into()
-                .unwrap()
-        };
-        let r0 = 125.0;
-        let start = [r0 * 0.3f64.cos(), 0.0, r0 * 0.3f64.sin()];
-        let inp = InputVars {
-            pos: xyz(d, "kite.", start, "m", "kite centre of mass, ground frame"),
-            vel: ["kite.vx", "kite.vy", "kite.vz"].map(|n| input(d, n, 0.0, "m/s", "velocity of the centre of mass, ground frame")),
-            euler: [("kite.roll", "roll"), ("kite.pitch", "pitch"), ("kite.yaw", "yaw")]
-                .map(|(n, w)| input(d, n, 0.0, "rad", &format!("{w} angle, z-y-x Euler sequence (body to ground R = Rz(yaw) Ry(pitch) Rx(roll)), body x aft, y starboard, z up"))),
-            rates: ["kite.p", "kite.q", "kite.r"].map(|n| input(d, n, 0.0, "rad/s", "body angular rate about body x, y, z")),
-            beta: input(d, "kite.beta", 0.0, "rad", "side-slip at the centre of mass, asin(v_app,y / |v_app|), positive for flow from port"),
-            flow: ["kite.flow_u", "kite.flow_v", "kite.flow_w"].map(|n| input(d, n, 0.0, "m/s", "flow velocity at the centre of mass, ground frame")),
-            length: input(d, "tether.length", r0, "m", "unspooled tether length"),
-        };
-        let deps: Vec<&dyn VarRef> = inp
-            .pos
-            .iter()
-            .chain(&inp.vel)
-            .chain(&inp.euler)
-            .chain(&inp.rates)
-            .chain([&inp.beta])
-            .chain(&inp.flow)
-            .chain([&inp.length])
-            .map(|r| r as &dyn VarRef)
-            .collect();
-        let real_out = |d: &mut Declarations, n: &str, unit: &str, text: &str| {
-            d.real(n)
-                .output()
-                .unit(unit)
-                .description(text)
-                .depends_on(&deps)
-                .build()
-        };
-        let out = OutputVars {
-            aileron: real_out(d, &ctrl_name(AILERON), "rad", "aileron deflection; > 0: starboard half-wing +delta, port -delta (rolls the starboard wing up)"),
-            elevator: real_out(d, &ctrl_name(ELEVATOR), "rad", "elevator deflection; > 0: more tail lift, nose down"),
-            rudder: real_out(d, &ctrl_name(RUDDER), "rad", "rudder deflection; > 0: fin lift to starboard, nose to port"),
-            winch: real_out(d, WINCH_SPEED, "m/s", "commanded winch speed, positive = spool out"),
-            s: real_out(d, "path.s", "1", "path variable s* of the closest path point (eq. 16), in [0, 1)"),
-            lap: d.integer("path.lap").output().description("laps completed (forward crossings of s = 0)").depends_on(&deps).build(),
-            angle_error: real_out(d, "path.angle_error", "rad", "alpha(s*): angle between the kite and Gamma(s*) seen from the winch"),
-            gamma: real_out(d, "path.gamma", "rad", "velocity angle of the kite (eq. 18), from local east towards local north"),
-            gamma_des: real_out(d, "path.gamma_des", "rad", "desired velocity angle gamma(v_des) (eq. 17-18)"),
-            xi: real_out(d, "roll.xi", "rad", "tangent roll angle (eq. 19), > 0: starboard wing away from the winch"),
-            xi_des: real_out(d, "roll.xi_des", "rad", "desired tangent roll angle (eq. 20)"),
-            m_roll: real_out(d, "moment.roll_des", "N.m", "desired hydrodynamic moment about body x (aft)"),
-            m_yaw: real_out(d, "moment.yaw_des", "N.m", "desired hydrodynamic moment about body z (up)"),
-            width: real_out(d, "spool.width", "1", "s_w: half-width in s of the reel-in windows of the lap in progress (eq. 29)"),
-            speed: real_out(d, "spool.speed", "m/s", "u_spool: nominal spool speed of the lap in progress"),
-            setpoint: real_out(d, "spool.length_setpoint", "m", "tether-length set-point l_T,SP(s) (eq. 31)"),
-            mode: d.integer("spool.mode").output().description("+1 reeling out, -1 reeling in, 0 spooling off or safe mode").depends_on(&deps).build(),
-            solved: d.boolean("alloc.solved").output().description("the allocation had flow enough to solve eq. 21 (false: aileron and rudder neutral)").depends_on(&deps).build(),
-            saturated: d.integer("alloc.saturated").output().description("bit mask of clipped deflections: 1 aileron, 2 elevator, 4 rudder").depends_on(&deps).build(),
-            safe: d.boolean("status.safe_mode").output().description("safe command (neutral surfaces, reel-out elevator, winch held): kite more than 90 deg from the figure-8's centre (behind the winch), or tether.length <= 0 or kite at the winch (input ignored, memory unchanged)").depends_on(&deps).build(),
-        };
+        let vehicle = Block::declare_under(d, "vehicle");
+        let inputs = Block::inputs(d);
+        // Every command is a function of the inputs at the same instant.
+        let deps: Vec<u32> = inputs.vrs().collect();
+        let outputs = Block::outputs(d, &deps);
         Vars {
             params,
             vehicle,
-            inp,
-            out,
+            inputs,
+            outputs,
         }
     }
 
@@ -229,18 +268,8 @@ impl Vars {
         self.params.read(ctx.v)
     }
 
-    pub fn inputs(&self, ctx: &Context) -> Inputs {
-        let v3 = |h: &[Real; 3]| V3::new(ctx.v[h[0]], ctx.v[h[1]], ctx.v[h[2]]);
-        let i = &self.inp;
-        Inputs {
-            position: v3(&i.pos),
-            velocity: v3(&i.vel),
-            euler: i.euler.map(|h| ctx.v[h]),
-            rates: v3(&i.rates),
-            beta: ctx.v[i.beta],
-            flow: v3(&i.flow),
-            tether_length: ctx.v[i.length],
-        }
+    pub fn inputs(&self, ctx: &Context) -> Result<Inputs, String> {
+        Ok(self.inputs.read(ctx.v)?.inputs())
     }
 
     /// The allocation's vehicle from the `vehicle.*` parameters, and the
@@ -252,31 +281,6 @@ impl Vars {
     }
 
     pub fn write_outputs(&self, ctx: &mut Context, o: &Output) {
-        let h = &self.out;
-        ctx.v[h.aileron] = o.deflections[0];
-        ctx.v[h.elevator] = o.deflections[1];
-        ctx.v[h.rudder] = o.deflections[2];
-        ctx.v[h.winch] = o.winch_speed;
-        ctx.v[h.s] = o.s;
-        ctx.v[h.lap] = o.laps;
-        ctx.v[h.angle_error] = o.angle_error;
-        ctx.v[h.gamma] = o.gamma;
-        ctx.v[h.gamma_des] = o.gamma_des;
-        ctx.v[h.xi] = o.xi;
-        ctx.v[h.xi_des] = o.xi_des;
-        ctx.v[h.m_roll] = o.moment_des[0];
-        ctx.v[h.m_yaw] = o.moment_des[2];
-        ctx.v[h.width] = o.spool_width;
-        ctx.v[h.speed] = o.spool_speed;
-        ctx.v[h.setpoint] = o.length_setpoint;
-        ctx.v[h.mode] = o.spool_mode;
-        ctx.v[h.solved] = o.allocation_solved;
-        ctx.v[h.saturated] = o
-            .saturated
-            .iter()
-            .enumerate()
-            .map(|(i, &s)| (s as i32) << i)
-            .sum();
-        ctx.v[h.safe] = o.safe.is_some();
+        self.outputs.write(ctx.v, &OutputVars::of(o));
     }
 }

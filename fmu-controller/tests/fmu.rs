@@ -1,9 +1,10 @@
 //! The FMU through the FMI layer (`Local`: the C entry points' code path).
 
 use fmi_export::local::Local;
+use fmi_export::params::declarations_of;
 use fmi_export::Status;
 use fmu_controller::path::Lemniscate;
-use fmu_controller::KiteController;
+use fmu_controller::{InputVars, KiteController};
 use std::path::{Path, PathBuf};
 
 fn root() -> PathBuf {
@@ -133,26 +134,6 @@ fn fmu_state_round_trip_continues_identically() {
     assert_eq!(run(&mut c), a);
 }
 
-const INPUTS: [&str; 17] = [
-    "kite.x",
-    "kite.y",
-    "kite.z",
-    "kite.vx",
-    "kite.vy",
-    "kite.vz",
-    "kite.roll",
-    "kite.pitch",
-    "kite.yaw",
-    "kite.p",
-    "kite.q",
-    "kite.r",
-    "kite.beta",
-    "kite.flow_u",
-    "kite.flow_v",
-    "kite.flow_w",
-    "tether.length",
-];
-
 /// Every Real output, then the Integer and Boolean ones (as f64).
 fn all_outputs(c: &mut Local<KiteController>) -> Vec<f64> {
     let reals = [
@@ -211,8 +192,8 @@ fn zero_inputs_get_the_safe_command_and_leave_no_trace() {
     // fmpy's simulate_ssp: every connection 0.0 in the first step.
     let mut c = controller();
     c.init(0.0).unwrap();
-    for n in INPUTS {
-        c.set_real(n, 0.0).unwrap();
+    for v in declarations_of::<InputVars>().variables() {
+        c.set_real(&v.name, 0.0).unwrap();
     }
     c.step(0.0, 0.01).unwrap();
     assert_safe_command(&mut c);

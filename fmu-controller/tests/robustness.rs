@@ -6,32 +6,10 @@ use fmi_export::Status;
 use fmu_controller::KiteController;
 use std::path::Path;
 
-/// IEEE CRC-32 (the one the state format uses), bit by bit.
-fn crc32(data: &[u8]) -> u32 {
-    let mut c = !0u32;
-    for &b in data {
-        c ^= b as u32;
-        for _ in 0..8 {
-            c = if c & 1 != 0 {
-                (c >> 1) ^ 0xEDB8_8320
-            } else {
-                c >> 1
-            };
-        }
-    }
-    !c
-}
-
 /// `state` with the payload bytes from `at` replaced by `x` and the
 /// checksum recomputed (the format is documented: anyone can do this).
 fn with_f64(state: &[u8], at: usize, x: f64) -> Vec<u8> {
-    let glen = u32::from_le_bytes(state[8..12].try_into().unwrap()) as usize;
-    let head = 8 + 4 + glen + 8 + 4;
-    let mut s = state.to_vec();
-    s[head + at..head + at + 8].copy_from_slice(&x.to_le_bytes());
-    let crc = crc32(&s[head..]);
-    s[head - 4..head].copy_from_slice(&crc.to_le_bytes());
-    s
+    fmi_export::edit_payload(state, |p| p[at..at + 8].copy_from_slice(&x.to_le_bytes())).unwrap()
 }
 
 /// A state whose vehicle deflection limit was changed to a negative value
@@ -50,8 +28,7 @@ fn a_changed_state_with_a_valid_checksum_never_panics() {
     c.init(0.0).unwrap();
     c.step(0.0, 0.01).unwrap();
     let state = c.serialize_state().unwrap();
-    let glen = u32::from_le_bytes(state[8..12].try_into().unwrap()) as usize;
-    let payload = state.len() - (8 + 4 + glen + 8 + 4);
+    let payload = fmi_export::payload(&state).unwrap().len();
     let mut rejected = 0;
     for at in 0..payload - 8 {
         match c.restore_state(&with_f64(&state, at, -1e30)) {

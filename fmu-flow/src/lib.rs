@@ -28,9 +28,9 @@ pub mod turbulence;
 
 use field::{Field, Notes, Scratch};
 use fmi_export::{
-    Block, Context, Declarations, DefaultExperiment, Model, ModelInfo, Real, StepFailure,
+    Block, Context, Declarations, DefaultExperiment, Model, ModelInfo, StepFailure, Variables,
 };
-use kite_interface::contract::{flow_name, query_name, QUERY_AXES};
+use kite_interface::contract::{flow_name, query_name};
 use params::FlowParams;
 use profile::{Profile, ProfileTable};
 use serde::{Deserialize, Serialize};
@@ -129,53 +129,72 @@ pub fn build_field(p: &Params, resources: Option<&Path>) -> Result<Field, String
     Ok(field)
 }
 
-/// Handles of the variables: the same for every instance, so not part of
+/// A query point (`query[i].*`), where the plant wants the flow.
+#[derive(Clone, Debug, PartialEq, Variables)]
+pub struct QueryPoint {
+    /// query point {i}, ground-frame x (origin at the winch, x downstream, z up)
+    #[var(name = "x", unit = "m")]
+    pub x: f64,
+    /// query point {i}, ground-frame y (origin at the winch, x downstream, z up)
+    #[var(name = "y", unit = "m")]
+    pub y: f64,
+    /// query point {i}, ground-frame z (origin at the winch, x downstream, z up)
+    #[var(name = "z", unit = "m")]
+    pub z: f64,
+}
+
+/// The flow at a query point (`flow[i].*`).
+#[derive(Clone, Debug, PartialEq, Variables)]
+pub struct FlowAt {
+    /// flow velocity at query point {i}, ground-frame x component
+    #[var(name = "u", unit = "m/s")]
+    pub u: f64,
+    /// flow velocity at query point {i}, ground-frame y component
+    #[var(name = "v", unit = "m/s")]
+    pub v: f64,
+    /// flow velocity at query point {i}, ground-frame z component
+    #[var(name = "w", unit = "m/s")]
+    pub w: f64,
+}
+
+/// The inputs: `query[1..=N_QUERY]`.
+#[derive(Clone, Debug, PartialEq, Variables)]
+pub struct Inputs {
+    #[var(nested, prefix = "query", indexed)]
+    pub query: [QueryPoint; N_QUERY],
+}
+
+/// The outputs: `flow[i]` at `query[i]`.
+#[derive(Clone, Debug, PartialEq, Variables)]
+pub struct Outputs {
+    #[var(nested, prefix = "flow", indexed)]
+    pub flow: [FlowAt; N_QUERY],
+}
+
+/// Where the variables sit: the same for every instance, so not part of
 /// the FMU state (rebuilt by declaring again after a state is restored).
 #[derive(Clone)]
 struct Vars {
-    query: Vec<[Real; 3]>,
-    flow: Vec<[Real; 3]>,
+    inputs: Block<Inputs>,
+    outputs: Block<Outputs>,
     params: Block<FlowParams>,
 }
 
 impl Vars {
     fn declare(d: &mut Declarations) -> Vars {
-        let query: Vec<[Real; 3]> = (1..=N_QUERY)
-            .map(|i| {
-                [0, 1, 2].map(|k| {
-                    d.real(&query_name(i, k))
-                        .input(0.0)
-                        .unit("m")
-                        .description(&format!(
-                            "query point {i}, ground-frame {} (origin at the winch, x downstream, z up)",
-                            QUERY_AXES[k]
-                        ))
-                        .build()
-                })
-            })
-            .collect();
-        let flow = query
-            .iter()
-            .enumerate()
-            .map(|(i, q)| {
-                [0, 1, 2].map(|k| {
-                    d.real(&flow_name(i + 1, k))
-                        .output()
-                        .unit("m/s")
-                        .description(&format!(
-                            "flow velocity at query point {}, ground-frame {} component",
-                            i + 1,
-                            QUERY_AXES[k]
-                        ))
-                        .depends_on(&[&q[0], &q[1], &q[2]])
-                        .build()
-                })
-            })
-            .collect();
+        let inputs = Block::inputs(d);
+        let outputs = Block::outputs(d, &[]);
+        // The flow at a point depends on that point only.
+        for i in 1..=N_QUERY {
+            let q: Vec<u32> = (0..3).map(|k| d.vr_of(&query_name(i, k))).collect();
+            for k in 0..3 {
+                d.set_dependencies(d.vr_of(&flow_name(i, k)), &q);
+            }
+        }
         let params = Block::declare(d);
         Vars {
-            query,
-            flow,
+            inputs,
+            outputs,
             params,
         }
     }
@@ -237,17 +256,12 @@ impl OceanFlow {
     /// Write `flow[i]` at time `t` for the current `query[i]`.
     fn write_outputs(&mut self, ctx: &mut Context, t: f64) -> Result<(), String> {
         let field = self.current_field(ctx)?;
-        let mut points = [[0.0; 3]; N_QUERY];
-        for (p, q) in points.iter_mut().zip(&self.vars.query) {
-            *p = [ctx.v[q[0]], ctx.v[q[1]], ctx.v[q[2]]];
-        }
+        let inputs = self.vars.inputs.read(ctx.v)?;
+        let points = inputs.query.map(|q| [q.x, q.y, q.z]);
         let mut out = [[0.0; 3]; N_QUERY];
         let notes = field.evaluate(t, &points, &mut out, &mut self.scratch)?;
-        for (h, o) in self.vars.flow.iter().zip(&out) {
-            for c in 0..3 {
-                ctx.v[h[c]] = o[c];
-            }
-        }
+        let flow = out.map(|[u, v, w]| FlowAt { u, v, w });
+        self.vars.outputs.write(ctx.v, &Outputs { flow });
         self.log_new_notes(ctx, &field, &points, notes);
         Ok(())
     }

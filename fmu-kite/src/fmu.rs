@@ -3,10 +3,10 @@
 use crate::params::{PlantParams, N_QUERY};
 use crate::plant::{Inputs, Plant};
 use fmi_export::{
-    Block, Context, Declarations, DefaultExperiment, Int, Model, ModelInfo, Real, StepFailure,
+    Block, Context, Declarations, DefaultExperiment, Model, ModelInfo, StepFailure, Variables,
 };
 use kite_interface::attitude::euler_of;
-use kite_interface::contract::{ctrl_name, flow_name, query_name, QUERY_AXES, WINCH_SPEED};
+use kite_interface::contract::{flow_name, CTRL_NAMES, QUERY_AXES};
 use kite_interface::{load_surface_table, QueryPoint};
 use kite_vehicle::{atan2, flow_angles, SurfaceId, CONTROL_NAMES};
 use nalgebra::Vector3;
@@ -28,41 +28,278 @@ pub mod status {
 /// Shortest tether the plant simulates, m.
 pub const MIN_TETHER_LENGTH: f64 = 1.0;
 
-/// Handles of the outputs.
-#[derive(Clone)]
-struct Outputs {
-    query: Vec<[Real; 3]>,
-    pos: [Real; 3],
-    vel: [Real; 3],
-    euler: [Real; 3],
-    quat: [Real; 4],
-    rates: [Real; 3],
-    alpha: Real,
-    beta: Real,
-    speed: Real,
-    flow_speed: Real,
-    flow: [Real; 3],
-    elevation: Real,
-    azimuth: Real,
-    depth: Real,
-    length: Real,
-    tension: Real,
-    tension_kite: Real,
-    strain: Real,
-    spool: Real,
-    power: Real,
-    status: Int,
+/// The flow at a query point (`flow[i].*`), from the flow FMU.
+#[derive(Clone, Debug, PartialEq, Variables)]
+pub struct FlowIn {
+    /// flow velocity at query point {i}, ground x
+    #[var(name = "u", unit = "m/s")]
+    pub u: f64,
+    /// flow velocity at query point {i}, ground y
+    #[var(name = "v", unit = "m/s")]
+    pub v: f64,
+    /// flow velocity at query point {i}, ground z
+    #[var(name = "w", unit = "m/s")]
+    pub w: f64,
 }
 
-/// Handles of the variables: the same for every instance, so not part of
+/// The inputs: the flow at the query points and the controller's commands.
+#[derive(Clone, Debug, PartialEq, Variables)]
+pub struct InputVars {
+    #[var(nested, prefix = "flow", indexed)]
+    pub flow: [FlowIn; N_QUERY],
+    /// {label} deflection (sign convention in the documentation), clipped to vehicle.{label}.limit
+    #[var(names = CTRL_NAMES, labels = CONTROL_NAMES, unit = "rad")]
+    pub deflections: [f64; 3],
+    /// commanded spool speed, + = out
+    #[var(name = "ctrl.winch_speed", unit = "m/s")]
+    pub winch_speed: f64,
+}
+
+impl InputVars {
+    fn inputs(&self) -> Inputs {
+        Inputs {
+            flow: self.flow.each_ref().map(FlowIn::velocity),
+            deflections: self.deflections,
+            winch_speed: self.winch_speed,
+        }
+    }
+}
+
+impl FlowIn {
+    fn velocity(&self) -> Vector3<f64> {
+        Vector3::new(self.u, self.v, self.w)
+    }
+}
+
+/// A query point (`query[i].*`), where the plant wants the flow.
+#[derive(Clone, Debug, PartialEq, Variables)]
+pub struct Point {
+    /// query point {i}, ground x
+    #[var(name = "x", unit = "m")]
+    pub x: f64,
+    /// query point {i}, ground y
+    #[var(name = "y", unit = "m")]
+    pub y: f64,
+    /// query point {i}, ground z
+    #[var(name = "z", unit = "m")]
+    pub z: f64,
+}
+
+/// The outputs.
+#[derive(Clone, Debug, PartialEq, Variables)]
+pub struct OutputVars {
+    #[var(nested, prefix = "query", indexed)]
+    pub query: [Point; N_QUERY],
+    /// centre of mass, ground {label}
+    #[var(names = ["kite.x", "kite.y", "kite.z"], labels = QUERY_AXES, unit = "m")]
+    pub position: [f64; 3],
+    /// velocity of the centre of mass, ground {label}
+    #[var(names = ["kite.vx", "kite.vy", "kite.vz"], labels = QUERY_AXES, unit = "m/s")]
+    pub velocity: [f64; 3],
+    /// roll of R = Rz(yaw) Ry(pitch) Rx(roll), body x aft / y starboard / z up; + = starboard wing up
+    #[var(name = "kite.roll", unit = "rad")]
+    pub roll: f64,
+    /// pitch (same sequence); + = nose up
+    #[var(name = "kite.pitch", unit = "rad")]
+    pub pitch: f64,
+    /// yaw (same sequence); 0 = nose upstream (-x ground)
+    #[var(name = "kite.yaw", unit = "rad")]
+    pub yaw: f64,
+    /// attitude quaternion, body to ground
+    #[var(names = ["kite.quat_w", "kite.quat_x", "kite.quat_y", "kite.quat_z"], unit = "1")]
+    pub quat: [f64; 4],
+    /// body angular rate about body {label}
+    #[var(names = ["kite.p", "kite.q", "kite.r"], labels = ["x (aft)", "y (starboard)", "z (up)"], unit = "rad/s")]
+    pub rates: [f64; 3],
+    /// angle of attack at the CM, atan2(v_z, v_x) of the apparent flow in body axes
+    #[var(name = "kite.alpha", unit = "rad")]
+    pub alpha: f64,
+    /// side-slip at the CM, asin(v_y/|v|) of the apparent flow in body axes (+ = flow towards starboard)
+    #[var(name = "kite.beta", unit = "rad")]
+    pub beta: f64,
+    /// speed of the CM over ground
+    #[var(name = "kite.speed", unit = "m/s")]
+    pub speed: f64,
+    /// flow speed at the CM (query point 1)
+    #[var(name = "kite.flow_speed", unit = "m/s")]
+    pub flow_speed: f64,
+    /// flow at the CM, ground {label}
+    #[var(names = ["kite.flow_u", "kite.flow_v", "kite.flow_w"], labels = QUERY_AXES, unit = "m/s")]
+    pub flow: [f64; 3],
+    /// elevation of the bridle, atan2(z, sqrt(x^2+y^2))
+    #[var(name = "kite.elevation", unit = "rad")]
+    pub elevation: f64,
+    /// azimuth of the bridle, atan2(y, x)
+    #[var(name = "kite.azimuth", unit = "rad")]
+    pub azimuth: f64,
+    /// depth of the CM below the sea surface, site.origin_depth - z
+    #[var(name = "kite.depth", unit = "m")]
+    pub depth: f64,
+    /// unspooled tether length
+    #[var(name = "tether.length", unit = "m")]
+    pub length: f64,
+    /// tension of the link at the winch
+    #[var(name = "tether.tension", unit = "N")]
+    pub tension: f64,
+    /// tension of the link at the kite
+    #[var(name = "tether.tension_kite", unit = "N")]
+    pub tension_kite: f64,
+    /// largest link strain (negative = all slack)
+    #[var(name = "tether.strain", unit = "1")]
+    pub strain: f64,
+    /// actual spool speed, + = out
+    #[var(name = "winch.speed", unit = "m/s")]
+    pub spool_speed: f64,
+    /// mechanical power at the winch, tether.tension * winch.speed (paper eq. 1)
+    #[var(name = "power", unit = "W")]
+    pub power: f64,
+    /// 0 ok, 1 seabed reached, 2 sea surface reached, 3 tether over-strained, 4 reeled in; non-zero comes with fmi2Discard
+    #[var(name = "kite.status")]
+    pub status: i32,
+}
+
+impl OutputVars {
+    /// The outputs that feed through from `flow[1]` (the flow at the CM).
+    fn set_feedthrough(&mut self, plant: &Plant, flow: Vector3<f64>) {
+        let app = plant.attitude().transpose() * (flow - plant.kite_velocity());
+        (self.alpha, self.beta) = flow_angles(&app);
+        self.flow_speed = flow.norm();
+        self.flow = flow.into();
+    }
+
+    fn fault_message(&self) -> String {
+        match self.status {
+            status::SURFACE => format!(
+                "kite reached the sea surface (CM depth {:.2} m)",
+                self.depth
+            ),
+            status::SEABED => format!("kite reached the seabed (CM depth {:.2} m)", self.depth),
+            status::OVER_STRAIN => format!(
+                "tether over-strained: link strain {:.4} > tether.max_strain (tension {:.0} N)",
+                self.strain, self.tension
+            ),
+            _ => format!("tether reeled in below {MIN_TETHER_LENGTH} m"),
+        }
+    }
+}
+
+/// The query points of the plant's state: the CM, the surfaces'
+/// aerodynamic centres and the tether links' midpoints.
+fn query_points(plant: &Plant) -> [Vector3<f64>; N_QUERY] {
+    let (x, r) = (plant.kite_position(), plant.attitude());
+    let veh = &plant.params.vehicle;
+    let mut points = [x; N_QUERY];
+    for (id, surf) in SurfaceId::ALL.iter().zip(&veh.surfaces) {
+        points[QueryPoint::Surface(*id).index()] = x + r * surf.aero_centre;
+    }
+    let n = plant.links();
+    let bridle = x + r * veh.tether_attachment;
+    let mut lower = Vector3::zeros();
+    for i in 1..=n {
+        let upper = if i == n { bridle } else { plant.node(i) };
+        points[QueryPoint::Link(i).index()] = 0.5 * (lower + upper);
+        lower = upper;
+    }
+    points
+}
+
+/// The fault status of the plant's state: the kite's own points (CM and
+/// ACs) against surface and seabed, the tether's strain and length.
+fn fault_status(plant: &Plant, points: &[Vector3<f64>], max_strain: f64) -> i32 {
+    let site = &plant.params.site;
+    let kite_z = points[..QueryPoint::Link(1).index()].iter().map(|p| p.z);
+    let (zmin, zmax) = kite_z.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), z| {
+        (a.min(z), b.max(z))
+    });
+    if zmax > site.origin_depth {
+        status::SURFACE
+    } else if zmin < site.origin_depth - site.water_depth {
+        status::SEABED
+    } else if max_strain > plant.params.tether.max_strain {
+        status::OVER_STRAIN
+    } else if plant.tether_length() < MIN_TETHER_LENGTH {
+        status::REELED_IN
+    } else {
+        status::OK
+    }
+}
+
+/// Every output of the plant's state, with the flow `flow_cm` at the CM.
+fn outputs_of(plant: &Plant, flow_cm: Vector3<f64>) -> OutputVars {
+    let diag = plant.diagnostics();
+    let (x, v, r) = (
+        plant.kite_position(),
+        plant.kite_velocity(),
+        plant.attitude(),
+    );
+    let points = query_points(plant);
+    let b = x + r * plant.params.vehicle.tether_attachment;
+    let [roll, pitch, yaw] = euler_of(&r);
+    let mut o = OutputVars {
+        query: points.map(|p| Point {
+            x: p.x,
+            y: p.y,
+            z: p.z,
+        }),
+        position: x.into(),
+        velocity: v.into(),
+        roll,
+        pitch,
+        yaw,
+        quat: plant.quaternion(),
+        rates: plant.omega().into(),
+        alpha: 0.0,
+        beta: 0.0,
+        speed: v.norm(),
+        flow_speed: 0.0,
+        flow: [0.0; 3],
+        elevation: atan2(b.z, (b.x * b.x + b.y * b.y).sqrt()),
+        azimuth: atan2(b.y, b.x),
+        depth: plant.params.site.origin_depth - x.z,
+        length: plant.tether_length(),
+        tension: diag.tension_winch,
+        tension_kite: diag.tension_kite,
+        strain: diag.max_strain,
+        spool_speed: plant.spool_speed(),
+        power: diag.tension_winch * plant.spool_speed(),
+        status: fault_status(plant, &points, diag.max_strain),
+    };
+    o.set_feedthrough(plant, flow_cm);
+    o
+}
+
+/// Where the variables sit: the same for every instance, so not part of
 /// the FMU state (rebuilt by declaring again after a state is restored).
 #[derive(Clone)]
 struct Vars {
     params: Block<PlantParams>,
-    flow_in: Vec<[Real; 3]>,
-    ctrl: [Real; 3],
-    winch_cmd: Real,
-    out: Outputs,
+    inputs: Block<InputVars>,
+    outputs: Block<OutputVars>,
+}
+
+impl Vars {
+    fn declare(d: &mut Declarations) -> Vars {
+        let params = Block::declare_by_kind(d);
+        let inputs = Block::inputs(d);
+        let outputs = Block::outputs(d, &[]);
+        // What the flow at the CM (query point 1) sets within a step.
+        let cm: [u32; 3] = [0, 1, 2].map(|k| d.vr_of(&flow_name(1, k)));
+        for name in ["kite.alpha", "kite.beta", "kite.flow_speed"] {
+            d.set_dependencies(d.vr_of(name), &cm);
+        }
+        for (c, vr) in ["u", "v", "w"].iter().zip(cm) {
+            d.set_dependencies(d.vr_of(&format!("kite.flow_{c}")), &[vr]);
+        }
+        Vars {
+            params,
+            inputs,
+            outputs,
+        }
+    }
+
+    fn rebuild() -> Vars {
+        Vars::declare(&mut Declarations::new())
+    }
 }
 
 /// The KitePlant model.
@@ -73,139 +310,32 @@ pub struct KitePlant {
     plant: Option<Plant>,
 }
 
-fn out(
-    d: &mut Declarations,
-    name: &str,
-    unit: &str,
-    desc: &str,
-    deps: &[&dyn fmi_export::VarRef],
-) -> Real {
-    d.real(name)
-        .output()
-        .unit(unit)
-        .description(desc)
-        .depends_on(deps)
-        .build()
-}
-
 impl KitePlant {
-    fn inputs(&self, ctx: &Context) -> Inputs {
-        let mut u = Inputs::uniform(Vector3::zeros());
-        for (f, h) in u.flow.iter_mut().zip(&self.vars.flow_in) {
-            *f = Vector3::new(ctx.v[h[0]], ctx.v[h[1]], ctx.v[h[2]]);
-        }
-        u.deflections = self.vars.ctrl.map(|h| ctx.v[h]);
-        u.winch_speed = ctx.v[self.vars.winch_cmd];
-        u
+    fn inputs(&self, ctx: &Context) -> Result<InputVars, String> {
+        self.vars.inputs.read(ctx.v)
     }
 
-    /// Outputs that feed through from `flow[1]`.
-    fn write_feedthrough(&self, ctx: &mut Context) {
-        let Some(plant) = &self.plant else { return };
-        let o = &self.vars.out;
-        let flow = Vector3::new(
-            ctx.v[self.vars.flow_in[0][0]],
-            ctx.v[self.vars.flow_in[0][1]],
-            ctx.v[self.vars.flow_in[0][2]],
-        );
-        let app = plant.attitude().transpose() * (flow - plant.kite_velocity());
-        let (alpha, beta) = flow_angles(&app);
-        ctx.v[o.alpha] = alpha;
-        ctx.v[o.beta] = beta;
-        ctx.v[o.flow_speed] = flow.norm();
-        for k in 0..3 {
-            ctx.v[o.flow[k]] = flow[k];
-        }
-    }
-
-    /// Every output from the state; returns the fault status.
-    fn write_outputs(&mut self, ctx: &mut Context) -> i32 {
+    /// Every output from the state; returns them (their status is the
+    /// fault status).
+    fn write_outputs(&self, ctx: &mut Context) -> Result<Option<OutputVars>, String> {
         let Some(plant) = &self.plant else {
-            return status::OK;
+            return Ok(None);
         };
-        let diag = plant.diagnostics();
-        let o = &self.vars.out;
-        let (x, v, r) = (
-            plant.kite_position(),
-            plant.kite_velocity(),
-            plant.attitude(),
-        );
-        let veh = &plant.params.vehicle;
-        let mut points = [x; N_QUERY];
-        for (id, surf) in SurfaceId::ALL.iter().zip(&veh.surfaces) {
-            points[QueryPoint::Surface(*id).index()] = x + r * surf.aero_centre;
-        }
-        let n = plant.links();
-        let bridle = x + r * veh.tether_attachment;
-        let mut lower = Vector3::zeros();
-        for i in 1..=n {
-            let upper = if i == n { bridle } else { plant.node(i) };
-            points[QueryPoint::Link(i).index()] = 0.5 * (lower + upper);
-            lower = upper;
-        }
-        for (h, p) in o.query.iter().zip(&points) {
-            for k in 0..3 {
-                ctx.v[h[k]] = p[k];
-            }
-        }
-        for k in 0..3 {
-            ctx.v[o.pos[k]] = x[k];
-            ctx.v[o.vel[k]] = v[k];
-            ctx.v[o.rates[k]] = plant.omega()[k];
-        }
-        for (h, e) in o.euler.iter().zip(euler_of(&r)) {
-            ctx.v[*h] = e;
-        }
-        for (h, q) in o.quat.iter().zip(plant.quaternion()) {
-            ctx.v[*h] = q;
-        }
-        ctx.v[o.speed] = v.norm();
-        let b = bridle;
-        ctx.v[o.elevation] = atan2(b.z, (b.x * b.x + b.y * b.y).sqrt());
-        ctx.v[o.azimuth] = atan2(b.y, b.x);
-        let site = &plant.params.site;
-        ctx.v[o.depth] = site.origin_depth - x.z;
-        ctx.v[o.length] = plant.tether_length();
-        ctx.v[o.tension] = diag.tension_winch;
-        ctx.v[o.tension_kite] = diag.tension_kite;
-        ctx.v[o.strain] = diag.max_strain;
-        ctx.v[o.spool] = plant.spool_speed();
-        ctx.v[o.power] = diag.tension_winch * plant.spool_speed();
-        // Faults: the kite's own points (CM and ACs) against surface and seabed.
-        let kite_z = points[..QueryPoint::Link(1).index()].iter().map(|p| p.z);
-        let (zmin, zmax) = kite_z.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), z| {
-            (a.min(z), b.max(z))
-        });
-        let code = if zmax > site.origin_depth {
-            status::SURFACE
-        } else if zmin < site.origin_depth - site.water_depth {
-            status::SEABED
-        } else if diag.max_strain > plant.params.tether.max_strain {
-            status::OVER_STRAIN
-        } else if plant.tether_length() < MIN_TETHER_LENGTH {
-            status::REELED_IN
-        } else {
-            status::OK
-        };
-        ctx.v[o.status] = code;
-        self.write_feedthrough(ctx);
-        code
+        let flow_cm = self.inputs(ctx)?.flow[0].velocity();
+        let o = outputs_of(plant, flow_cm);
+        self.vars.outputs.write(ctx.v, &o);
+        Ok(Some(o))
     }
 
-    fn fault_message(&self, ctx: &Context, code: i32) -> String {
-        let o = &self.vars.out;
-        match code {
-            status::SURFACE => format!(
-                "kite reached the sea surface (CM depth {:.2} m)",
-                ctx.v[o.depth]
-            ),
-            status::SEABED => format!("kite reached the seabed (CM depth {:.2} m)", ctx.v[o.depth]),
-            status::OVER_STRAIN => format!(
-                "tether over-strained: link strain {:.4} > tether.max_strain (tension {:.0} N)",
-                ctx.v[o.strain], ctx.v[o.tension]
-            ),
-            _ => format!("tether reeled in below {MIN_TETHER_LENGTH} m"),
-        }
+    /// The outputs that feed through from `flow[1]`, for new inputs.
+    fn write_feedthrough(&self, ctx: &mut Context) -> Result<(), String> {
+        let Some(plant) = &self.plant else {
+            return Ok(());
+        };
+        let mut o = self.vars.outputs.read(ctx.v)?;
+        o.set_feedthrough(plant, self.inputs(ctx)?.flow[0].velocity());
+        self.vars.outputs.write(ctx.v, &o);
+        Ok(())
     }
 }
 
@@ -240,19 +370,17 @@ impl Model for KitePlant {
         let declared = self.vars.params.read(ctx.v)?;
         let table = load_surface_table(ctx, &declared.vehicle.surface_file)?;
         self.plant = Some(Plant::new(declared.params(), table)?);
-        let code = self.write_outputs(ctx);
-        if code != status::OK {
-            return Err(format!(
+        match self.write_outputs(ctx)? {
+            Some(o) if o.status != status::OK => Err(format!(
                 "initial state invalid (check init.elevation, tether.initial_length, site.*): {}",
-                self.fault_message(ctx, code)
-            ));
+                o.fault_message()
+            )),
+            _ => Ok(()),
         }
-        Ok(())
     }
 
     fn update_outputs(&mut self, ctx: &mut Context) -> Result<(), String> {
-        self.write_feedthrough(ctx);
-        Ok(())
+        self.write_feedthrough(ctx)
     }
 
     fn check_state(&self) -> Result<(), String> {
@@ -260,161 +388,19 @@ impl Model for KitePlant {
     }
 
     fn do_step(&mut self, ctx: &mut Context, _t: f64, h: f64) -> Result<(), StepFailure> {
-        let u = self.inputs(ctx);
+        let u = self.inputs(ctx).map_err(StepFailure::Error)?.inputs();
         let plant = self
             .plant
             .as_mut()
             .ok_or_else(|| StepFailure::Error("not initialised".into()))?;
         plant.advance(&u, h).map_err(StepFailure::Error)?;
-        let code = self.write_outputs(ctx);
-        if code != status::OK {
-            let msg = self.fault_message(ctx, code);
-            ctx.warn(&msg);
-            return Err(StepFailure::Discard(msg));
+        match self.write_outputs(ctx).map_err(StepFailure::Error)? {
+            Some(o) if o.status != status::OK => {
+                let msg = o.fault_message();
+                ctx.warn(&msg);
+                Err(StepFailure::Discard(msg))
+            }
+            _ => Ok(()),
         }
-        Ok(())
-    }
-}
-
-impl Vars {
-    fn declare(d: &mut Declarations) -> Vars {
-        let params = Block::declare_by_kind(d);
-        let flow_in: Vec<[Real; 3]> = (1..=N_QUERY)
-            .map(|i| {
-                [0, 1, 2].map(|k| {
-                    d.real(&flow_name(i, k))
-                        .input(0.0)
-                        .unit("m/s")
-                        .description(&format!(
-                            "flow velocity at query point {i}, ground {}",
-                            QUERY_AXES[k]
-                        ))
-                        .build()
-                })
-            })
-            .collect();
-        let ctrl = [0, 1, 2].map(|k| {
-            let c = CONTROL_NAMES[k];
-            d.real(&ctrl_name(k)).input(0.0).unit("rad")
-                .description(&format!("{c} deflection (sign convention in the documentation), clipped to vehicle.{c}.limit"))
-                .build()
-        });
-        let winch_cmd = d
-            .real(WINCH_SPEED)
-            .input(0.0)
-            .unit("m/s")
-            .description("commanded spool speed, + = out")
-            .build();
-        let f1 = flow_in[0];
-        let fd: [&dyn fmi_export::VarRef; 3] = [&f1[0], &f1[1], &f1[2]];
-        let query = (1..=N_QUERY)
-            .map(|i| {
-                [0, 1, 2].map(|k| {
-                    out(
-                        d,
-                        &query_name(i, k),
-                        "m",
-                        &format!("query point {i}, ground {}", QUERY_AXES[k]),
-                        &[],
-                    )
-                })
-            })
-            .collect();
-        let xyz = |d: &mut Declarations, pre: &str, unit: &str, desc: &str| {
-            ["x", "y", "z"].map(|c| {
-                out(
-                    d,
-                    &format!("{pre}{c}"),
-                    unit,
-                    &format!("{desc}, ground {c}"),
-                    &[],
-                )
-            })
-        };
-        let pos = xyz(d, "kite.", "m", "centre of mass");
-        let vel = xyz(d, "kite.v", "m/s", "velocity of the centre of mass");
-        let euler = [
-            out(d, "kite.roll", "rad", "roll of R = Rz(yaw) Ry(pitch) Rx(roll), body x aft / y starboard / z up; + = starboard wing up", &[]),
-            out(d, "kite.pitch", "rad", "pitch (same sequence); + = nose up", &[]),
-            out(d, "kite.yaw", "rad", "yaw (same sequence); 0 = nose upstream (-x ground)", &[]),
-        ];
-        let quat = ["w", "x", "y", "z"].map(|c| {
-            out(
-                d,
-                &format!("kite.quat_{c}"),
-                "1",
-                "attitude quaternion, body to ground",
-                &[],
-            )
-        });
-        let rates = [("p", "x (aft)"), ("q", "y (starboard)"), ("r", "z (up)")].map(|(n, a)| {
-            out(
-                d,
-                &format!("kite.{n}"),
-                "rad/s",
-                &format!("body angular rate about body {a}"),
-                &[],
-            )
-        });
-        let alpha = out(
-            d,
-            "kite.alpha",
-            "rad",
-            "angle of attack at the CM, atan2(v_z, v_x) of the apparent flow in body axes",
-            &fd,
-        );
-        let beta = out(d, "kite.beta", "rad", "side-slip at the CM, asin(v_y/|v|) of the apparent flow in body axes (+ = flow towards starboard)", &fd);
-        let speed = out(d, "kite.speed", "m/s", "speed of the CM over ground", &[]);
-        let flow_speed = out(
-            d,
-            "kite.flow_speed",
-            "m/s",
-            "flow speed at the CM (query point 1)",
-            &fd,
-        );
-        let flow = [("u", 0), ("v", 1), ("w", 2)].map(|(c, k)| {
-            d.real(&format!("kite.flow_{c}"))
-                .output()
-                .unit("m/s")
-                .description(&format!("flow at the CM, ground {}", ["x", "y", "z"][k]))
-                .depends_on(&[fd[k]])
-                .build()
-        });
-        let outputs = Outputs {
-            query,
-            pos,
-            vel,
-            euler,
-            quat,
-            rates,
-            alpha,
-            beta,
-            speed,
-            flow_speed,
-            flow,
-            elevation: out(d, "kite.elevation", "rad", "elevation of the bridle, atan2(z, sqrt(x^2+y^2))", &[]),
-            azimuth: out(d, "kite.azimuth", "rad", "azimuth of the bridle, atan2(y, x)", &[]),
-            depth: out(d, "kite.depth", "m", "depth of the CM below the sea surface, site.origin_depth - z", &[]),
-            length: out(d, "tether.length", "m", "unspooled tether length", &[]),
-            tension: out(d, "tether.tension", "N", "tension of the link at the winch", &[]),
-            tension_kite: out(d, "tether.tension_kite", "N", "tension of the link at the kite", &[]),
-            strain: out(d, "tether.strain", "1", "largest link strain (negative = all slack)", &[]),
-            spool: out(d, "winch.speed", "m/s", "actual spool speed, + = out", &[]),
-            power: out(d, "power", "W", "mechanical power at the winch, tether.tension * winch.speed (paper eq. 1)", &[]),
-            status: d.integer("kite.status").output().discrete()
-                .description("0 ok, 1 seabed reached, 2 sea surface reached, 3 tether over-strained, 4 reeled in; non-zero comes with fmi2Discard")
-                .depends_on(&[]).build(),
-        };
-        Vars {
-            params,
-            flow_in,
-            ctrl,
-            winch_cmd,
-            out: outputs,
-        }
-    }
-
-    fn rebuild() -> Vars {
-        Vars::declare(&mut Declarations::new())
     }
 }

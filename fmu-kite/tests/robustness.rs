@@ -46,32 +46,9 @@ fn a_step_beyond_the_sub_step_budget_is_an_error_not_a_hang() {
     assert!(start.elapsed() < Duration::from_secs(5));
 }
 
-/// IEEE CRC-32 (the one the state format uses), bit by bit.
-fn crc32(data: &[u8]) -> u32 {
-    let mut c = !0u32;
-    for &b in data {
-        c ^= b as u32;
-        for _ in 0..8 {
-            c = if c & 1 != 0 {
-                (c >> 1) ^ 0xEDB8_8320
-            } else {
-                c >> 1
-            };
-        }
-    }
-    !c
-}
-
-/// The serialized state with payload byte `at` replaced by `b` and the
-/// checksum recomputed (the format is documented: anyone can do this).
+/// `state` with payload byte `at` set to `b` and the checksum recomputed.
 fn with_byte(state: &[u8], at: usize, b: u8) -> Vec<u8> {
-    let glen = u32::from_le_bytes(state[8..12].try_into().unwrap()) as usize;
-    let head = 8 + 4 + glen + 8 + 4;
-    let mut s = state.to_vec();
-    s[head + at] = b;
-    let crc = crc32(&s[head..]);
-    s[head - 4..head].copy_from_slice(&crc.to_le_bytes());
-    s
+    fmi_export::edit_payload(state, |p| p[at] = b).unwrap()
 }
 
 /// A state with one payload byte changed and its CRC-32 recomputed was
@@ -87,8 +64,7 @@ fn a_changed_state_with_a_valid_checksum_never_panics() {
         k.step(i as f64 * 0.01, 0.01).unwrap();
     }
     let state = k.serialize_state().unwrap();
-    let glen = u32::from_le_bytes(state[8..12].try_into().unwrap()) as usize;
-    let payload = state.len() - (8 + 4 + glen + 8 + 4);
+    let payload = fmi_export::payload(&state).unwrap().len();
     assert_eq!(with_byte(&state, 0, state[state.len() - payload]), state);
     let (mut rejected, mut stepped) = (0, 0);
     for at in 0..payload {

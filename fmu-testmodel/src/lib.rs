@@ -10,56 +10,152 @@
 //! exercised through the real C ABI. It is never part of the kite system.
 
 use fmi_export::{
-    Bool, Context, Declarations, DefaultExperiment, Int, Model, ModelInfo, Real, StepFailure, Str,
+    Block, Context, Declarations, DefaultExperiment, Model, ModelInfo, Real, StepFailure, Variables,
 };
 use serde::{Deserialize, Serialize};
 
+/// The input.
+#[derive(Clone, Debug, PartialEq, Variables)]
+pub struct Input {
+    /// external force
+    #[var(name = "F", unit = "N")]
+    pub f: f64,
+}
+
+/// The parameters.
+#[derive(Clone, Debug, PartialEq, Variables)]
+pub struct Params {
+    /// mass
+    #[var(name = "m", unit = "kg", default = 1.0, min = 1e-9)]
+    pub m: f64,
+    /// spring stiffness
+    #[var(name = "k", unit = "N/m", default = 10.0, min = 0.0)]
+    pub k: f64,
+    /// damping coefficient
+    #[var(name = "c", unit = "N.s/m", default = 0.5, min = 0.0, tunable)]
+    pub c: f64,
+    /// initial position
+    #[var(name = "x0", unit = "m", default = 1.0)]
+    pub x0: f64,
+    /// initial velocity
+    #[var(name = "v0", unit = "m/s")]
+    pub v0: f64,
+    /// RK4 sub-steps per communication step
+    #[var(name = "substeps", default = 10, min = 1, max = 100_000)]
+    pub substeps: i32,
+    /// damping on
+    #[var(name = "damping.enabled", default = true, tunable)]
+    pub damping: bool,
+    /// text echoed in `tag`
+    #[var(name = "label", default = "spring")]
+    pub label: String,
+    /// test hook: panic in the step that reaches this time (negative = never)
+    #[var(name = "test.panic_at", unit = "s", default = -1.0)]
+    pub panic_at: f64,
+    /// test hook: fmi2Discard from the step that reaches this time (negative = never)
+    #[var(name = "test.discard_at", unit = "s", default = -1.0)]
+    pub discard_at: f64,
+    /// test hook: make `x` NaN in the step that reaches this time (negative = never)
+    #[var(name = "test.nan_at", unit = "s", default = -1.0)]
+    pub nan_at: f64,
+}
+
+/// The outputs.
+#[derive(Clone, Debug, PartialEq, Variables)]
+pub struct Outputs {
+    /// position
+    #[var(name = "x", unit = "m")]
+    pub x: f64,
+    /// velocity
+    #[var(name = "v", unit = "m/s")]
+    pub v: f64,
+    /// acceleration
+    #[var(name = "a", unit = "m/s2")]
+    pub a: f64,
+    /// kinetic + spring energy
+    #[var(name = "energy", unit = "N.m")]
+    pub energy: f64,
+    /// communication steps taken
+    #[var(name = "steps")]
+    pub steps: i32,
+    /// label#steps
+    #[var(name = "tag")]
+    pub tag: String,
+}
+
+/// Where the variables sit: rebuilt by declaring again, never serialized.
+#[derive(Clone)]
+struct Vars {
+    input: Block<Input>,
+    params: Block<Params>,
+    outputs: Block<Outputs>,
+    /// A calculated parameter, declared with the builder (the derive
+    /// declares parameters, inputs and outputs).
+    omega0: Real,
+}
+
+impl Vars {
+    fn declare(d: &mut Declarations) -> Vars {
+        let input = Block::inputs(d);
+        let params = Block::declare(d);
+        let outputs = Block::outputs(d, &[]);
+        // `a` feeds through from F within a communication point.
+        d.set_dependencies(d.vr_of("a"), &[d.vr_of("F")]);
+        let omega0 = d
+            .real("omega0")
+            .calculated_parameter()
+            .unit("rad/s")
+            .description("undamped natural angular frequency sqrt(k/m)")
+            .build();
+        Vars {
+            input,
+            params,
+            outputs,
+            omega0,
+        }
+    }
+
+    fn rebuild() -> Vars {
+        Vars::declare(&mut Declarations::new())
+    }
+}
+
 #[derive(Clone, Serialize, Deserialize)]
 pub struct MassSpringDamper {
-    m: Real,
-    k: Real,
-    c: Real,
-    x0: Real,
-    v0: Real,
-    substeps: Int,
-    damping: Bool,
-    label: Str,
-    panic_at: Real,
-    discard_at: Real,
-    nan_at: Real,
-    f: Real,
-    x: Real,
-    v: Real,
-    a: Real,
-    energy: Real,
-    steps: Int,
-    tag: Str,
-    omega0: Real,
+    #[serde(skip, default = "Vars::rebuild")]
+    vars: Vars,
     /// Integrated state (x, v).
     state: [f64; 2],
     n_steps: i32,
 }
 
+/// m x'' = F - k x - c x'.
+fn accel(p: &Params, f: f64, s: [f64; 2]) -> f64 {
+    let c = if p.damping { p.c } else { 0.0 };
+    (f - p.k * s[0] - c * s[1]) / p.m
+}
+
 impl MassSpringDamper {
-    fn accel(&self, ctx: &Context, s: [f64; 2]) -> f64 {
-        let c = if ctx.v[self.damping] {
-            ctx.v[self.c]
-        } else {
-            0.0
-        };
-        (ctx.v[self.f] - ctx.v[self.k] * s[0] - c * s[1]) / ctx.v[self.m]
+    fn known(&self, ctx: &Context) -> Result<(Params, f64), String> {
+        Ok((
+            self.vars.params.read(ctx.v)?,
+            self.vars.input.read(ctx.v)?.f,
+        ))
     }
 
-    fn write_outputs(&self, ctx: &mut Context) {
+    fn write_outputs(&self, ctx: &mut Context) -> Result<(), String> {
+        let (p, f) = self.known(ctx)?;
         let [x, v] = self.state;
-        let a = self.accel(ctx, self.state);
-        ctx.v[self.x] = x;
-        ctx.v[self.v] = v;
-        ctx.v[self.a] = a;
-        ctx.v[self.energy] = 0.5 * ctx.v[self.m] * v * v + 0.5 * ctx.v[self.k] * x * x;
-        ctx.v[self.steps] = self.n_steps;
-        let tag = format!("{}#{}", ctx.v.string(self.label), self.n_steps);
-        ctx.v.set_string(self.tag, &tag);
+        let o = Outputs {
+            x,
+            v,
+            a: accel(&p, f, self.state),
+            energy: 0.5 * p.m * v * v + 0.5 * p.k * x * x,
+            steps: self.n_steps,
+            tag: format!("{}#{}", p.label, self.n_steps),
+        };
+        self.vars.outputs.write(ctx.v, &o);
+        Ok(())
     }
 }
 
@@ -79,71 +175,43 @@ impl Model for MassSpringDamper {
     }
 
     fn new(d: &mut Declarations) -> Self {
-        let f = d
-            .real("F")
-            .input(0.0)
-            .unit("N")
-            .description("external force")
-            .build();
         MassSpringDamper {
-            m: d.real("m").parameter(1.0).unit("kg").min(1e-9).description("mass").build(),
-            k: d.real("k").parameter(10.0).unit("N/m").min(0.0).description("spring stiffness").build(),
-            c: d.real("c").parameter(0.5).tunable().unit("N.s/m").min(0.0).description("damping coefficient").build(),
-            x0: d.real("x0").parameter(1.0).unit("m").description("initial position").build(),
-            v0: d.real("v0").parameter(0.0).unit("m/s").description("initial velocity").build(),
-            substeps: d.integer("substeps").parameter(10).min(1).max(100_000).description("RK4 sub-steps per communication step").build(),
-            damping: d.boolean("damping.enabled").parameter(true).tunable().description("damping on").build(),
-            label: d.string("label").parameter("spring").description("text echoed in `tag`").build(),
-            panic_at: d.real("test.panic_at").parameter(-1.0).unit("s").description("test hook: panic in the step that reaches this time (negative = never)").build(),
-            discard_at: d.real("test.discard_at").parameter(-1.0).unit("s").description("test hook: fmi2Discard from the step that reaches this time (negative = never)").build(),
-            nan_at: d.real("test.nan_at").parameter(-1.0).unit("s").description("test hook: make `x` NaN in the step that reaches this time (negative = never)").build(),
-            f,
-            x: d.real("x").output().unit("m").description("position").depends_on(&[]).build(),
-            v: d.real("v").output().unit("m/s").description("velocity").depends_on(&[]).build(),
-            // `a` feeds through from F within a communication point.
-            a: d.real("a").output().unit("m/s2").description("acceleration").depends_on(&[&f]).build(),
-            energy: d.real("energy").output().unit("N.m").description("kinetic + spring energy").depends_on(&[]).build(),
-            steps: d.integer("steps").output().description("communication steps taken").depends_on(&[]).build(),
-            tag: d.string("tag").output().description("label#steps").depends_on(&[]).build(),
-            omega0: d.real("omega0").calculated_parameter().unit("rad/s").description("undamped natural angular frequency sqrt(k/m)").build(),
+            vars: Vars::declare(d),
             state: [0.0; 2],
             n_steps: 0,
         }
     }
 
     fn initialize(&mut self, ctx: &mut Context) -> Result<(), String> {
-        self.state = [ctx.v[self.x0], ctx.v[self.v0]];
+        let p = self.vars.params.read(ctx.v)?;
+        self.state = [p.x0, p.v0];
         self.n_steps = 0;
-        ctx.v[self.omega0] = (ctx.v[self.k] / ctx.v[self.m]).sqrt();
-        ctx.info(&format!(
-            "initialized: omega0 = {} rad/s",
-            ctx.v[self.omega0]
-        ));
-        self.write_outputs(ctx);
-        Ok(())
+        let omega0 = (p.k / p.m).sqrt();
+        ctx.v[self.vars.omega0] = omega0;
+        ctx.info(&format!("initialized: omega0 = {omega0} rad/s"));
+        self.write_outputs(ctx)
     }
 
     fn update_outputs(&mut self, ctx: &mut Context) -> Result<(), String> {
-        self.write_outputs(ctx);
-        Ok(())
+        self.write_outputs(ctx)
     }
 
     fn do_step(&mut self, ctx: &mut Context, t: f64, h: f64) -> Result<(), StepFailure> {
+        let (p, f) = self.known(ctx).map_err(StepFailure::Error)?;
         let reaches = |at: f64| at >= 0.0 && t + h >= at;
-        if reaches(ctx.v[self.panic_at]) {
-            panic!("test.panic_at = {} reached", ctx.v[self.panic_at]);
+        if reaches(p.panic_at) {
+            panic!("test.panic_at = {} reached", p.panic_at);
         }
-        if reaches(ctx.v[self.discard_at]) {
+        if reaches(p.discard_at) {
             return Err(StepFailure::Discard(format!(
                 "test.discard_at = {} reached",
-                ctx.v[self.discard_at]
+                p.discard_at
             )));
         }
-        let n = ctx.v[self.substeps];
-        let dt = h / n as f64;
-        let f = |s: [f64; 2]| [s[1], self.accel(ctx, s)];
+        let dt = h / p.substeps as f64;
+        let f = |s: [f64; 2]| [s[1], accel(&p, f, s)];
         let mut s = self.state;
-        for _ in 0..n {
+        for _ in 0..p.substeps {
             let k1 = f(s);
             let k2 = f([s[0] + 0.5 * dt * k1[0], s[1] + 0.5 * dt * k1[1]]);
             let k3 = f([s[0] + 0.5 * dt * k2[0], s[1] + 0.5 * dt * k2[1]]);
@@ -154,9 +222,11 @@ impl Model for MassSpringDamper {
         }
         self.state = s;
         self.n_steps += 1;
-        self.write_outputs(ctx);
-        if reaches(ctx.v[self.nan_at]) {
-            ctx.v[self.x] = f64::NAN;
+        self.write_outputs(ctx).map_err(StepFailure::Error)?;
+        if reaches(p.nan_at) {
+            let mut o = self.vars.outputs.read(ctx.v).map_err(StepFailure::Error)?;
+            o.x = f64::NAN;
+            self.vars.outputs.write(ctx.v, &o);
         }
         Ok(())
     }

@@ -167,7 +167,16 @@ fn truncated_extended_and_garbage_bytes_are_refused() {
 /// Another model, to make foreign states and state pointers.
 #[derive(Clone, Serialize, Deserialize)]
 struct Other {
+    #[serde(skip, default = "Other::rebuild")]
     y: Real,
+}
+impl Other {
+    fn declare(d: &mut Declarations) -> Real {
+        d.real("y").output().depends_on(&[]).build()
+    }
+    fn rebuild() -> Real {
+        Other::declare(&mut Declarations::new())
+    }
 }
 impl Model for Other {
     fn info() -> ModelInfo {
@@ -189,7 +198,7 @@ impl Model for Other {
     }
     fn new(d: &mut Declarations) -> Self {
         Other {
-            y: d.real("y").output().depends_on(&[]).build(),
+            y: Other::declare(d),
         }
     }
     fn initialize(&mut self, ctx: &mut Context) -> Result<(), String> {

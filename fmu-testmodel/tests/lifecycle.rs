@@ -352,7 +352,14 @@ mod broken {
         use super::*;
         #[derive(Clone, Serialize, Deserialize)]
         pub struct NanAtInit {
+            /// Handles do not serialize: declared again after a restore.
+            #[serde(skip, default = "NanAtInit::fresh_y")]
             pub y: Real,
+        }
+        impl NanAtInit {
+            fn fresh_y() -> Real {
+                Self::new(&mut Declarations::new()).y
+            }
         }
         impl Model for NanAtInit {
             fn info() -> ModelInfo {

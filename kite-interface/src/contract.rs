@@ -61,9 +61,12 @@ pub struct RoleSpec {
     pub variables: Vec<Var>,
 }
 
+/// `ctrl.<control>`, in [`CONTROL_NAMES`] order.
+pub const CTRL_NAMES: [&str; 3] = ["ctrl.aileron", "ctrl.elevator", "ctrl.rudder"];
+
 /// `ctrl.<control>` of control `k` in [`CONTROL_NAMES`] order.
 pub fn ctrl_name(k: usize) -> String {
-    format!("ctrl.{}", CONTROL_NAMES[k])
+    CTRL_NAMES[k].to_string()
 }
 /// The winch command.
 pub const WINCH_SPEED: &str = "ctrl.winch_speed";
@@ -495,6 +498,13 @@ impl Role {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn command_names_follow_the_controls() {
+        for (k, c) in CONTROL_NAMES.iter().enumerate() {
+            assert_eq!(CTRL_NAMES[k], format!("ctrl.{c}"));
+        }
+    }
 
     #[test]
     fn check_finds_missing_and_mismatched_variables() {

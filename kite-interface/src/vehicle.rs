@@ -101,7 +101,8 @@ pub struct VehicleParams {
     pub surfaces: [SurfaceParams; 4],
     #[var(nested, names = CONTROL_NAMES)]
     pub controls: [ControlParams; 3],
-    /// surface coefficient table: a file name in the FMU's resources, or a
+    /// lift/drag table of the four surfaces (CSV, format of
+    /// data/kite/surfaces_avl.csv): a file name in the FMU's resources, or a
     /// path
     #[var(name = "surface_file")]
     pub surface_file: String,

@@ -23,34 +23,21 @@ use bench_clock::{thread_cpu, ThreadCpu};
 use criterion::measurement::Measurement;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use fmi_export::local::Local;
+use fmi_export::params::declarations_of;
 use fmi_export::Kind;
 use fmi_master::master::{Demand, Observer, Store};
 use fmi_master::md::VarType;
-use fmu_controller::{KiteController, DEFAULT_STEP};
+use fmu_controller::{InputVars, KiteController, DEFAULT_STEP};
 use kite_system::{Setup, System};
 use std::path::Path;
 use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
-const INPUTS: [&str; 17] = [
-    "kite.x",
-    "kite.y",
-    "kite.z",
-    "kite.vx",
-    "kite.vy",
-    "kite.vz",
-    "kite.roll",
-    "kite.pitch",
-    "kite.yaw",
-    "kite.p",
-    "kite.q",
-    "kite.r",
-    "kite.beta",
-    "kite.flow_u",
-    "kite.flow_v",
-    "kite.flow_w",
-    "tether.length",
-];
+/// The controller's inputs, in its declaration order.
+fn input_names() -> Vec<String> {
+    let d = declarations_of::<InputVars>();
+    d.variables().iter().map(|v| v.name.clone()).collect()
+}
 const COMMANDS: [&str; 4] = [
     "ctrl.aileron",
     "ctrl.elevator",
@@ -65,7 +52,7 @@ const RECORDED: f64 = 120.0;
 struct Recording {
     slots: Vec<(VarType, usize)>,
     steps: usize,
-    inputs: Vec<[f64; 17]>,
+    inputs: Vec<Vec<f64>>,
 }
 
 impl Observer for Recording {
@@ -79,7 +66,7 @@ impl Observer for Recording {
     fn sample(&mut self, _k: u64, _t: f64, store: &Store) {
         if self.inputs.len() < self.steps {
             self.inputs
-                .push(std::array::from_fn(|i| store.value_f64(self.slots[i])));
+                .push(self.slots.iter().map(|s| store.value_f64(*s)).collect());
         }
     }
 
@@ -90,11 +77,14 @@ impl Observer for Recording {
 
 /// The controller's inputs at every communication point of the closed-loop
 /// defaults run.
-fn record() -> Vec<[f64; 17]> {
+fn record() -> Vec<Vec<f64>> {
     let sys = System::new(&Setup::default(), DEFAULT_STEP).unwrap();
     let store = sys.layout();
     let mut rec = Recording {
-        slots: INPUTS.iter().map(|n| store.numeric(n).unwrap()).collect(),
+        slots: input_names()
+            .iter()
+            .map(|n| store.numeric(n).unwrap())
+            .collect(),
         steps: (RECORDED / DEFAULT_STEP).round() as usize,
         inputs: Vec::new(),
     };
@@ -114,9 +104,9 @@ impl Controller {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
         let mut fmu = Local::<KiteController>::new("bench", Some(&root.join("data/kite")));
         fmu.init(0.0).unwrap();
-        let vr = |n: &&str| fmu.vr(n, Kind::Real).unwrap();
-        let inputs = INPUTS.iter().map(vr).collect();
-        let commands = COMMANDS.iter().map(vr).collect();
+        let vr = |n: &str| fmu.vr(n, Kind::Real).unwrap();
+        let inputs = input_names().iter().map(|n| vr(n)).collect();
+        let commands = COMMANDS.iter().map(|n| vr(n)).collect();
         Controller {
             fmu,
             inputs,
@@ -126,7 +116,7 @@ impl Controller {
     }
 
     /// Communication step `k` of the recording.
-    fn step(&mut self, x: &[f64; 17], get: bool) {
+    fn step(&mut self, x: &[f64], get: bool) {
         let mut out = [0.0; 4];
         self.fmu.set_reals(&self.inputs, x).unwrap();
         if get {
@@ -143,7 +133,7 @@ impl Controller {
 /// `iters` communication steps, timed by `clock`; the restarts at the end
 /// of the recording are not timed.
 fn run(
-    trace: &[[f64; 17]],
+    trace: &[Vec<f64>],
     c: &mut Controller,
     iters: u64,
     get: bool,
@@ -158,8 +148,8 @@ fn run(
         let n = left.min(trace.len() - c.k);
         let t0 = clock();
         for _ in 0..n {
-            let x = trace[c.k];
-            c.step(&x, get);
+            let x = &trace[c.k];
+            c.step(x, get);
         }
         total += clock() - t0;
         left -= n;
@@ -181,8 +171,8 @@ fn all<M: Measurement<Value = Duration> + 'static>(
     }
 }
 
-fn trace() -> &'static [[f64; 17]] {
-    static TRACE: OnceLock<Vec<[f64; 17]>> = OnceLock::new();
+fn trace() -> &'static [Vec<f64>] {
+    static TRACE: OnceLock<Vec<Vec<f64>>> = OnceLock::new();
     TRACE.get_or_init(record)
 }
 
