@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KiteController" guid="{26b83632-d1ed-0d2b-8d1c-64efd1bc7762}" description="Hierarchical flight controller (path following, tangent roll, desired moments, control allocation) and intra-cycle spooling controller of the ocean kite (Reed et al., section 4, eq. 14-31)" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KiteController" guid="{034ef9f6-15f5-ac28-a5bb-f96983088a08}" description="Hierarchical flight controller (path following, tangent roll, desired moments, control allocation) and intra-cycle spooling controller of the ocean kite (Reed et al., section 4, eq. 14-31)" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KiteController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -308,179 +308,182 @@
       <String start="surfaces_avl.csv"/>
     </ScalarVariable>
     <!-- 72 -->
-    <ScalarVariable name="kite.x" valueReference="71" description="kite centre of mass, ground frame" causality="input" variability="continuous">
-      <Real unit="m" start="119.41706114070075"/>
+    <ScalarVariable name="vehicle.dynamic_pressure" valueReference="71" description="flow whose dynamic pressure loads a surface: `crossflow` (the flow normal to its span; the tables are for zero side-slip) or `total` (the whole apparent flow, the reference code&apos;s form)" causality="parameter" variability="fixed" initial="exact">
+      <String start="crossflow"/>
     </ScalarVariable>
     <!-- 73 -->
-    <ScalarVariable name="kite.y" valueReference="72" description="kite centre of mass, ground frame" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="kite.x" valueReference="72" description="kite centre of mass, ground frame" causality="input" variability="continuous">
+      <Real unit="m" start="119.41706114070075"/>
     </ScalarVariable>
     <!-- 74 -->
-    <ScalarVariable name="kite.z" valueReference="73" description="kite centre of mass, ground frame" causality="input" variability="continuous">
-      <Real unit="m" start="36.940025832667445"/>
+    <ScalarVariable name="kite.y" valueReference="73" description="kite centre of mass, ground frame" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 75 -->
-    <ScalarVariable name="kite.vx" valueReference="74" description="velocity of the centre of mass, ground frame" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="kite.z" valueReference="74" description="kite centre of mass, ground frame" causality="input" variability="continuous">
+      <Real unit="m" start="36.940025832667445"/>
     </ScalarVariable>
     <!-- 76 -->
-    <ScalarVariable name="kite.vy" valueReference="75" description="velocity of the centre of mass, ground frame" causality="input" variability="continuous">
+    <ScalarVariable name="kite.vx" valueReference="75" description="velocity of the centre of mass, ground frame" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 77 -->
-    <ScalarVariable name="kite.vz" valueReference="76" description="velocity of the centre of mass, ground frame" causality="input" variability="continuous">
+    <ScalarVariable name="kite.vy" valueReference="76" description="velocity of the centre of mass, ground frame" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 78 -->
-    <ScalarVariable name="kite.roll" valueReference="77" description="roll angle, z-y-x Euler sequence (body to ground R = Rz(yaw) Ry(pitch) Rx(roll)), body x aft, y starboard, z up" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="kite.vz" valueReference="77" description="velocity of the centre of mass, ground frame" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 79 -->
-    <ScalarVariable name="kite.pitch" valueReference="78" description="pitch angle, z-y-x Euler sequence (body to ground R = Rz(yaw) Ry(pitch) Rx(roll)), body x aft, y starboard, z up" causality="input" variability="continuous">
+    <ScalarVariable name="kite.roll" valueReference="78" description="roll angle, z-y-x Euler sequence (body to ground R = Rz(yaw) Ry(pitch) Rx(roll)), body x aft, y starboard, z up" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 80 -->
-    <ScalarVariable name="kite.yaw" valueReference="79" description="yaw angle, z-y-x Euler sequence (body to ground R = Rz(yaw) Ry(pitch) Rx(roll)), body x aft, y starboard, z up" causality="input" variability="continuous">
+    <ScalarVariable name="kite.pitch" valueReference="79" description="pitch angle, z-y-x Euler sequence (body to ground R = Rz(yaw) Ry(pitch) Rx(roll)), body x aft, y starboard, z up" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 81 -->
-    <ScalarVariable name="kite.p" valueReference="80" description="body angular rate about body x, y, z" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="kite.yaw" valueReference="80" description="yaw angle, z-y-x Euler sequence (body to ground R = Rz(yaw) Ry(pitch) Rx(roll)), body x aft, y starboard, z up" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 82 -->
-    <ScalarVariable name="kite.q" valueReference="81" description="body angular rate about body x, y, z" causality="input" variability="continuous">
+    <ScalarVariable name="kite.p" valueReference="81" description="body angular rate about body x, y, z" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- 83 -->
-    <ScalarVariable name="kite.r" valueReference="82" description="body angular rate about body x, y, z" causality="input" variability="continuous">
+    <ScalarVariable name="kite.q" valueReference="82" description="body angular rate about body x, y, z" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- 84 -->
-    <ScalarVariable name="kite.beta" valueReference="83" description="side-slip at the centre of mass, asin(v_app,y / |v_app|), positive for flow from port" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="kite.r" valueReference="83" description="body angular rate about body x, y, z" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- 85 -->
-    <ScalarVariable name="kite.flow_u" valueReference="84" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="kite.beta" valueReference="84" description="side-slip at the centre of mass, asin(v_app,y / |v_app|), positive for flow from port" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 86 -->
-    <ScalarVariable name="kite.flow_v" valueReference="85" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
+    <ScalarVariable name="kite.flow_u" valueReference="85" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 87 -->
-    <ScalarVariable name="kite.flow_w" valueReference="86" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
+    <ScalarVariable name="kite.flow_v" valueReference="86" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 88 -->
-    <ScalarVariable name="tether.length" valueReference="87" description="unspooled tether length" causality="input" variability="continuous">
-      <Real unit="m" start="125.0"/>
+    <ScalarVariable name="kite.flow_w" valueReference="87" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 89 -->
-    <ScalarVariable name="ctrl.aileron" valueReference="88" description="aileron deflection; &gt; 0: starboard half-wing +delta, port -delta (rolls the starboard wing up)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="tether.length" valueReference="88" description="unspooled tether length" causality="input" variability="continuous">
+      <Real unit="m" start="125.0"/>
     </ScalarVariable>
     <!-- 90 -->
-    <ScalarVariable name="ctrl.elevator" valueReference="89" description="elevator deflection; &gt; 0: more tail lift, nose down" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ctrl.aileron" valueReference="89" description="aileron deflection; &gt; 0: starboard half-wing +delta, port -delta (rolls the starboard wing up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 91 -->
-    <ScalarVariable name="ctrl.rudder" valueReference="90" description="rudder deflection; &gt; 0: fin lift to starboard, nose to port" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ctrl.elevator" valueReference="90" description="elevator deflection; &gt; 0: more tail lift, nose down" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 92 -->
-    <ScalarVariable name="ctrl.winch_speed" valueReference="91" description="commanded winch speed, positive = spool out" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- 93 -->
-    <ScalarVariable name="path.s" valueReference="92" description="path variable s* of the closest path point (eq. 16), in [0, 1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- 94 -->
-    <ScalarVariable name="path.lap" valueReference="93" description="laps completed (forward crossings of s = 0)" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- 95 -->
-    <ScalarVariable name="path.angle_error" valueReference="94" description="alpha(s*): angle between the kite and Gamma(s*) seen from the winch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ctrl.rudder" valueReference="91" description="rudder deflection; &gt; 0: fin lift to starboard, nose to port" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
+    <!-- 93 -->
+    <ScalarVariable name="ctrl.winch_speed" valueReference="92" description="commanded winch speed, positive = spool out" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 94 -->
+    <ScalarVariable name="path.s" valueReference="93" description="path variable s* of the closest path point (eq. 16), in [0, 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 95 -->
+    <ScalarVariable name="path.lap" valueReference="94" description="laps completed (forward crossings of s = 0)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
     <!-- 96 -->
-    <ScalarVariable name="path.gamma" valueReference="95" description="velocity angle of the kite (eq. 18), from local east towards local north" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="path.angle_error" valueReference="95" description="alpha(s*): angle between the kite and Gamma(s*) seen from the winch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 97 -->
-    <ScalarVariable name="path.gamma_des" valueReference="96" description="desired velocity angle gamma(v_des) (eq. 17-18)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="path.gamma" valueReference="96" description="velocity angle of the kite (eq. 18), from local east towards local north" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 98 -->
-    <ScalarVariable name="roll.xi" valueReference="97" description="tangent roll angle (eq. 19), &gt; 0: starboard wing away from the winch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="path.gamma_des" valueReference="97" description="desired velocity angle gamma(v_des) (eq. 17-18)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 99 -->
-    <ScalarVariable name="roll.xi_des" valueReference="98" description="desired tangent roll angle (eq. 20)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roll.xi" valueReference="98" description="tangent roll angle (eq. 19), &gt; 0: starboard wing away from the winch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 100 -->
-    <ScalarVariable name="moment.roll_des" valueReference="99" description="desired hydrodynamic moment about body x (aft)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="roll.xi_des" valueReference="99" description="desired tangent roll angle (eq. 20)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 101 -->
-    <ScalarVariable name="moment.yaw_des" valueReference="100" description="desired hydrodynamic moment about body z (up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="moment.roll_des" valueReference="100" description="desired hydrodynamic moment about body x (aft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 102 -->
-    <ScalarVariable name="spool.width" valueReference="101" description="s_w: half-width in s of the reel-in windows of the lap in progress (eq. 29)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="moment.yaw_des" valueReference="101" description="desired hydrodynamic moment about body z (up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 103 -->
-    <ScalarVariable name="spool.speed" valueReference="102" description="u_spool: nominal spool speed of the lap in progress" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="spool.width" valueReference="102" description="s_w: half-width in s of the reel-in windows of the lap in progress (eq. 29)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- 104 -->
-    <ScalarVariable name="spool.length_setpoint" valueReference="103" description="tether-length set-point l_T,SP(s) (eq. 31)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="spool.speed" valueReference="103" description="u_spool: nominal spool speed of the lap in progress" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 105 -->
-    <ScalarVariable name="spool.mode" valueReference="104" description="+1 reeling out, -1 reeling in, 0 spooling off or safe mode" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="spool.length_setpoint" valueReference="104" description="tether-length set-point l_T,SP(s) (eq. 31)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 106 -->
-    <ScalarVariable name="alloc.solved" valueReference="105" description="the allocation had flow enough to solve eq. 21 (false: aileron and rudder neutral)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- 107 -->
-    <ScalarVariable name="alloc.saturated" valueReference="106" description="bit mask of clipped deflections: 1 aileron, 2 elevator, 4 rudder" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="spool.mode" valueReference="105" description="+1 reeling out, -1 reeling in, 0 spooling off or safe mode" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
+    <!-- 107 -->
+    <ScalarVariable name="alloc.solved" valueReference="106" description="the allocation had flow enough to solve eq. 21 (false: aileron and rudder neutral)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
     <!-- 108 -->
-    <ScalarVariable name="status.safe_mode" valueReference="107" description="safe command (neutral surfaces, reel-out elevator, winch held): kite more than 90 deg from the figure-8&apos;s centre (behind the winch), or tether.length &lt;= 0 or kite at the winch (input ignored, memory unchanged)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="alloc.saturated" valueReference="107" description="bit mask of clipped deflections: 1 aileron, 2 elevator, 4 rudder" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- 109 -->
+    <ScalarVariable name="status.safe_mode" valueReference="108" description="safe command (neutral surfaces, reel-out elevator, winch held): kite more than 90 deg from the figure-8&apos;s centre (behind the winch), or tether.length &lt;= 0 or kite at the winch (input ignored, memory unchanged)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="89" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
-      <Unknown index="90" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
-      <Unknown index="91" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
-      <Unknown index="92" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
-      <Unknown index="93" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
-      <Unknown index="94" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
-      <Unknown index="95" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
-      <Unknown index="96" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
-      <Unknown index="97" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
-      <Unknown index="98" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
-      <Unknown index="99" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
-      <Unknown index="100" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
-      <Unknown index="101" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
-      <Unknown index="102" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
-      <Unknown index="103" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
-      <Unknown index="104" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
-      <Unknown index="105" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
-      <Unknown index="106" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
-      <Unknown index="107" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
-      <Unknown index="108" dependencies="72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88"/>
+      <Unknown index="90" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
+      <Unknown index="91" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
+      <Unknown index="92" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
+      <Unknown index="93" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
+      <Unknown index="94" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
+      <Unknown index="95" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
+      <Unknown index="96" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
+      <Unknown index="97" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
+      <Unknown index="98" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
+      <Unknown index="99" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
+      <Unknown index="100" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
+      <Unknown index="101" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
+      <Unknown index="102" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
+      <Unknown index="103" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
+      <Unknown index="104" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
+      <Unknown index="105" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
+      <Unknown index="106" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
+      <Unknown index="107" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
+      <Unknown index="108" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
+      <Unknown index="109" dependencies="73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="89"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
       <Unknown index="92"/>
@@ -500,6 +503,7 @@
       <Unknown index="106"/>
       <Unknown index="107"/>
       <Unknown index="108"/>
+      <Unknown index="109"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -57,6 +57,8 @@ pub struct AllocationVehicle {
     pub controls: [ControlParams; 3],
     #[var(like = VehicleParams.surface_file)]
     pub surface_file: String,
+    #[var(like = VehicleParams.dynamic_pressure)]
+    pub dynamic_pressure: String,
 }
 
 impl Default for AllocationVehicle {
@@ -67,6 +69,7 @@ impl Default for AllocationVehicle {
             surfaces: v.surfaces,
             controls: v.controls,
             surface_file: v.surface_file,
+            dynamic_pressure: v.dynamic_pressure,
         }
     }
 }
@@ -79,6 +82,7 @@ impl AllocationVehicle {
             fluid_density: self.fluid_density,
             surfaces: self.surfaces.clone(),
             controls: self.controls.clone(),
+            dynamic_pressure: self.dynamic_pressure.clone(),
             ..VehicleParams::default()
         };
         let v = p.vehicle();

@@ -165,7 +165,7 @@ impl Plant {
     /// Diagnostics at the current state.
     pub fn diagnostics(&self) -> Diagnostics {
         let n = self.links();
-        let lc = link_constants(&self.params, self.tether_length());
+        let lc = link_constants(&self.params, (self.tether_length(), self.spool_speed()));
         let (x, v, rest) = split(&self.y, n);
         let r = rotation(rest, 0);
         let w = Vector3::new(rest[4], rest[5], rest[6]);

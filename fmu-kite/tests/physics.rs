@@ -326,8 +326,14 @@ fn open_loop_flight_converges_in_the_internal_step() {
         coarse.power,
         fine.power
     );
+    // A kite that only hangs in the flow, reeled out at U/3, pulls its own
+    // drag: about 0.5 rho (4 x 10 m^2) CD 0.05 (2U/3)^2 = 0.9 kN, 0.4 kW.
+    // Circling crosswind it pulls ten times that at least (8.3 kW: the
+    // uncontrolled circles fly at a mean side-slip of 0.77 rad, where the
+    // crossflow carries cos^2 = 52 % of the whole flow's pressure; 41 kW
+    // with `vehicle.dynamic_pressure = total`).
     assert!(
-        coarse.power > 1e4,
+        coarse.power > 4e3,
         "the kite flies and pulls: {} W",
         coarse.power
     );

@@ -2,7 +2,7 @@
 //! the rule that finds `vehicle.surface_file`.
 
 use fmi_export::{Context, Variables};
-use kite_vehicle::{SurfaceId, SurfaceTable, Vehicle, CONTROL_NAMES};
+use kite_vehicle::{DynamicPressure, SurfaceId, SurfaceTable, Vehicle, CONTROL_NAMES};
 use nalgebra::Vector3;
 use std::path::PathBuf;
 
@@ -106,6 +106,18 @@ pub struct VehicleParams {
     /// path
     #[var(name = "surface_file")]
     pub surface_file: String,
+    /// flow whose dynamic pressure loads a surface: `crossflow` (the flow
+    /// normal to its span; the tables are for zero side-slip) or `total`
+    /// (the whole apparent flow, the reference code's form)
+    #[var(name = "dynamic_pressure", check = dynamic_pressure_known)]
+    pub dynamic_pressure: String,
+}
+
+fn dynamic_pressure_known(name: String) -> Result<(), String> {
+    match DynamicPressure::from_name(&name) {
+        Some(_) => Ok(()),
+        None => Err("must be `crossflow` or `total`".into()),
+    }
 }
 
 impl Default for VehicleParams {
@@ -149,6 +161,7 @@ impl VehicleParams {
                 dcd_a1: v.controls[k].dcd[1],
             }),
             surface_file: SURFACE_FILE.to_string(),
+            dynamic_pressure: v.dynamic_pressure.name().to_string(),
         }
     }
 
@@ -164,6 +177,9 @@ impl VehicleParams {
                 self.buoyancy_centre_z,
             ),
             gravity: self.gravity,
+            // Checked by the field's check; the default for a bad value.
+            dynamic_pressure: DynamicPressure::from_name(&self.dynamic_pressure)
+                .unwrap_or(DynamicPressure::Crossflow),
             tether_attachment: Vector3::new(
                 self.tether_attachment_x,
                 self.tether_attachment_y,

@@ -4,7 +4,7 @@
 
 use crate::angle::atan2;
 use crate::table::SurfaceTable;
-use crate::vehicle::{SurfaceId, Vehicle};
+use crate::vehicle::{DynamicPressure, SurfaceId, Vehicle};
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -30,7 +30,7 @@ pub struct SurfaceLoad {
     /// Coefficients including the control increment.
     pub cl: f64,
     pub cd: f64,
-    /// Dynamic pressure `0.5 rho |v|^2`, Pa.
+    /// Dynamic pressure `0.5 rho |v|^2` of the loading flow, Pa.
     pub dynamic_pressure: f64,
     /// Unit lift direction (normal to the flow and to the span axis) and
     /// unit drag direction (along the flow); zero vectors without flow.
@@ -80,11 +80,13 @@ pub fn flow_angles(v_app_body: &Vector3<f64>) -> (f64, f64) {
     )
 }
 
-/// Geometry of one surface's flow: angle of attack, speed, dynamic
-/// pressure and the lift direction `lift / |lift|` (zero when the flow runs
-/// along the span) as the vector and the factor.
+/// Geometry of one surface's flow: angle of attack, the flow that loads
+/// it (`Vehicle::dynamic_pressure`) with its speed and dynamic pressure,
+/// and the lift direction `lift / |lift|` (zero when the flow runs along
+/// the span) as the vector and the factor.
 struct FlowGeometry {
     alpha: f64,
+    v_load: Vector3<f64>,
     speed: f64,
     q: f64,
     lift: Vector3<f64>,
@@ -109,7 +111,11 @@ pub fn surface_axes(v: &Vehicle) -> [SurfaceAxes; 4] {
 
 #[inline]
 fn flow_geometry(v: &Vehicle, ax: &SurfaceAxes, v_app: &Vector3<f64>) -> Option<FlowGeometry> {
-    let speed2 = v_app.norm_squared();
+    let v_load = match v.dynamic_pressure {
+        DynamicPressure::Total => *v_app,
+        DynamicPressure::Crossflow => v_app - v_app.dot(&ax.span) * ax.span,
+    };
+    let speed2 = v_load.norm_squared();
     if speed2.is_nan() || speed2 <= MIN_SPEED * MIN_SPEED {
         return None;
     }
@@ -121,6 +127,7 @@ fn flow_geometry(v: &Vehicle, ax: &SurfaceAxes, v_app: &Vector3<f64>) -> Option<
     let lift_norm = lift.norm();
     Some(FlowGeometry {
         alpha: atan2(v_app.dot(&normal), v_app.x),
+        v_load,
         speed,
         q: 0.5 * v.fluid_density * speed2,
         lift,
@@ -208,18 +215,19 @@ pub fn surface_load(
     let c = table.lookup(s, g.alpha);
     let (cl, cd) = (c.cl + dcl, c.cd + dcd);
     let qa = g.q * v.surfaces[s].area;
-    // q A (CL lift_dir + CD v/|v|), with q / |v| = rho |v| / 2: the drag
-    // needs no division (a caller that uses only the force skips the
-    // directions).
+    // q A (CL lift_dir + CD v/|v|) of the loading flow v, with q / |v| =
+    // rho |v| / 2: the drag needs no division (a caller that uses only the
+    // force skips the directions). The lift direction v_app x span is that
+    // of the crossflow too (the spanwise part drops out of the product).
     let half_rho_area = 0.5 * v.fluid_density * v.surfaces[s].area;
-    let force = (qa * cl * g.inv_lift_norm) * g.lift + (half_rho_area * cd * g.speed) * v_app;
+    let force = (qa * cl * g.inv_lift_norm) * g.lift + (half_rho_area * cd * g.speed) * g.v_load;
     SurfaceLoad {
         alpha: g.alpha,
         cl,
         cd,
         dynamic_pressure: g.q,
         lift_dir: g.inv_lift_norm * g.lift,
-        drag_dir: v_app * (1.0 / g.speed),
+        drag_dir: g.v_load * (1.0 / g.speed),
         force,
     }
 }

@@ -40,9 +40,14 @@
 //! vertical stabilizer by -90 deg so that its normal (the direction of its
 //! positive lift) is body +y. The surface's angle of attack is measured in
 //! the plane normal to its span axis; lift is normal to the apparent flow
-//! and to the span axis, drag is along the apparent flow, both with the
-//! dynamic pressure of the full apparent speed and the surface's own
-//! reference area (10 m^2 for all four: the table is normalised by it).
+//! and to the span axis, drag is along the loading flow, both with its
+//! dynamic pressure and the surface's own reference area (10 m^2 for all
+//! four: the table is normalised by it). The loading flow
+//! ([`DynamicPressure`], parameter `vehicle.dynamic_pressure`) is by default
+//! the crossflow, the apparent flow less its spanwise part (the
+//! independence principle: the AVL tables were computed without side-slip,
+//! and a spanwise flow carries no lift), or the whole apparent flow (the
+//! reference code's form, up to 11 % more load at a 0.35 rad side-slip).
 //! Sweep and taper are inside the AVL coefficients, not in the geometry.
 //!
 //! ## Control deflections (radians; the fits use degrees inside)
@@ -72,8 +77,8 @@ pub use hydro::{
 };
 pub use table::{Coefficients, SurfaceTable, TableError};
 pub use vehicle::{
-    surface_ac_positions, ControlIncrement, Surface, SurfaceId, Vehicle, VehicleError, AILERON,
-    CONTROL_NAMES, ELEVATOR, RUDDER,
+    surface_ac_positions, ControlIncrement, DynamicPressure, Surface, SurfaceId, Vehicle,
+    VehicleError, AILERON, CONTROL_NAMES, ELEVATOR, RUDDER,
 };
 
 /// Re-exported so that users name the same vector type.

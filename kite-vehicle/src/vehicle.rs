@@ -142,6 +142,39 @@ pub struct Vehicle {
     /// Increments of `[aileron, elevator, rudder]` (the aileron's applies to
     /// each half-wing with the sign of [`SurfaceId::control`]).
     pub controls: [ControlIncrement; 3],
+    /// Which flow loads a surface (crate `hydro`).
+    pub dynamic_pressure: DynamicPressure,
+}
+
+/// The flow whose dynamic pressure loads a surface. The surface tables are
+/// AVL results at zero side-slip, where the two agree; they differ by
+/// `cos^2` of the angle between the flow and the surface's chordwise plane
+/// (11 % at the lobe ends' 0.35 rad side-slip).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum DynamicPressure {
+    /// The flow normal to the span, `v - (v.s) s` (the independence
+    /// principle of swept- and yawed-wing theory: a spanwise flow carries
+    /// no lift; Jones 1947, NACA Report 863; Hoerner & Borst "Fluid-Dynamic
+    /// Lift" ch. 15): lift and drag from it, with its `0.5 rho |v_n|^2`.
+    Crossflow,
+    /// The whole apparent flow `0.5 rho |v|^2`, the reference code's form.
+    Total,
+}
+
+impl DynamicPressure {
+    pub const ALL: [DynamicPressure; 2] = [DynamicPressure::Crossflow, DynamicPressure::Total];
+
+    /// The value of the FMU parameter `vehicle.dynamic_pressure`.
+    pub fn name(self) -> &'static str {
+        match self {
+            DynamicPressure::Crossflow => "crossflow",
+            DynamicPressure::Total => "total",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Self> {
+        DynamicPressure::ALL.into_iter().find(|d| d.name() == name)
+    }
 }
 
 /// Invalid vehicle data, naming the field.
@@ -194,6 +227,7 @@ impl Default for Vehicle {
                     dcd: [1.178e-5, 0.0],
                 },
             ],
+            dynamic_pressure: DynamicPressure::Crossflow,
         }
     }
 }

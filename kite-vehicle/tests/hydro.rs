@@ -68,8 +68,13 @@ fn surface_force_is_table_times_q_times_area() {
     let a_own = (alpha.tan() * 2f64.to_radians().cos()).atan();
     assert!((s.alpha - a_own).abs() < 1e-12);
     let c = t.lookup(1, a_own);
+    // Its crossflow: the flow less its (sin 2 deg) part along the tilted span.
+    let flow = at_alpha(u, alpha);
+    let span = surface_axes(&v)[1].span;
+    let q_n = 0.5 * 1000.0 * (flow - flow.dot(&span) * span).norm_squared();
+    assert!(q_n < q && q_n > 0.999 * q);
     assert!(
-        (s.force.norm() - q * 10.0 * (c.cl.powi(2) + c.cd.powi(2)).sqrt()).abs()
+        (s.force.norm() - q_n * 10.0 * (c.cl.powi(2) + c.cd.powi(2)).sqrt()).abs()
             < 1e-9 * s.force.norm()
     );
     assert!(
@@ -150,4 +155,43 @@ fn ac_positions_are_the_reference() {
     let p = surface_ac_positions(&Vehicle::default());
     assert_eq!(p[0], Vector3::new(0.44372, -2.5, 0.08730));
     assert_eq!(p[3], Vector3::new(6.40295, 0.0, 1.0));
+}
+
+/// With side-slip, the crossflow load of the horizontal stabilizer (span
+/// along body y) is the load of the flow without its y part, at the dynamic
+/// pressure `|v_n|^2 / |v|^2` = 4/5 of the whole flow's for v = (2, 1, 0).
+#[test]
+fn crossflow_dynamic_pressure_drops_the_spanwise_flow() {
+    let t = table();
+    let total = Vehicle {
+        dynamic_pressure: DynamicPressure::Total,
+        ..Vehicle::default()
+    };
+    let cross = Vehicle::default();
+    assert_eq!(cross.dynamic_pressure, DynamicPressure::Crossflow);
+    let s = SurfaceId::HorizontalStabilizer as usize;
+    let axes = surface_axes(&cross);
+    let load =
+        |v: &Vehicle, flow: Vector3<f64>| surface_load(v, &t, s, &axes[s], (0.0, 0.0), &flow);
+    let slipping = Vector3::new(2.0, 1.0, 0.0);
+    let normal = Vector3::new(2.0, 0.0, 0.0);
+    let (c, w, n) = (
+        load(&cross, slipping),
+        load(&total, slipping),
+        load(&total, normal),
+    );
+    assert!(
+        (c.force - n.force).norm() < 1e-12 * n.force.norm(),
+        "{} {}",
+        c.force,
+        n.force
+    );
+    assert!((c.dynamic_pressure / w.dynamic_pressure - 0.8).abs() < 1e-12);
+    // Lift normal to the span in both; the drag of the whole flow has a
+    // spanwise part, the crossflow's none.
+    assert!(c.force.y.abs() < 1e-12 * c.force.norm());
+    assert!(w.force.y > 0.0);
+    // Without side-slip the two are the same to the bit.
+    let v = at_alpha(1.5, 0.1);
+    assert_eq!(load(&cross, v).force, load(&total, v).force);
 }

@@ -116,7 +116,7 @@ impl Jacobian {
     pub fn record_link(&mut self, i: usize, l: &LinkLoad, lc: &LinkConstants) {
         self.stiff[i] = l.stiffness(lc);
         self.damp[i] = l.damping(lc);
-        self.drag[i] = l.drag_damping();
+        self.drag[i] = l.drag_damping(lc);
     }
 
     /// The kite's hydrodynamic blocks at attitude `r`, CM velocity `vk` and

@@ -43,10 +43,17 @@ impl Inputs {
     }
 }
 
-/// Link constants of `params` at the unspooled length `length`.
-pub fn link_constants(params: &Params, length: f64) -> LinkConstants {
+/// Link constants of `params` at the unspooled length and spool speed
+/// `(length, spool)`.
+pub fn link_constants(params: &Params, length_spool: (f64, f64)) -> LinkConstants {
     let v = &params.vehicle;
-    LinkConstants::new(&params.tether, length, v.mass, v.fluid_density, v.gravity)
+    LinkConstants::new(
+        &params.tether,
+        length_spool,
+        v.mass,
+        v.fluid_density,
+        v.gravity,
+    )
 }
 
 /// The equations of motion with the inputs `u` held: the [`System`] the
@@ -72,7 +79,7 @@ impl System for Equations<'_> {
         let r = rigid_body::rotation(rest, 0);
         let w = Vector3::new(rest[4], rest[5], rest[6]);
         let vk = vec3(&v[n - 1]);
-        let lc = link_constants(self.params, rest[7]);
+        let lc = link_constants(self.params, (rest[7], rest[8]));
         let masses = rigid_body::body_masses(veh, &lc);
 
         let incr = control_increments(veh, self.u.deflections);
