@@ -5,7 +5,7 @@ use quick_xml::events::{BytesStart, Event};
 use quick_xml::Reader;
 
 /// FMI base type of a scalar variable.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum VarType {
     Real,
     Integer,
@@ -168,7 +168,50 @@ pub fn parse(text: &str) -> Result<ModelDescription, String> {
     if md.model_identifier.is_empty() {
         return Err("no <CoSimulation modelIdentifier=...>: not a Co-Simulation FMU".into());
     }
+    // The binary's file name is built from it: anything but a C
+    // identifier (FMI 2.0 section 2.2.1) could name a file outside the FMU.
+    if !is_c_identifier(&md.model_identifier) {
+        return Err(format!(
+            "modelIdentifier {:?} is not a C identifier (FMI 2.0: letters, digits and _, not starting with a digit)",
+            md.model_identifier
+        ));
+    }
+    check_variables(&md.variables)?;
     Ok(md)
+}
+
+fn is_c_identifier(s: &str) -> bool {
+    let mut c = s.chars();
+    c.next()
+        .is_some_and(|f| f.is_ascii_alphabetic() || f == '_')
+        && c.all(|x| x.is_ascii_alphanumeric() || x == '_')
+}
+
+/// FMI 2.0 section 2.2.7: a variable's name is unique; its valueReference
+/// is unique per base type except for aliases, variables with the same
+/// value. An alias set may hold at most one variable the environment sets
+/// (input or parameter): two would write one value with two meanings.
+fn check_variables(vars: &[Variable]) -> Result<(), String> {
+    let mut names = std::collections::HashSet::new();
+    let mut set_by_env: std::collections::HashMap<(VarType, u32), &str> =
+        std::collections::HashMap::new();
+    for v in vars {
+        if !names.insert(v.name.as_str()) {
+            return Err(format!("variable name `{}` is declared twice", v.name));
+        }
+        if matches!(v.causality, Causality::Input | Causality::Parameter) {
+            let key = (v.ty.family(), v.vr);
+            if let Some(other) = set_by_env.insert(key, &v.name) {
+                return Err(format!(
+                    "`{other}` and `{}` share the {} valueReference {}, and both are inputs or parameters (FMI 2.0 allows one in an alias set)",
+                    v.name,
+                    v.ty.family().name(),
+                    v.vr
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 #[derive(Default)]
@@ -340,6 +383,53 @@ mod tests {
         assert_eq!(u.variability, Variability::Discrete);
         assert_eq!(md.variables[1].ty, VarType::String);
         assert_eq!(md.variables[1].start.as_deref(), Some("a"));
+    }
+
+    #[test]
+    fn model_identifier_must_be_a_c_identifier() {
+        for bad in ["/abs/path/Model", "../M", "M.so", "1M", "M x", ""] {
+            let xml = XML.replace(
+                r#"modelIdentifier="M""#,
+                &format!("modelIdentifier=\"{bad}\""),
+            );
+            assert!(parse(&xml).is_err(), "{bad:?} accepted");
+        }
+        let e = parse(&XML.replace(r#"modelIdentifier="M""#, r#"modelIdentifier="/abs/K""#))
+            .unwrap_err();
+        assert!(
+            e.contains(r#"modelIdentifier "/abs/K" is not a C identifier"#),
+            "{e}"
+        );
+        let ok = XML.replace(r#"modelIdentifier="M""#, r#"modelIdentifier="_Model_2""#);
+        assert_eq!(parse(&ok).unwrap().model_identifier, "_Model_2");
+    }
+
+    #[test]
+    fn aliases_are_allowed_but_not_two_set_by_the_environment() {
+        // y (output, Real, vr 1) aliased by a local: the same value.
+        let alias = XML.replace(
+            "  </ModelVariables>",
+            r#"<ScalarVariable name="y_alias" valueReference="1"><Real/></ScalarVariable></ModelVariables>"#,
+        );
+        parse(&alias).unwrap();
+        // An Integer with the vr of a Real input: another base type.
+        let other_type = XML.replace(
+            "  </ModelVariables>",
+            r#"<ScalarVariable name="k" valueReference="0" causality="parameter" variability="fixed"><Integer start="1"/></ScalarVariable></ModelVariables>"#,
+        );
+        parse(&other_type).unwrap();
+        let two_inputs = XML.replace(
+            "  </ModelVariables>",
+            r#"<ScalarVariable name="u2" valueReference="0" causality="input"><Real start="0"/></ScalarVariable></ModelVariables>"#,
+        );
+        let e = parse(&two_inputs).unwrap_err();
+        assert!(
+            e.contains("`u` and `u2` share the Real valueReference 0"),
+            "{e}"
+        );
+        let twice = XML.replace(r#"name="n""#, r#"name="y""#);
+        let e = parse(&twice).unwrap_err();
+        assert!(e.contains("variable name `y` is declared twice"), "{e}");
     }
 
     #[test]
