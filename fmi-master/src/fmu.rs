@@ -46,6 +46,10 @@ fmi_functions! {
     do_step: "fmi2DoStep": f::DoStepFn;
 }
 
+/// The largest modelDescription.xml read: this project's are 40-200 KB;
+/// large tool-exported models reach a few MB.
+const MAX_MODEL_DESCRIPTION: u64 = 64 << 20;
+
 /// One unpacked and loaded FMU; any number of instances may be made of it,
 /// from any thread (FMI 2.0 allows several instances per process unless
 /// canBeInstantiatedOnlyOncePerProcess, which the caller is told via `md`).
@@ -78,7 +82,7 @@ impl Fmu {
         zip.extract(dir.path())
             .map_err(|e| err(format!("cannot unpack: {e}")))?;
         let xml_path = dir.path().join("modelDescription.xml");
-        let xml = std::fs::read_to_string(&xml_path)
+        let xml = crate::input::read_text(&xml_path, MAX_MODEL_DESCRIPTION)
             .map_err(|e| err(format!("modelDescription.xml: {e}")))?;
         let md = md::parse(&xml).map_err(|e| err(format!("modelDescription.xml {e}")))?;
         let so = dir

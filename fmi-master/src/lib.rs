@@ -12,10 +12,12 @@
 //!   feedthrough resolved at each communication point; see there why);
 //! - [`scenario`]: scenario files (TOML) and the typing of parameters;
 //! - [`run`]: a checked, prepared run of a scenario, executed into an
-//!   output directory; [`record`]: results.csv; [`ssp`]: SSP 1.0 export.
+//!   output directory; [`record`]: results.csv; [`ssp`]: SSP 1.0 export;
+//! - [`input`]: bounded reading of the text files a run is given.
 
 mod clock;
 pub mod fmu;
+pub mod input;
 pub mod local;
 pub mod master;
 pub mod md;

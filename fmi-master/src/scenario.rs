@@ -135,6 +135,10 @@ impl<'de> Visitor<'de> for Reader<'_> {
 
 const DEFAULT_INTERVAL: f64 = 0.1;
 
+/// The largest scenario file read: the standard ones are 1-4 KB; a
+/// thousand times a long one leaves room for any hand-written case.
+const MAX_FILE: u64 = 4 << 20;
+
 /// A parameter value as written, with where it was written.
 #[derive(Clone, Debug)]
 pub struct Setting {
@@ -177,7 +181,7 @@ impl Scenario {
     /// Read a scenario file of `format`; `fmu_dir` resolves bare FMU file
     /// names.
     pub fn load(path: &Path, fmu_dir: &Path, format: &Format) -> Result<Scenario, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let text = crate::input::read_text(path, MAX_FILE)?;
         let f: File = Reader(format)
             .deserialize(toml::Deserializer::new(&text))
             .map_err(|e| {

@@ -29,9 +29,16 @@ pub struct TableError {
 
 impl std::fmt::Display for TableError {
     fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-        write!(f, "{}:{}: {}", self.file, self.line, self.message)
+        match self.line {
+            0 => write!(f, "{}: {}", self.file, self.message),
+            n => write!(f, "{}:{n}: {}", self.file, self.message),
+        }
     }
 }
+
+/// The largest table file read: the shipped one is 3 KB, a table every
+/// 0.01 deg over +-180 deg (36,000 rows of ~100 bytes) 3.6 MB.
+pub const MAX_FILE_BYTES: u64 = 16 << 20;
 impl std::error::Error for TableError {}
 
 /// Lift and drag coefficient of one surface.
@@ -94,15 +101,36 @@ impl From<SurfaceTable> for TableData {
     }
 }
 
+/// The text of a regular file of at most [`MAX_FILE_BYTES`]: a device
+/// (`/dev/zero`) or a FIFO would be read for ever, or waited on.
+fn read_bounded(path: &Path) -> Result<String, String> {
+    use std::io::Read;
+    let meta = std::fs::metadata(path).map_err(|e| format!("cannot read: {e}"))?;
+    if !meta.is_file() {
+        return Err("not a regular file".into());
+    }
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(format!(
+            "{} bytes, above the limit of {MAX_FILE_BYTES}",
+            meta.len()
+        ));
+    }
+    let mut text = String::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(MAX_FILE_BYTES).read_to_string(&mut text))
+        .map_err(|e| format!("cannot read: {e}"))?;
+    Ok(text)
+}
+
 impl SurfaceTable {
     /// Read and parse a CSV file; errors name the file and line.
     pub fn from_csv_path(path: impl AsRef<Path>) -> Result<Self, TableError> {
         let path = path.as_ref();
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| TableError {
+        let text = read_bounded(path).map_err(|message| TableError {
             file: name.clone(),
             line: 0,
-            message: format!("cannot read: {e}"),
+            message,
         })?;
         Self::from_csv_str(&text, &name)
     }
@@ -116,6 +144,7 @@ impl SurfaceTable {
             line,
             message,
         };
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let mut lines = text
             .lines()
             .enumerate()
@@ -292,6 +321,24 @@ mod tests {
         let e = SurfaceTable::from_csv_str(&format!("{H}\n1,0,0\n"), "s.csv").unwrap_err();
         assert_eq!(e.line, 2);
         let e = SurfaceTable::from_csv_path("/nonexistent/x.csv").unwrap_err();
-        assert!(e.to_string().contains("/nonexistent/x.csv"));
+        assert!(
+            e.to_string()
+                .starts_with("/nonexistent/x.csv: cannot read:"),
+            "no line number for the whole file: {e}"
+        );
+    }
+
+    #[test]
+    fn devices_are_refused_and_a_byte_order_mark_is_skipped() {
+        let e = SurfaceTable::from_csv_path("/dev/zero").unwrap_err();
+        assert_eq!(e.to_string(), "/dev/zero: not a regular file");
+        let text = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../data/kite/surfaces_avl.csv"
+        ))
+        .unwrap();
+        let plain = SurfaceTable::from_csv_str(&text, "s.csv").unwrap();
+        let bom = SurfaceTable::from_csv_str(&format!("\u{feff}{text}"), "s.csv").unwrap();
+        assert_eq!(plain, bom);
     }
 }
