@@ -48,7 +48,8 @@ pub fn ssd(p: &Prepared, tool: &str) -> String {
     s += &format!(
         "<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" \
 xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" \
-xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"{}\" \
+xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" \
+xmlns:osp=\"http://opensimulationplatform.com/SSP/OSPAnnotations\" version=\"1.0\" name=\"{}\" \
 generationTool=\"{}\">\n",
         esc(&p.scenario.name),
         esc(tool)
@@ -121,9 +122,14 @@ generationTool=\"{}\">\n",
         );
     }
     s += "    </ssd:Connections>\n  </ssd:System>\n";
+    // The step as an OSP annotation: libcosim takes its algorithm from it
+    // and has none without (it crashes unless its caller gives a step).
     s += &format!(
-        "  <ssd:DefaultExperiment startTime=\"{:?}\" stopTime=\"{:?}\"/>\n",
-        p.settings.start, p.settings.stop
+        "  <ssd:DefaultExperiment startTime=\"{:?}\" stopTime=\"{:?}\">\n    <ssd:Annotations>\n      \
+<ssc:Annotation type=\"com.opensimulationplatform\">\n        <osp:Algorithm>\
+<osp:FixedStepAlgorithm baseStepSize=\"{:?}\"/></osp:Algorithm>\n      </ssc:Annotation>\n    \
+</ssd:Annotations>\n  </ssd:DefaultExperiment>\n",
+        p.settings.start, p.settings.stop, p.settings.step
     );
     s += "</ssd:SystemStructureDescription>\n";
     s

@@ -16,6 +16,7 @@ import json
 import os
 import pathlib
 import subprocess
+import sys
 import zipfile
 
 import numpy as np
@@ -194,6 +195,24 @@ def test_defaults_libcosimpy_mean_power_within_half_a_percent(defaults):
     ours = sampled_power(h, rows).mean()
     print(f"libcosim / kitesim mean power - 1 = {np.mean(samples) / ours - 1:+.3%}")
     assert abs(np.mean(samples) / ours - 1) < 0.005, (np.mean(samples), ours)
+
+
+def test_libcosimpy_takes_the_step_from_the_ssp_file(defaults):
+    """kitesim's SSP names its step (the OSP FixedStepAlgorithm annotation
+    of the DefaultExperiment): libcosim creates and runs the execution
+    with no step size given. Without it libcosim has no algorithm and
+    crashes (SIGSEGV), so this runs in a child process."""
+    out, summary, h, rows, every = defaults
+    code = (
+        "from libcosimpy.CosimExecution import CosimExecution\n"
+        f"ex = CosimExecution.from_ssp_file({str(out / 'system.ssp')!r})\n"
+        "assert ex.step(100)\n"
+        "print('current_time', ex.status().current_time)\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, (r.returncode, r.stderr[-2000:])
+    # 100 steps of the run's step, in libcosim's integer nanoseconds.
+    time = [line.split()[1] for line in r.stdout.splitlines() if line.startswith("current_time ")]
+    assert time == [str(100 * round(summary["step"] * 1e9))], r.stdout[-2000:]
 
 
 def test_table2_runs_the_paper_and_the_converged_model(tmp_path):
