@@ -91,9 +91,20 @@ impl Study {
 }
 
 /// Read a scenario file of the study; `fmu_dir` resolves bare FMU names.
+/// `constant_flow_of` must name a scenario beside the file.
 pub fn load(path: &Path, fmu_dir: &Path) -> Result<Scenario, String> {
     let s = Scenario::load(path, fmu_dir, &FORMAT)?;
-    Study::of(&s)?;
+    if let Some(other) = Study::of(&s)?.constant_flow_of {
+        let dir = path.parent().unwrap_or(Path::new("."));
+        let file = dir.join(format!("{other}.toml"));
+        if !file.is_file() {
+            return Err(format!(
+                "{}: constant_flow_of = {other:?}: no such scenario ({} does not exist)",
+                s.extra["constant_flow_of"].origin,
+                file.display()
+            ));
+        }
+    }
     Ok(s)
 }
 
@@ -124,6 +135,22 @@ mod tests {
         let (_d, p) = write("description = \"x\"\nstop_time = \"ten\"\n");
         let e = load(&p, Path::new("/fmu")).unwrap_err();
         assert!(e.contains("case.toml:2:"), "{e}");
+    }
+
+    #[test]
+    fn constant_flow_of_names_a_scenario_beside_the_file() {
+        let (d, p) = write(
+            "description = \"x\"\nstop_time = 10.0\nconstant_flow_of = \"nonexistent-scenario\"\n",
+        );
+        let e = load(&p, Path::new("/fmu")).unwrap_err();
+        assert!(
+            e.contains(
+                "case.toml:3: constant_flow_of = \"nonexistent-scenario\": no such scenario"
+            ),
+            "{e}"
+        );
+        std::fs::write(d.path().join("nonexistent-scenario.toml"), "").unwrap();
+        load(&p, Path::new("/fmu")).unwrap();
     }
 
     #[test]
