@@ -59,6 +59,23 @@ fn range(vals: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
+/// The colour bar's range: the values' (padded), or around a constant
+/// field's value +-1 % (at least +-0.01), so that the bar's labels differ
+/// (a range of a few ulps has every label the same rounded number).
+fn colour_range(vals: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
+    let (lo, hi) = vals
+        .clone()
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+    if lo.is_finite() && hi - lo <= 1e-9 * lo.abs().max(1.0) {
+        let half = (0.01 * lo.abs()).max(0.01);
+        return (lo - half, lo + half);
+    }
+    range(vals)
+}
+
 /// Axis tick text: "2" for lap 2 (not "2.0"), "0.3" for 0.30000000000000004.
 fn tick(v: &f64) -> String {
     format!("{}", (v * 1e9).round() / 1e9)
@@ -170,7 +187,7 @@ fn draw_heat<DB: DrawingBackend>(
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("plot {title:?}: {e:?}");
     root.fill(&WHITE).map_err(e)?;
     let (main, bar) = root.split_horizontally(SIZE.0 - 130);
-    let (lo, hi) = range(v.iter().flatten().copied());
+    let (lo, hi) = colour_range(v.iter().flatten().copied());
     let dy = if ys.len() > 1 { ys[1] - ys[0] } else { 1.0 };
     let dz = if zs.len() > 1 { zs[1] - zs[0] } else { 1.0 };
     let mut chart = ChartBuilder::on(&main)
@@ -224,4 +241,29 @@ fn draw_heat<DB: DrawingBackend>(
     }))
     .map_err(e)?;
     root.present().map_err(e)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_constant_field_has_distinct_colour_bar_labels() {
+        let d = tempfile::tempdir().unwrap();
+        let (ys, zs) = ([-100.0, 0.0, 100.0], [-200.0, -100.0]);
+        let grid = vec![vec![1.43; 3]; 2];
+        heatmap(d.path(), "c", "constant", &ys, &zs, &grid).unwrap();
+        let svg = std::fs::read_to_string(d.path().join("c.svg")).unwrap();
+        // The numbers of the colour bar: labels that are not the axes' y or z.
+        let labels: Vec<f64> = svg
+            .split("</text>")
+            .filter_map(|t| t.rsplit('>').next()?.trim().parse::<f64>().ok())
+            .filter(|v| (1.0..2.0).contains(v) && v.fract() != 0.0)
+            .collect();
+        assert!(labels.len() >= 3, "{labels:?}");
+        let mut distinct = labels.clone();
+        distinct.dedup();
+        assert_eq!(distinct.len(), labels.len(), "repeated labels {labels:?}");
+        assert!(labels.contains(&1.43), "{labels:?}");
+    }
 }
