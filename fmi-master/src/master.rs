@@ -219,6 +219,10 @@ pub enum Outcome {
         role: String,
         message: String,
     },
+    /// Stopped from outside (a signal) before the stop time.
+    Interrupted {
+        time: f64,
+    },
 }
 
 #[derive(Clone, Debug, Default)]

@@ -1,6 +1,7 @@
 //! What a run writes: `results.csv`, every output of the system at the
 //! output interval (the columns are the system's outputs, in member and
-//! declaration order), and the series a study asks to keep in memory.
+//! declaration order), streamed to the file: nothing of it is kept in
+//! memory.
 
 use crate::master::{Demand, Observer, Store};
 use crate::md::VarType;
@@ -11,9 +12,6 @@ pub struct Recorder {
     csv: Option<std::io::BufWriter<std::fs::File>>,
     csv_error: Option<String>,
     every: u64,
-    /// Series at the rows: time, then one vector per asked name found.
-    pub series_t: Vec<f64>,
-    pub series: Vec<(String, (VarType, usize), Vec<f64>)>,
     header_written: bool,
     column_slots: Vec<(VarType, usize)>,
     /// Reused buffer of one CSV row.
@@ -22,14 +20,8 @@ pub struct Recorder {
 
 impl Recorder {
     /// `csv_path`: where to stream results (None = no CSV); `every`: record
-    /// a row every so many communication steps; `series`: the numeric
-    /// outputs also kept in memory at the rows (those the system has).
-    pub fn new(
-        csv_path: Option<&Path>,
-        every: u64,
-        store_columns: &Store,
-        series: &[&str],
-    ) -> Result<Recorder, String> {
+    /// a row every so many communication steps.
+    pub fn new(csv_path: Option<&Path>, every: u64) -> Result<Recorder, String> {
         let csv = match csv_path {
             Some(p) => Some(std::io::BufWriter::with_capacity(
                 1 << 20,
@@ -37,20 +29,10 @@ impl Recorder {
             )),
             None => None,
         };
-        let series = series
-            .iter()
-            .filter_map(|n| {
-                store_columns
-                    .numeric(n)
-                    .map(|s| (n.to_string(), s, Vec::new()))
-            })
-            .collect();
         Ok(Recorder {
             csv,
             csv_error: None,
             every: every.max(1),
-            series_t: Vec::new(),
-            series,
             header_written: false,
             column_slots: Vec::new(),
             field: Vec::new(),
@@ -117,20 +99,8 @@ impl Observer for Recorder {
     fn sample(&mut self, k: u64, t: f64, store: &Store) {
         if k % self.every == 0 {
             self.write_row(t, store);
-            self.series_t.push(t);
-            for (_, slot, v) in self.series.iter_mut() {
-                v.push(store.value_f64(*slot));
-            }
         }
     }
-}
-
-/// The series `name` kept by `rec`, if the system has it.
-pub fn series<'a>(rec: &'a Recorder, name: &str) -> Option<&'a [f64]> {
-    rec.series
-        .iter()
-        .find(|s| s.0 == name)
-        .map(|s| s.2.as_slice())
 }
 
 /// Write `bytes` to `path` through a temporary name, so that a file that

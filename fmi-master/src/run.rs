@@ -5,7 +5,7 @@
 //! summary entries.
 
 use crate::fmu::Fmu;
-use crate::master::{self, Both, Member, Observer, Ordering, Outcome, Settings};
+use crate::master::{self, Both, Demand, Member, Observer, Ordering, Outcome, Settings};
 use crate::record::{self, Recorder};
 use crate::scenario::{self, Scenario, Value};
 use crate::system::{self, Schedule};
@@ -13,6 +13,7 @@ use serde_json::json;
 use std::collections::HashMap;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering as AtomicOrdering};
 use std::sync::{Arc, Mutex};
 
 /// Loaded FMUs, shared by every run in the process (one unpacked copy and
@@ -133,13 +134,21 @@ pub fn prepare(
         Some(h) => return Err(format!("step {h}: must be a positive number of seconds")),
         None => master::default_step(&members)?,
     };
+    if h > stop_time {
+        return Err(format!(
+            "step {} s is longer than the run (stop time {} s)",
+            num(h),
+            num(stop_time)
+        ));
+    }
+    let output_interval = scenario.output_interval;
+    rows_every(output_interval, h)?;
     let settings = Settings {
         start: 0.0,
         stop: stop_time,
         step: h,
         ordering: Ordering::Jacobi,
     };
-    let output_interval = scenario.output_interval;
     Ok(Prepared {
         scenario,
         fmus,
@@ -150,58 +159,180 @@ pub fn prepare(
     })
 }
 
+/// Communication steps between rows of results.csv: the output interval
+/// must be a whole number of steps (to 1e-9 of one, the rounding of
+/// decimal steps such as 0.1 / 0.01), else the rows would not be at the
+/// interval asked for.
+pub fn rows_every(interval: f64, step: f64) -> Result<u64, String> {
+    let ratio = interval / step;
+    let n = ratio.round();
+    if n < 1.0 || (ratio - n).abs() > 1e-9 * n {
+        return Err(format!(
+            "output interval {} s is not a multiple of the step {} s",
+            num(interval),
+            num(step)
+        ));
+    }
+    Ok(n as u64)
+}
+
+/// Bounds on the size of a run, checked before it starts: a tiny step or
+/// a far stop time would otherwise run for ever or fill the disk.
+#[derive(Clone, Copy, Debug)]
+pub struct Limits {
+    /// Communication steps.
+    pub max_steps: u64,
+    /// Rows of results.csv.
+    pub max_rows: u64,
+}
+
+impl Limits {
+    /// Unbounded.
+    pub const NONE: Limits = Limits {
+        max_steps: u64::MAX,
+        max_rows: u64::MAX,
+    };
+}
+
+impl Prepared {
+    /// The run's steps and results rows against `limits`.
+    pub fn check_limits(&self, limits: &Limits, csv: bool) -> Result<(), String> {
+        let s = &self.settings;
+        // In floating point: a step of 1e-300 has more steps than a u64.
+        let steps = ((s.stop - s.start) / s.step - 1e-9).ceil().max(0.0);
+        if steps > limits.max_steps as f64 {
+            return Err(format!(
+                "{} steps of {} s to t = {} s exceed the limit of {} steps",
+                num(steps),
+                num(s.step),
+                num(s.stop),
+                limits.max_steps
+            ));
+        }
+        let rows = (steps / rows_every(self.output_interval, s.step)? as f64).floor() + 1.0;
+        if csv && rows > limits.max_rows as f64 {
+            return Err(format!(
+                "{} rows of results.csv (every {} s to t = {} s) exceed the limit of {} rows",
+                num(rows),
+                num(self.output_interval),
+                num(s.stop),
+                limits.max_rows
+            ));
+        }
+        Ok(())
+    }
+
+    /// `message` (an error of this run's FMUs) with where each parameter
+    /// it names was set, e.g. the scenario line of a file name that an
+    /// FMU cannot open.
+    pub fn with_origins(&self, message: String) -> String {
+        let named: Vec<String> = self
+            .scenario
+            .settings
+            .iter()
+            .filter(|s| names(&message, &s.role) && names(&message, &s.name))
+            .map(|s| format!("{}.{} is set at {}", s.role, s.name, s.origin))
+            .collect();
+        if named.is_empty() {
+            message
+        } else {
+            format!("{message} ({})", named.join(", "))
+        }
+    }
+}
+
+/// A number as a person writes it: 5, 0.001, 1e300, 1e-300.
+fn num(x: f64) -> String {
+    if x == 0.0 || (1e-6..1e15).contains(&x.abs()) {
+        x.to_string()
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// Whether `text` holds `word` as a whole name (not inside a longer one).
+fn names(text: &str, word: &str) -> bool {
+    let part = |c: char| c.is_alphanumeric() || matches!(c, '_' | '.' | '[' | ']');
+    text.match_indices(word).any(|(i, _)| {
+        !text[..i].chars().next_back().is_some_and(part)
+            && !text[i + word.len()..].chars().next().is_some_and(part)
+    })
+}
+
 pub struct Options {
     pub out: PathBuf,
     pub progress: bool,
     pub csv: bool,
+    pub limits: Limits,
+    /// Ends the run at the next communication point once nonzero (e.g.
+    /// set by a signal handler); the outcome is then Interrupted.
+    pub cancel: Option<Arc<AtomicUsize>>,
+}
+
+/// The files [`execute`] writes into the output directory (each also
+/// under a `.partial` name while it is written).
+pub const OUTPUTS: [&str; 2] = ["results.csv", "log.txt"];
+
+/// Ends a run when its flag (if any) is set.
+struct Cancel(Option<Arc<AtomicUsize>>);
+
+impl Observer for Cancel {
+    fn sample(&mut self, _k: u64, _t: f64, _store: &crate::master::Store) {}
+
+    fn demand(&self) -> Option<Demand> {
+        Some(Demand {
+            every: u64::MAX,
+            always: Vec::new(),
+        })
+    }
+
+    fn done(&self) -> bool {
+        self.0
+            .as_ref()
+            .is_some_and(|f| f.load(AtomicOrdering::Relaxed) != 0)
+    }
 }
 
 /// A run that reached its end or was stopped by an FMU.
 pub struct Executed {
     pub report: master::Report,
-    pub recorder: Recorder,
 }
 
 /// Run and write results.csv and log.txt into `opts.out`; `study` sees
-/// every communication point too, `series` are the outputs kept in memory
-/// at the rows. Files are written under temporary names and renamed when
-/// complete; a run that an FMU stops still writes its results so far.
-pub fn execute(
-    p: &Prepared,
-    opts: &Options,
-    study: &mut dyn Observer,
-    series: &[&str],
-) -> Result<Executed, String> {
+/// every communication point too. Files are written under temporary
+/// names and renamed when complete; a run that an FMU stops still writes
+/// its results so far.
+pub fn execute(p: &Prepared, opts: &Options, study: &mut dyn Observer) -> Result<Executed, String> {
+    p.check_limits(&opts.limits, opts.csv)?;
+    let every = rows_every(p.output_interval, p.settings.step)?;
     std::fs::create_dir_all(&opts.out).map_err(|e| format!("{}: {e}", opts.out.display()))?;
     let members = p.members();
     let csv_path = opts.out.join("results.csv");
     let csv_tmp = record::partial(&csv_path);
-    let every = (p.output_interval / p.settings.step).round().max(1.0) as u64;
-    // The store's columns are known before the run.
-    let layout = master::layout(&members);
-    let mut rec = Recorder::new(
-        opts.csv.then_some(csv_tmp.as_path()),
-        every,
-        &layout,
-        series,
-    )?;
+    let mut rec = Recorder::new(opts.csv.then_some(csv_tmp.as_path()), every)?;
     let progress_on = opts.progress && std::io::stderr().is_terminal();
     let mut bar = Progress::new(progress_on, p.settings.stop);
+    let mut cancel = Cancel(opts.cancel.clone());
     let report = master::run(
         &members,
         &p.schedule,
         &p.settings,
-        &mut Both(&mut rec, study),
+        &mut Both(&mut Both(&mut rec, study), &mut cancel),
         &mut |t| bar.update(t),
     );
     bar.done();
-    let report = match report {
+    let mut report = match report {
         Ok(r) => r,
         Err(e) => {
             let _ = std::fs::remove_file(&csv_tmp);
-            return Err(e);
+            return Err(p.with_origins(e));
         }
     };
+    if cancel.done() && report.outcome == Outcome::Completed && report.end_time < p.settings.stop {
+        report.outcome = Outcome::Interrupted {
+            time: report.end_time,
+        };
+    }
     rec.finish()?;
     if opts.csv {
         std::fs::rename(&csv_tmp, &csv_path).map_err(|e| format!("{}: {e}", csv_path.display()))?;
@@ -212,10 +343,7 @@ pub fn execute(
         .map(|(r, s, m)| format!("{r} [{}] {m}\n", fmi2_types::Status::name_of(*s)))
         .collect();
     record::write_atomic(&opts.out.join("log.txt"), log.as_bytes())?;
-    Ok(Executed {
-        report,
-        recorder: rec,
-    })
+    Ok(Executed { report })
 }
 
 /// The run's entries of summary.json: the scenario, how it ended, the
@@ -241,6 +369,12 @@ pub fn summary_json(
             role,
             message,
         } => ("error", message.clone(), Some(*time), Some(role.clone())),
+        Outcome::Interrupted { time } => (
+            "interrupted",
+            "stopped by a signal".to_string(),
+            Some(*time),
+            None,
+        ),
     };
     let sim = r.end_time - p.settings.start;
     let wall = r.timing.wall.as_secs_f64();

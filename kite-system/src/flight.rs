@@ -195,6 +195,9 @@ pub fn fly(sys: &System, duration: f64, warmup: usize, laps: usize) -> Summary {
                 role,
                 message,
             } => f.sum.lost = Some(format!("t = {time:.2} s, {role}: {message}")),
+            Outcome::Interrupted { time } => {
+                f.sum.lost = Some(format!("t = {time:.2} s: interrupted"))
+            }
         },
         Err(e) => f.sum.lost = Some(e),
     }

@@ -4,12 +4,22 @@
 
 use crate::chart::{chart, Chart};
 use crate::laps::Lap;
-use fmi_master::record::{series, Recorder};
 use fmi_master::run::Prepared;
 use std::path::Path;
 
-/// Series kept in memory for the figures (at the output interval).
-pub const SERIES: [&str; 8] = [
+/// The figures of a run (each a PNG and an SVG).
+pub const STEMS: [&str; 7] = [
+    "fig3_flow_plane",
+    "fig4_flow_speed",
+    "fig5_kite_speed",
+    "fig6_tether_tension",
+    "power",
+    "lap_power",
+    "path",
+];
+
+/// The outputs the figures read from results.csv.
+const SERIES: [&str; 7] = [
     "kite.flow_speed",
     "kite.speed",
     "tether.tension",
@@ -17,8 +27,46 @@ pub const SERIES: [&str; 8] = [
     "kite.x",
     "kite.y",
     "kite.z",
-    "tether.length",
 ];
+
+/// At most this many rows are read for a whole-run line (the path, or
+/// every series of a run without laps); longer runs are read every n-th
+/// row. A 900-pixel-wide figure shows no more, and the standard runs
+/// (12,001-20,001 rows) are read whole.
+const MAX_POINTS: u64 = 50_000;
+
+/// Columns `names` of the results file `path` at the rows where
+/// `keep(row index, time)`: (time, value) per name (empty for a name the
+/// file lacks). The file is streamed: only the kept values are held.
+pub fn read_columns(
+    path: &Path,
+    names: &[&str],
+    keep: &dyn Fn(u64, f64) -> bool,
+) -> Result<Vec<Vec<(f64, f64)>>, String> {
+    let err = |e: csv::Error| format!("{}: {e}", path.display());
+    let mut r = csv::Reader::from_path(path).map_err(err)?;
+    let h = r.headers().map_err(err)?.clone();
+    let cols: Vec<Option<usize>> = names
+        .iter()
+        .map(|n| h.iter().position(|x| x == *n))
+        .collect();
+    let mut out = vec![Vec::new(); names.len()];
+    let mut rec = csv::ByteRecord::new();
+    let number = |b: &[u8]| std::str::from_utf8(b).ok()?.parse::<f64>().ok();
+    let mut i = 0;
+    while r.read_byte_record(&mut rec).map_err(err)? {
+        let t = rec.get(0).and_then(number).unwrap_or(f64::NAN);
+        if keep(i, t) {
+            for (k, c) in cols.iter().enumerate() {
+                if let Some(v) = c.and_then(|c| rec.get(c)).and_then(number) {
+                    out[k].push((t, v));
+                }
+            }
+        }
+        i += 1;
+    }
+    Ok(out)
+}
 
 /// Two complete laps for Fig. 4-6: the last two complete laps of the
 /// statistics window (the flight has settled there).
@@ -30,23 +78,18 @@ fn two_laps(laps: &[Lap]) -> Option<(f64, f64)> {
     }
 }
 
-/// The plots of one run.
-pub fn run_plots(dir: &Path, p: &Prepared, rec: &Recorder, laps: &[Lap]) -> Result<(), String> {
-    let t = &rec.series_t;
-    let (t0, t1) = two_laps(laps).unwrap_or((
-        t.first().copied().unwrap_or(0.0),
-        t.last().copied().unwrap_or(0.0),
-    ));
-    let window = |name: &str, scale: f64| -> Option<Vec<(f64, f64)>> {
-        let v = series(rec, name)?;
-        Some(
-            t.iter()
-                .zip(v)
-                .filter(|(t, _)| **t >= t0 && **t <= t1)
-                .map(|(t, v)| (*t, v * scale))
-                .collect(),
-        )
-    };
+/// The plots of one run, from its results.csv in `dir`.
+pub fn run_plots(dir: &Path, p: &Prepared, laps: &[Lap]) -> Result<(), String> {
+    let s = &p.settings;
+    let every = fmi_master::run::rows_every(p.output_interval, s.step)?;
+    let rows = ((s.stop - s.start) / s.step).ceil() as u64 / every + 1;
+    let stride = rows.div_ceil(MAX_POINTS).max(1);
+    let window = two_laps(laps);
+    let start = laps.first().map(|l| l.t_start).unwrap_or(s.start);
+    let inside = |t: f64| window.is_some_and(|(t0, t1)| t >= t0 && t <= t1);
+    let cols = read_columns(&dir.join("results.csv"), &SERIES, &|i, t| {
+        t >= start && (inside(t) || i % stride == 0)
+    })?;
     let what = if laps.is_empty() {
         "whole run"
     } else {
@@ -55,49 +98,41 @@ pub fn run_plots(dir: &Path, p: &Prepared, rec: &Recorder, laps: &[Lap]) -> Resu
     let figs = [
         (
             "fig4_flow_speed",
-            "kite.flow_speed",
             1.0,
             "Flow speed at the kite's centre of mass",
             "flow speed (m/s)",
         ),
-        (
-            "fig5_kite_speed",
-            "kite.speed",
-            1.0,
-            "Kite speed",
-            "kite speed (m/s)",
-        ),
+        ("fig5_kite_speed", 1.0, "Kite speed", "kite speed (m/s)"),
         (
             "fig6_tether_tension",
-            "tether.tension",
             1e-3,
             "Tether tension at the winch",
             "tension (kN)",
         ),
-        (
-            "power",
-            "power",
-            1e-3,
-            "Mechanical power at the winch",
-            "power (kW)",
-        ),
+        ("power", 1e-3, "Mechanical power at the winch", "power (kW)"),
     ];
-    for (stem, name, scale, title, ylabel) in figs {
-        if let Some(pts) = window(name, scale) {
-            let title = format!("{title} ({what}), {}", p.scenario.name);
-            chart(
-                dir,
-                stem,
-                &Chart {
-                    title: &title,
-                    x_label: "time (s)",
-                    y_label: ylabel,
-                    lines: &[(name.to_string(), pts)],
-                    markers: false,
-                    equal_axes: false,
-                },
-            )?;
+    for (k, (stem, scale, title, ylabel)) in figs.into_iter().enumerate() {
+        if cols[k].is_empty() {
+            continue;
         }
+        let pts: Vec<(f64, f64)> = cols[k]
+            .iter()
+            .filter(|(t, _)| window.is_none() || inside(*t))
+            .map(|&(t, v)| (t, v * scale))
+            .collect();
+        let title = format!("{title} ({what}), {}", p.scenario.name);
+        chart(
+            dir,
+            stem,
+            &Chart {
+                title: &title,
+                x_label: "time (s)",
+                y_label: ylabel,
+                lines: &[(SERIES[k].to_string(), pts)],
+                markers: false,
+                equal_axes: false,
+            },
+        )?;
     }
     if !laps.is_empty() {
         let pts: Vec<(f64, f64)> = laps
@@ -118,9 +153,13 @@ pub fn run_plots(dir: &Path, p: &Prepared, rec: &Recorder, laps: &[Lap]) -> Resu
             },
         )?;
     }
-    path_plot(dir, p, rec, laps)?;
+    path_plot(dir, p, &cols[4], &cols[5], &cols[6])?;
     // Fig. 3 needs a flow FMU with the standard query interface; without
     // one (or if it refuses the plane's points) the run's results stand.
+    let t1 = window
+        .map(|w| w.1)
+        .or(cols[0].last().map(|p| p.0))
+        .unwrap_or(s.start);
     if let Err(e) = crate::flowplane::fig3(dir, p, t1) {
         eprintln!("kitesim: warning: {e}");
     }
@@ -129,25 +168,22 @@ pub fn run_plots(dir: &Path, p: &Prepared, rec: &Recorder, laps: &[Lap]) -> Resu
 
 /// The flown path against the target figure-8, in azimuth/elevation
 /// (degrees): lambda = atan2(y, x), phi = atan2(z, sqrt(x^2 + y^2)).
-fn path_plot(dir: &Path, p: &Prepared, rec: &Recorder, laps: &[Lap]) -> Result<(), String> {
-    let (Some(x), Some(y), Some(z)) = (
-        series(rec, "kite.x"),
-        series(rec, "kite.y"),
-        series(rec, "kite.z"),
-    ) else {
+fn path_plot(
+    dir: &Path,
+    p: &Prepared,
+    x: &[(f64, f64)],
+    y: &[(f64, f64)],
+    z: &[(f64, f64)],
+) -> Result<(), String> {
+    if x.is_empty() || x.len() != y.len() || x.len() != z.len() {
         return Ok(());
-    };
-    let start = laps.first().map(|l| l.t_start).unwrap_or(0.0);
-    let flown: Vec<(f64, f64)> = rec
-        .series_t
+    }
+    let flown: Vec<(f64, f64)> = x
         .iter()
-        .enumerate()
-        .filter(|(_, t)| **t >= start)
-        .map(|(i, _)| {
-            (
-                y[i].atan2(x[i]).to_degrees(),
-                z[i].atan2(x[i].hypot(y[i])).to_degrees(),
-            )
+        .zip(y)
+        .zip(z)
+        .map(|((&(_, x), &(_, y)), &(_, z))| {
+            (y.atan2(x).to_degrees(), z.atan2(x.hypot(y)).to_degrees())
         })
         .collect();
     let mut lines = vec![("flown".to_string(), flown)];

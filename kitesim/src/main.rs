@@ -5,10 +5,12 @@ use clap::{Args, Parser, Subcommand};
 use fmi_master::master::Outcome;
 use fmi_master::scenario::Scenario;
 use fmi_master::ssp;
-use kitesim::run::{self, FmuCache, Options};
+use kitesim::run::{self, FmuCache, Limits, Options};
 use kitesim::{scenario_dir, scenario_path, table2};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Arc;
 
 #[derive(Parser)]
 #[command(
@@ -30,11 +32,17 @@ struct Common {
     #[arg(long = "set", value_name = "FMU.NAME=VALUE")]
     sets: Vec<String>,
     /// Stop time in seconds (default: the scenario's).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true, value_parser = seconds)]
     stop: Option<f64>,
     /// Communication step in seconds (default: the FMUs' default step).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true, value_parser = seconds)]
     step: Option<f64>,
+    /// Refuse a run of more communication steps (default 20000000).
+    #[arg(long, value_name = "N", value_parser = count)]
+    max_steps: Option<u64>,
+    /// Refuse a run of more rows of results.csv (default 1000000).
+    #[arg(long, value_name = "N", value_parser = count)]
+    max_rows: Option<u64>,
     /// Directory of the packaged FMUs (default: $KITE_FMU_DIR, else $CARGO_TARGET_DIR/fmu, else target/fmu).
     #[arg(long)]
     fmu_dir: Option<PathBuf>,
@@ -56,8 +64,9 @@ enum Command {
         /// Output directory (default: out/SCENARIO).
         #[arg(long)]
         out: Option<PathBuf>,
-        /// Seconds between rows of results.csv (default: the scenario's).
-        #[arg(long)]
+        /// Seconds between rows of results.csv, a multiple of the step
+        /// (default: the scenario's).
+        #[arg(long, allow_negative_numbers = true, value_parser = seconds)]
         interval: Option<f64>,
         /// Skip the figures.
         #[arg(long)]
@@ -98,15 +107,100 @@ macro_rules! say {
     }};
 }
 
+/// A time argument: a positive finite number of seconds.
+fn seconds(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(x) if x > 0.0 && x.is_finite() => Ok(x),
+        _ => Err("must be a positive finite number of seconds".into()),
+    }
+}
+
+/// A limit argument: a whole number of at least 1.
+fn count(s: &str) -> Result<u64, String> {
+    match s.trim().parse::<u64>() {
+        Ok(n) if n >= 1 => Ok(n),
+        _ => Err("must be a whole number of at least 1".into()),
+    }
+}
+
 fn main() -> ExitCode {
-    let cli = Cli::parse();
-    match dispatch(cli.command) {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => return usage_error(e),
+    };
+    let signal = match on_signals() {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("kitesim: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let code = match dispatch(cli.command, &signal) {
         Ok(code) => code,
         Err(e) => {
             eprintln!("kitesim: {e}");
             ExitCode::from(2)
         }
+    };
+    // After a signal the run has stopped and cleaned up: exit as the
+    // signal's default action would have (128 + its number).
+    match signal.load(Ordering::Relaxed) {
+        0 => code,
+        sig => ExitCode::from(128 + sig as u8),
     }
+}
+
+/// A bad value of an argument in one line ("--stop must be a positive
+/// finite number of seconds, got -1"); other usage errors (and --help) as
+/// clap prints them.
+fn usage_error(e: clap::Error) -> ExitCode {
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
+    let text = |k| match e.get(k) {
+        Some(ContextValue::String(s)) => Some(s.clone()),
+        _ => None,
+    };
+    let arg = text(ContextKind::InvalidArg);
+    let value = text(ContextKind::InvalidValue);
+    match (e.kind(), arg, value, std::error::Error::source(&e)) {
+        (ErrorKind::ValueValidation, Some(arg), Some(value), Some(why)) => {
+            let name = arg.split_whitespace().next().unwrap_or(&arg);
+            eprintln!("kitesim: {name} {why}, got {value}");
+            ExitCode::from(2)
+        }
+        _ => e.exit(),
+    }
+}
+
+/// SIGINT and SIGTERM end a run at its next step (the FMUs' unpacked
+/// folders are removed, the partial results and status written); a second
+/// one ends the process at once. The flag holds the signal's number.
+fn on_signals() -> Result<Arc<AtomicUsize>, String> {
+    use signal_hook::consts::{SIGINT, SIGTERM};
+    use signal_hook::flag;
+    let which = Arc::new(AtomicUsize::new(0));
+    let again = Arc::new(AtomicBool::new(false));
+    for sig in [SIGINT, SIGTERM] {
+        // The shutdown is armed first: it fires only if `again` was set by
+        // an earlier signal.
+        flag::register_conditional_shutdown(sig, 128 + sig, again.clone())
+            .and_then(|_| flag::register(sig, again.clone()))
+            .and_then(|_| flag::register_usize(sig, which.clone(), sig as usize))
+            .map_err(|e| format!("cannot handle signal {sig}: {e}"))?;
+    }
+    Ok(which)
+}
+
+fn limits(c: &Common) -> Limits {
+    Limits {
+        max_steps: c.max_steps.unwrap_or(run::LIMITS.max_steps),
+        max_rows: c.max_rows.unwrap_or(run::LIMITS.max_rows),
+    }
+}
+
+/// The limits' error with the flags that raise them.
+fn check_limits(p: &run::Prepared, l: &Limits, csv: bool) -> Result<(), String> {
+    p.check_limits(l, csv)
+        .map_err(|e| format!("{e} (--max-steps N, --max-rows N raise the limits)"))
 }
 
 fn load(arg: &str, c: &Common) -> Result<Scenario, String> {
@@ -122,7 +216,7 @@ fn load(arg: &str, c: &Common) -> Result<Scenario, String> {
     Ok(s)
 }
 
-fn dispatch(cmd: Command) -> Result<ExitCode, String> {
+fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String> {
     match cmd {
         Command::List { scenarios } => list(&scenarios.unwrap_or_else(scenario_dir)),
         Command::Run {
@@ -132,41 +226,21 @@ fn dispatch(cmd: Command) -> Result<ExitCode, String> {
             no_plots,
             common,
         } => {
-            let mut s = load(&scenario, &common)?;
-            if let Some(i) = interval {
-                if !(i > 0.0 && i.is_finite()) {
-                    return Err(format!(
-                        "--interval {i}: must be a positive number of seconds"
-                    ));
+            let mut run_out = out.clone();
+            let r = load(&scenario, &common).and_then(|mut s| {
+                if let Some(i) = interval {
+                    s.output_interval = i;
                 }
-                s.output_interval = i;
+                let out = out.unwrap_or_else(|| PathBuf::from("out").join(&s.name));
+                run_out = Some(out.clone());
+                run_scenario(s, &out, !no_plots, &common, signal)
+            });
+            // Whatever the command fails at, the output directory is left
+            // holding its status, not an earlier run's results.
+            if let (Err(e), Some(out)) = (&r, &run_out) {
+                run::record_failure(out, e);
             }
-            let out = out.unwrap_or_else(|| PathBuf::from("out").join(&s.name));
-            let cache = FmuCache::default();
-            let p = run::prepare(s, &cache, common.stop, common.step)?;
-            let f = run::execute(
-                &p,
-                &Options {
-                    out: out.clone(),
-                    plots: !no_plots,
-                    progress: true,
-                    csv: true,
-                },
-            )?;
-            ssp::write(&p, &out.join("system.ssp"), TOOL)?;
-            let t = &f.summary["timing"];
-            say!("{}: {}", p.scenario.name, run::describe(&f));
-            say!(
-                "  {} steps of {} s in {:.3} s: {:.0}x real time, {:.2} us/step, master share {:.1} % (recording {:.1} %)",
-                t["steps"], p.settings.step, t["wall_s"].as_f64().unwrap_or(0.0), t["real_time_factor"].as_f64().unwrap_or(0.0),
-                t["us_per_step"].as_f64().unwrap_or(0.0), 100.0 * t["master_share"].as_f64().unwrap_or(0.0),
-                100.0 * t["recording_share"].as_f64().unwrap_or(0.0)
-            );
-            say!("  results in {}", out.display());
-            Ok(match f.outcome {
-                Outcome::Completed => ExitCode::SUCCESS,
-                _ => ExitCode::from(1),
-            })
+            r
         }
         Command::Table2 {
             out,
@@ -184,6 +258,8 @@ fn dispatch(cmd: Command) -> Result<ExitCode, String> {
                 step: common.step,
                 fmu_overrides: &common.fmus,
                 sets: &common.sets,
+                limits: limits(&common),
+                cancel: signal.clone(),
             };
             let n = threads.unwrap_or_else(|| {
                 std::thread::available_parallelism()
@@ -217,6 +293,48 @@ fn dispatch(cmd: Command) -> Result<ExitCode, String> {
             Ok(ExitCode::SUCCESS)
         }
     }
+}
+
+/// `kitesim run`: the run into `out`, its SSP file, and its result on the
+/// terminal (a run that did not complete also on stderr).
+fn run_scenario(
+    s: Scenario,
+    out: &Path,
+    plots: bool,
+    common: &Common,
+    signal: &Arc<AtomicUsize>,
+) -> Result<ExitCode, String> {
+    let cache = FmuCache::default();
+    let p = run::prepare(s, &cache, common.stop, common.step)?;
+    let opts = Options {
+        plots,
+        progress: true,
+        limits: limits(common),
+        cancel: Some(signal.clone()),
+        ..Options::new(out.to_path_buf())
+    };
+    check_limits(&p, &opts.limits, opts.csv)?;
+    let f = run::execute(&p, &opts)?;
+    let line = format!("{}: {}", p.scenario.name, run::describe(&f));
+    say!("{line}");
+    if matches!(f.outcome, Outcome::Interrupted { .. }) {
+        eprintln!("kitesim: {line}; partial results in {}", out.display());
+        return Ok(ExitCode::from(1));
+    }
+    ssp::write(&p, &out.join("system.ssp"), TOOL)?;
+    if f.outcome != Outcome::Completed {
+        eprintln!("kitesim: {line}; results so far in {}", out.display());
+        return Ok(ExitCode::from(1));
+    }
+    let t = &f.summary["timing"];
+    say!(
+        "  {} steps of {} s in {:.3} s: {:.0}x real time, {:.2} us/step, master share {:.1} % (recording {:.1} %)",
+        t["steps"], p.settings.step, t["wall_s"].as_f64().unwrap_or(0.0), t["real_time_factor"].as_f64().unwrap_or(0.0),
+        t["us_per_step"].as_f64().unwrap_or(0.0), 100.0 * t["master_share"].as_f64().unwrap_or(0.0),
+        100.0 * t["recording_share"].as_f64().unwrap_or(0.0)
+    );
+    say!("  results in {}", out.display());
+    Ok(ExitCode::SUCCESS)
 }
 
 fn list(dir: &std::path::Path) -> Result<ExitCode, String> {

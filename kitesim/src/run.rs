@@ -6,9 +6,67 @@ use crate::laps::{self, Lap, Laps, Means};
 use crate::scenario::Study;
 use fmi_master::master::{self, Outcome};
 use fmi_master::record;
-pub use fmi_master::run::{prepare, FmuCache, Prepared};
+pub use fmi_master::run::{prepare, FmuCache, Limits, Prepared};
 use serde_json::json;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicUsize;
+use std::sync::Arc;
+
+/// The default bounds of a run, 100 times the longest standard scenario
+/// (2000 s at 0.01 s: 200,000 steps, about 2.5 s of this machine's time)
+/// in steps: 20 million steps, about 4 minutes. In rows of results.csv
+/// 50 times (20,001 rows of 245 columns, 4.4 KB each): a million rows,
+/// 4.4 GB, about what one reads whole into memory; a longer run wants a
+/// longer output interval.
+pub const LIMITS: Limits = Limits {
+    max_steps: 20_000_000,
+    max_rows: 1_000_000,
+};
+
+/// Every file a run writes into its directory, besides the figures
+/// ([`crate::figures::STEMS`], PNG and SVG).
+const FILES: [&str; 2] = ["summary.json", "system.ssp"];
+
+/// The names of every file a run writes.
+pub fn outputs() -> Vec<String> {
+    let figures = crate::figures::STEMS
+        .iter()
+        .flat_map(|s| [format!("{s}.png"), format!("{s}.svg")]);
+    fmi_master::run::OUTPUTS
+        .iter()
+        .chain(&FILES)
+        .map(|s| s.to_string())
+        .chain(figures)
+        .collect()
+}
+
+/// Remove what an earlier run left in `dir` (and its `.partial` files),
+/// so that the directory holds only what this run writes.
+pub fn clear_outputs(dir: &Path) -> Result<(), String> {
+    for name in outputs() {
+        let p = dir.join(&name);
+        for f in [record::partial(&p), p] {
+            match std::fs::remove_file(&f) {
+                Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                    return Err(format!("{}: {e}", f.display()))
+                }
+                _ => {}
+            }
+        }
+    }
+    Ok(())
+}
+
+/// A command that failed before or while running into `dir`: if `dir`
+/// exists, what an earlier run left there is removed and summary.json
+/// says `status: "failed"` with the error.
+pub fn record_failure(dir: &Path, message: &str) {
+    if !dir.is_dir() || clear_outputs(dir).is_err() {
+        return;
+    }
+    let text = json!({"status": "failed", "message": message}).to_string();
+    let _ = record::write_atomic(&dir.join("summary.json"), text.as_bytes());
+}
 
 /// The numbers of a finished run.
 pub struct Finished {
@@ -20,16 +78,41 @@ pub struct Finished {
 
 pub struct Options {
     pub out: PathBuf,
+    /// The figures (they read results.csv back, so they need `csv`).
     pub plots: bool,
     pub progress: bool,
     pub csv: bool,
+    pub limits: Limits,
+    /// Ends the run at the next step once nonzero (the signal handler's).
+    pub cancel: Option<Arc<AtomicUsize>>,
+}
+
+impl Options {
+    /// Into `out`: results.csv and the figures, no progress bar, the
+    /// default limits, no cancel flag.
+    pub fn new(out: PathBuf) -> Options {
+        Options {
+            out,
+            plots: true,
+            progress: false,
+            csv: true,
+            limits: LIMITS,
+            cancel: None,
+        }
+    }
 }
 
 /// Run and write everything into `opts.out`: results.csv and log.txt (the
-/// master), the figures and summary.json. A run that an FMU stops still
-/// writes its results so far, with the reason in summary.json.
+/// master), the figures and summary.json; what an earlier run left there
+/// is removed first. A run that an FMU stops (or a signal interrupts)
+/// still writes its results so far, with the reason in summary.json.
 pub fn execute(p: &Prepared, opts: &Options) -> Result<Finished, String> {
     let study = Study::of(&p.scenario)?;
+    if opts.plots && !opts.csv {
+        return Err("the figures are drawn from results.csv: they need it".into());
+    }
+    p.check_limits(&opts.limits, opts.csv)?;
+    clear_outputs(&opts.out)?;
     let mut laps = Laps::new(&master::layout(&p.members()));
     let run = fmi_master::run::execute(
         p,
@@ -37,13 +120,15 @@ pub fn execute(p: &Prepared, opts: &Options) -> Result<Finished, String> {
             out: opts.out.clone(),
             progress: opts.progress,
             csv: opts.csv,
+            limits: opts.limits,
+            cancel: opts.cancel.clone(),
         },
         &mut laps,
-        &crate::figures::SERIES,
     )?;
     let means = laps.means(study.skip_laps);
-    if opts.plots {
-        crate::figures::run_plots(&opts.out, p, &run.recorder, &laps.laps)?;
+    let interrupted = matches!(run.report.outcome, Outcome::Interrupted { .. });
+    if opts.plots && !interrupted {
+        crate::figures::run_plots(&opts.out, p, &laps.laps)?;
     }
     let mut summary = fmi_master::run::summary_json(p, &run.report);
     summary.extend(
@@ -104,5 +189,6 @@ pub fn describe(f: &Finished) -> String {
             role,
             message,
         } => format!("{head}; FAILED at t = {time} s in {role}: {message}"),
+        Outcome::Interrupted { time } => format!("{head}; INTERRUPTED at t = {time} s"),
     }
 }

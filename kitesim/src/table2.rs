@@ -20,7 +20,8 @@ use crate::run::{self, FmuCache, Options};
 use fmi_master::record;
 use fmi_master::scenario::Scenario;
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
+use std::sync::atomic::AtomicUsize;
+use std::sync::{Arc, Mutex};
 
 /// Which model a case runs in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -73,6 +74,9 @@ pub struct Request<'a> {
     pub step: Option<f64>,
     pub fmu_overrides: &'a [String],
     pub sets: &'a [String],
+    pub limits: run::Limits,
+    /// Ends the runs once nonzero (the signal handler's).
+    pub cancel: Arc<AtomicUsize>,
 }
 
 fn load(req: &Request, model: Model, name: &str) -> Result<Scenario, String> {
@@ -100,15 +104,17 @@ fn run_case(
     if let Some(v) = constant_speed {
         s.add_set(&format!("flow.profile.constant_speed={v}"))?;
     }
+    if req.cancel.load(std::sync::atomic::Ordering::Relaxed) != 0 {
+        return Err("not run: interrupted".into());
+    }
     let p = run::prepare(s, cache, req.stop, req.step)?;
     let out = model.dir(req.out).join(name);
     let f = run::execute(
         &p,
         &Options {
-            out: out.clone(),
-            plots: true,
-            progress: false,
-            csv: true,
+            limits: req.limits,
+            cancel: Some(req.cancel.clone()),
+            ..Options::new(out)
         },
     )?;
     let line = run::describe(&f);
@@ -325,27 +331,11 @@ fn read_window(
     t0: f64,
     t1: f64,
 ) -> Result<Vec<Vec<(f64, f64)>>, String> {
-    let err = |e: csv::Error| format!("{}: {e}", path.display());
-    let mut r = csv::Reader::from_path(path).map_err(err)?;
-    let h = r.headers().map_err(err)?.clone();
-    let cols: Vec<Option<usize>> = names
-        .iter()
-        .map(|n| h.iter().position(|x| x == *n))
-        .collect();
-    let mut out = vec![Vec::new(); names.len()];
-    for rec in r.records() {
-        let rec = rec.map_err(err)?;
-        let t: f64 = rec[0].parse().unwrap_or(f64::NAN);
-        if t < t0 || t > t1 {
-            continue;
-        }
-        for (k, c) in cols.iter().enumerate() {
-            if let Some(v) = c.and_then(|c| rec[c].parse::<f64>().ok()) {
-                out[k].push((t - t0, v));
-            }
-        }
-    }
-    Ok(out)
+    let cols = crate::figures::read_columns(path, names, &|_, t| t >= t0 && t <= t1)?;
+    Ok(cols
+        .into_iter()
+        .map(|c| c.into_iter().map(|(t, v)| (t - t0, v)).collect())
+        .collect())
 }
 
 /// Fig. 4-6 as in the paper: MSR and ADCP (125 m) on one figure, over the

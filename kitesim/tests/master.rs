@@ -41,10 +41,8 @@ fn run_pair(step: f64, extra: &str) -> (tempfile::TempDir, kitesim::run::Finishe
     let f = run::execute(
         &p,
         &Options {
-            out,
             plots: false,
-            progress: false,
-            csv: true,
+            ..Options::new(out)
         },
     )
     .unwrap();
@@ -150,10 +148,8 @@ fn parallel_runs_in_one_process_match_a_serial_run_bit_for_bit() {
         run::execute(
             &p,
             &Options {
-                out: dir.join("out"),
                 plots: false,
-                progress: false,
-                csv: true,
+                ..Options::new(dir.join("out"))
             },
         )
         .unwrap();
