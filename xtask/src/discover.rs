@@ -8,7 +8,7 @@
 //! names an FMU crate. A marked crate that does not build, or whose library
 //! lacks the function, is an error naming it, never skipped.
 
-use crate::{cargo, run};
+use crate::{cargo, run, zig::Zig};
 use fmi_export::package::{self, PackageInfo, PackageInfoFn};
 use std::path::{Path, PathBuf};
 
@@ -88,7 +88,7 @@ impl Workspace {
 
     /// The shared library `build` leaves.
     pub fn library(&self, c: &FmuCrate) -> PathBuf {
-        self.target.join("release").join(format!(
+        Zig::out_dir(&self.target).join(format!(
             "{}{}{}",
             std::env::consts::DLL_PREFIX,
             c.lib,
@@ -98,11 +98,12 @@ impl Workspace {
 
     /// Build `c` as the cdylib that goes into its .fmu and ask it for its
     /// package.
-    pub fn build(&self, c: &FmuCrate) -> Result<PackageInfo, String> {
+    pub fn build(&self, zig: &Zig, c: &FmuCrate) -> Result<PackageInfo, String> {
         // A cdylib with the `export` feature: the only build in which the
         // fmi2* functions get their C names (see fmi_export::export_fmu!).
-        let mut build = cargo(&self.root);
-        build.args(["rustc", "--release", "--quiet", "--crate-type", "cdylib"]);
+        // The library loads here too: zig links for the host's own target.
+        let mut build = zig.cargo(&self.root, "rustc");
+        build.args(["--quiet", "--crate-type", "cdylib"]);
         build.args(["--features", "export", "-p", &c.name]);
         run(build).map_err(|e| format!("FMU crate `{}` does not build: {e}", c.name))?;
         let so = self.library(c);
@@ -181,17 +182,20 @@ mod tests {
             .map(|c| c.name)
             .collect();
         assert_eq!(names, ["fmu-broken", "fmu-hollow"]);
+        // The project's own tools and caches.
+        let project = Workspace::at(&crate::root()).unwrap();
+        let zig = Zig::install(&project.root, &project.target).unwrap();
         // `cargo xtask fmu` on this workspace fails at the first one.
-        let e = crate::package(&ws, &[]).unwrap_err();
+        let e = crate::package(&ws, &zig, &[]).unwrap_err();
         assert!(e.contains("FMU crate `fmu-broken` does not build"), "{e}");
         let crates = ws.fmu_crates().unwrap();
-        let e = ws.build(&crates[1]).unwrap_err();
+        let e = ws.build(&zig, &crates[1]).unwrap_err();
         assert!(
             e.contains("FMU crate `fmu-hollow`") && e.contains(package::SYMBOL),
             "{e}"
         );
         assert!(!ws.target.join("fmu").exists());
-        let e = crate::package(&ws, &["plain-lib".into()]).unwrap_err();
+        let e = crate::package(&ws, &zig, &["plain-lib".into()]).unwrap_err();
         assert!(e.contains("`plain-lib` is not an FMU crate"), "{e}");
     }
 }

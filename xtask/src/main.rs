@@ -10,13 +10,20 @@
 //! - `test`: everything: fmt and clippy checks, package, Rust tests,
 //!   Python tests in `.venv`;
 //! - `run`:  the main job: package, then run the standard scenario.
+//!
+//! What ships, the FMUs' libraries and the `kitesim` that `run` and the
+//! Python tests use, is built for glibc 2.17 (`zig.rs`); the Rust tests
+//! are host builds.
 
 mod discover;
+mod zig;
 
 use discover::{FmuCrate, Workspace};
 use fmi_export::package::PackageInfo;
+use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
+use zig::Zig;
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -44,7 +51,11 @@ fn run(mut cmd: Command) -> Result<(), String> {
 
 /// Build the FMU crates of the workspace (those named in `only`, or all)
 /// and ask each for its package; any failure names the crate.
-fn build_all(ws: &Workspace, only: &[String]) -> Result<Vec<(FmuCrate, PackageInfo)>, String> {
+fn build_all(
+    ws: &Workspace,
+    zig: &Zig,
+    only: &[String],
+) -> Result<Vec<(FmuCrate, PackageInfo)>, String> {
     let crates = ws.fmu_crates()?;
     if crates.is_empty() {
         return Err("no crate has [package.metadata.fmu]".into());
@@ -56,16 +67,16 @@ fn build_all(ws: &Workspace, only: &[String]) -> Result<Vec<(FmuCrate, PackageIn
         .into_iter()
         .filter(|c| only.is_empty() || only.contains(&c.name))
         .map(|c| {
-            let info = ws.build(&c)?;
+            let info = ws.build(zig, &c)?;
             Ok((c, info))
         })
         .collect()
 }
 
-fn write_md(ws: &Workspace, only: &[String]) -> Result<(), String> {
+fn write_md(ws: &Workspace, zig: &Zig, only: &[String]) -> Result<(), String> {
     let dir = ws.root.join("modelDescription");
     std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
-    for (_, info) in build_all(ws, only)? {
+    for (_, info) in build_all(ws, zig, only)? {
         let path = dir.join(format!("{}.xml", info.model_identifier));
         std::fs::write(&path, &info.model_description)
             .map_err(|e| format!("{}: {e}", path.display()))?;
@@ -74,8 +85,8 @@ fn write_md(ws: &Workspace, only: &[String]) -> Result<(), String> {
     Ok(())
 }
 
-fn package(ws: &Workspace, only: &[String]) -> Result<(), String> {
-    let built = build_all(ws, only)?;
+fn package(ws: &Workspace, zig: &Zig, only: &[String]) -> Result<(), String> {
+    let built = build_all(ws, zig, only)?;
     let out_dir = ws.target.join("fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
     for (c, info) in built {
@@ -133,18 +144,19 @@ fn write_fmu(root: &Path, fmu: &Path, info: &PackageInfo, so: &Path) -> Result<(
     std::fs::rename(&tmp, fmu).map_err(|e| e.to_string())
 }
 
-fn venv_python(root: &Path) -> Result<PathBuf, String> {
-    let venv = root.join(".venv");
-    let py = venv.join("bin").join("python");
-    let req = root.join("tests").join("python").join("requirements.txt");
-    let stamp = venv.join("requirements.installed");
-    let wanted = std::fs::read_to_string(&req).map_err(|e| format!("{}: {e}", req.display()))?;
+/// A virtual environment at `dir`, made with the machine's python3, with
+/// `packages` installed by pip. pip runs only when they differ from those
+/// it last installed there (`wanted`, kept in a stamp file), so that only
+/// the first run needs PyPI.
+fn venv(dir: &Path, packages: &[OsString], wanted: &str) -> Result<PathBuf, String> {
+    let py = dir.join("bin").join("python");
+    let stamp = dir.join("requirements.installed");
     if !py.exists() {
         let mut c = Command::new("python3");
-        c.args(["-m", "venv"]).arg(&venv);
+        c.args(["-m", "venv"]).arg(dir);
         run(c)?;
     }
-    if std::fs::read_to_string(&stamp).ok().as_deref() != Some(wanted.as_str()) {
+    if std::fs::read_to_string(&stamp).ok().as_deref() != Some(wanted) {
         let mut c = Command::new(&py);
         c.args([
             "-m",
@@ -152,16 +164,41 @@ fn venv_python(root: &Path) -> Result<PathBuf, String> {
             "install",
             "--quiet",
             "--disable-pip-version-check",
-            "-r",
         ])
-        .arg(&req);
-        run(c)?;
-        std::fs::write(&stamp, wanted).map_err(|e| e.to_string())?;
+        .args(packages);
+        run(c).map_err(|e| {
+            format!(
+                "cannot install {} into {} (is PyPI reachable? only the first run needs it): {e}",
+                wanted.split_whitespace().collect::<Vec<_>>().join(" "),
+                dir.display()
+            )
+        })?;
+        std::fs::write(&stamp, wanted).map_err(|e| format!("{}: {e}", stamp.display()))?;
     }
     Ok(py)
 }
 
-fn test(ws: &Workspace) -> Result<(), String> {
+/// The tests' virtual environment `.venv`, with tests/python/requirements.txt.
+fn venv_python(root: &Path) -> Result<PathBuf, String> {
+    let req = root.join("tests").join("python").join("requirements.txt");
+    let wanted = std::fs::read_to_string(&req).map_err(|e| format!("{}: {e}", req.display()))?;
+    venv(
+        &root.join(".venv"),
+        &["-r".into(), req.into_os_string()],
+        &wanted,
+    )
+}
+
+/// Build `kitesim` as it ships, for glibc 2.17 like the FMUs, and return
+/// its path.
+fn kitesim(ws: &Workspace, zig: &Zig) -> Result<PathBuf, String> {
+    let mut build = zig.cargo(&ws.root, "build");
+    build.args(["--quiet", "-p", "kitesim"]);
+    run(build)?;
+    Ok(Zig::out_dir(&ws.target).join("kitesim"))
+}
+
+fn test(ws: &Workspace, zig: &Zig) -> Result<(), String> {
     // Style first: they take seconds and fail the most often.
     let mut fmt = cargo(&ws.root);
     fmt.args(["fmt", "--all", "--check"]);
@@ -177,7 +214,8 @@ fn test(ws: &Workspace) -> Result<(), String> {
         "warnings",
     ]);
     run(clippy)?;
-    package(ws, &[])?;
+    package(ws, zig, &[])?;
+    let kitesim = kitesim(ws, zig)?;
     let mut rust = cargo(&ws.root);
     rust.args(["test", "--workspace", "--release"]);
     run(rust)?;
@@ -194,6 +232,7 @@ fn test(ws: &Workspace) -> Result<(), String> {
         .current_dir(&ws.root)
         .env("TMPDIR", &tmp)
         .env("KITE_FMU_DIR", ws.target.join("fmu"))
+        .env("KITESIM_BIN", kitesim)
         .args(["-m", "pytest", "-q", "tests/python"])
         // pytest's own temporary folders under target/, emptied at each
         // run, so that the tests leave nothing in the system's /tmp.
@@ -203,14 +242,11 @@ fn test(ws: &Workspace) -> Result<(), String> {
     result
 }
 
-fn run_main(ws: &Workspace) -> Result<(), String> {
-    package(ws, &[])?;
-    // The master, built in release like the FMUs, runs the default system
-    // on the FMUs just packaged.
-    let mut build = cargo(&ws.root);
-    build.args(["build", "--release", "--quiet", "-p", "kitesim"]);
-    run(build)?;
-    let exe = ws.target.join("release").join("kitesim");
+fn run_main(ws: &Workspace, zig: &Zig) -> Result<(), String> {
+    package(ws, zig, &[])?;
+    // The master, built like the FMUs, runs the default system on the
+    // FMUs just packaged.
+    let exe = kitesim(ws, zig)?;
     let out = ws.root.join("out").join("defaults");
     let mut sim = Command::new(exe);
     sim.current_dir(&ws.root)
@@ -225,18 +261,73 @@ fn run_main(ws: &Workspace) -> Result<(), String> {
 fn main() -> ExitCode {
     let task = std::env::args().nth(1).unwrap_or_default();
     let crates: Vec<String> = std::env::args().skip(2).collect();
-    let result = Workspace::at(&root()).and_then(|ws| match task.as_str() {
-        "fmu" => package(&ws, &crates),
-        "md" => write_md(&ws, &crates),
-        "test" => test(&ws),
-        "run" => run_main(&ws),
-        _ => Err(format!("unknown task `{task}`; tasks: fmu, md, test, run")),
+    let result = Workspace::at(&root()).and_then(|ws| {
+        let zig = || Zig::install(&ws.root, &ws.target);
+        match task.as_str() {
+            "fmu" => package(&ws, &zig()?, &crates),
+            "md" => write_md(&ws, &zig()?, &crates),
+            "test" => test(&ws, &zig()?),
+            "run" => run_main(&ws, &zig()?),
+            _ => Err(format!("unknown task `{task}`; tasks: fmu, md, test, run")),
+        }
     });
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("xtask {task}: {e}");
             ExitCode::FAILURE
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A venv whose python fails as pip does without network, with the
+    /// stamp of `installed` if any.
+    fn offline_venv(installed: Option<&str>) -> tempfile::TempDir {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::Builder::new()
+            .prefix("xtask-venv-")
+            .tempdir()
+            .unwrap();
+        let py = dir.path().join("bin").join("python");
+        std::fs::create_dir_all(py.parent().unwrap()).unwrap();
+        std::fs::write(
+            &py,
+            "#!/bin/sh\necho 'ERROR: No matching distribution' >&2\nexit 1\n",
+        )
+        .unwrap();
+        std::fs::set_permissions(&py, std::fs::Permissions::from_mode(0o755)).unwrap();
+        if let Some(s) = installed {
+            std::fs::write(dir.path().join("requirements.installed"), s).unwrap();
+        }
+        dir
+    }
+
+    #[test]
+    fn installed_packages_need_no_pip() {
+        let dir = offline_venv(Some("a==1\nb==2"));
+        let py = venv(dir.path(), &["a==1".into(), "b==2".into()], "a==1\nb==2").unwrap();
+        assert_eq!(py, dir.path().join("bin").join("python"));
+    }
+
+    #[test]
+    fn pip_failing_is_an_error_naming_the_packages_and_pypi() {
+        for installed in [None, Some("a==0\nb==2")] {
+            let dir = offline_venv(installed);
+            let e = venv(dir.path(), &["a==1".into(), "b==2".into()], "a==1\nb==2").unwrap_err();
+            assert!(
+                e.starts_with("cannot install a==1 b==2 into ") && e.contains("PyPI"),
+                "{e}"
+            );
+            let stamp = std::fs::read_to_string(dir.path().join("requirements.installed")).ok();
+            assert_eq!(
+                stamp.as_deref(),
+                installed,
+                "stamp written after a failed pip"
+            );
         }
     }
 }
