@@ -17,6 +17,7 @@
 
 pub mod api;
 pub mod doc;
+pub mod files;
 mod instance;
 pub mod local;
 mod logging;

@@ -82,7 +82,7 @@ impl Fmu {
         zip.extract(dir.path())
             .map_err(|e| err(format!("cannot unpack: {e}")))?;
         let xml_path = dir.path().join("modelDescription.xml");
-        let xml = crate::input::read_text(&xml_path, MAX_MODEL_DESCRIPTION)
+        let xml = fmi_export::files::read_text(&xml_path, MAX_MODEL_DESCRIPTION)
             .map_err(|e| err(format!("modelDescription.xml: {e}")))?;
         let md = md::parse(&xml).map_err(|e| err(format!("modelDescription.xml {e}")))?;
         let so = dir

@@ -17,7 +17,6 @@
 
 mod clock;
 pub mod fmu;
-pub mod input;
 pub mod local;
 pub mod master;
 pub mod md;

@@ -181,7 +181,7 @@ impl Scenario {
     /// Read a scenario file of `format`; `fmu_dir` resolves bare FMU file
     /// names.
     pub fn load(path: &Path, fmu_dir: &Path, format: &Format) -> Result<Scenario, String> {
-        let text = crate::input::read_text(path, MAX_FILE)?;
+        let text = fmi_export::files::read_text(path, MAX_FILE)?;
         let f: File = Reader(format)
             .deserialize(toml::Deserializer::new(&text))
             .map_err(|e| {

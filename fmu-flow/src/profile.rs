@@ -42,6 +42,10 @@
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
+/// The largest profile file read: a decade of hourly profiles at 40 depth
+/// levels is about 140 MB (the shipped CNAPS file, 245 KB, holds days).
+pub const MAX_FILE_BYTES: u64 = 256 << 20;
+
 /// Horizontal velocity (ground x, y) in m/s.
 pub type Horizontal = [f64; 2];
 
@@ -219,16 +223,19 @@ impl ProfileTable {
         ([a[0] + w * (b[0] - a[0]), a[1] + w * (b[1] - a[1])], clamp)
     }
 
-    /// Read a profile file (format in the module documentation).
+    /// Read a profile file (format in the module documentation), of at
+    /// most [`MAX_FILE_BYTES`].
     pub fn read(path: &Path, keep_direction: bool) -> Result<Self, String> {
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| format!("profile file `{name}`: cannot read: {e}"))?;
+        let text = fmi_export::files::read_text(path, MAX_FILE_BYTES)
+            .map_err(|e| format!("profile file {e}"))?;
         Self::parse(&name, &text, keep_direction)
     }
 
-    /// Parse the text of a profile file; `source` names it in messages.
+    /// Parse the text of a profile file (a leading UTF-8 byte order mark
+    /// skipped); `source` names it in messages.
     pub fn parse(source: &str, text: &str, keep_direction: bool) -> Result<Self, String> {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let mut t = ProfileTable {
             source: source.to_string(),
             times: Vec::new(),

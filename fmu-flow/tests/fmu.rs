@@ -162,6 +162,31 @@ fn a_bad_profile_file_is_an_fmi2error_naming_file_and_line() {
     );
 }
 
+/// A profile written by a spreadsheet (UTF-8 with a byte order mark) is
+/// read; a device is refused at once instead of read until memory runs out.
+#[test]
+fn a_bom_is_skipped_and_a_device_is_not_read() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("bom.csv");
+    std::fs::write(
+        &file,
+        "\u{feff}time_s,depth_m,u_mps,v_mps\n0,0,1,0\n0,100,1,0\n1e6,0,1,0\n1e6,100,1,0\n",
+    )
+    .unwrap();
+    let mut f = instance();
+    f.set_string("profile", file.to_str().unwrap()).unwrap();
+    f.init(0.0).unwrap();
+    let mut f = instance();
+    f.set_string("profile", "/dev/zero").unwrap();
+    let e = f.init(0.0).unwrap_err();
+    assert_eq!(e.status, Status::Error);
+    assert!(
+        e.message.contains("/dev/zero: not a regular file"),
+        "{}",
+        e.message
+    );
+}
+
 #[test]
 fn start_or_stop_outside_the_data_is_an_error_at_initialisation() {
     let mut f = instance();

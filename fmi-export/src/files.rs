@@ -1,7 +1,7 @@
-//! Reading the text files a run is given (scenario files, model
-//! descriptions), bounded: a path to a device or a FIFO (`/dev/zero`), or
-//! a file far larger than its kind ever is, is an error, not a read until
-//! memory runs out or a wait for ever.
+//! Reading the text files a model or a master is given (profiles, scenario
+//! files, model descriptions), bounded: a path to a device or a FIFO
+//! (`/dev/zero`), or a file far larger than its kind ever is, is an error,
+//! not a read until memory runs out or a wait for ever.
 
 use std::io::Read;
 use std::path::Path;
@@ -11,7 +11,8 @@ use std::path::Path;
 pub fn read_text(path: &Path, max: u64) -> Result<String, String> {
     let err = |m: String| format!("{}: {m}", path.display());
     // Before opening: opening a FIFO waits for a writer.
-    let meta = std::fs::metadata(path).map_err(|e| err(e.to_string()))?;
+    let cannot = |e: std::io::Error| err(format!("cannot read: {e}"));
+    let meta = std::fs::metadata(path).map_err(cannot)?;
     if !meta.is_file() {
         return Err(err("not a regular file".into()));
     }
@@ -21,11 +22,9 @@ pub fn read_text(path: &Path, max: u64) -> Result<String, String> {
             meta.len()
         )));
     }
-    let f = std::fs::File::open(path).map_err(|e| err(e.to_string()))?;
+    let f = std::fs::File::open(path).map_err(cannot)?;
     let mut bytes = Vec::new();
-    f.take(max + 1)
-        .read_to_end(&mut bytes)
-        .map_err(|e| err(e.to_string()))?;
+    f.take(max + 1).read_to_end(&mut bytes).map_err(cannot)?;
     if bytes.len() as u64 > max {
         return Err(err(format!("grew above {max} bytes while read")));
     }
