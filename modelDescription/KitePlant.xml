@@ -313,387 +313,387 @@
       <String start="strain_rate"/>
     </ScalarVariable>
     <!-- 72 -->
-    <ScalarVariable name="flow[1].u" valueReference="71" description="flow velocity at query point 1, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[1].u" valueReference="71" description="flow velocity at query point 1, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 73 -->
-    <ScalarVariable name="flow[1].v" valueReference="72" description="flow velocity at query point 1, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[1].v" valueReference="72" description="flow velocity at query point 1, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 74 -->
-    <ScalarVariable name="flow[1].w" valueReference="73" description="flow velocity at query point 1, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[1].w" valueReference="73" description="flow velocity at query point 1, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 75 -->
-    <ScalarVariable name="flow[2].u" valueReference="74" description="flow velocity at query point 2, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[2].u" valueReference="74" description="flow velocity at query point 2, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 76 -->
-    <ScalarVariable name="flow[2].v" valueReference="75" description="flow velocity at query point 2, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[2].v" valueReference="75" description="flow velocity at query point 2, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 77 -->
-    <ScalarVariable name="flow[2].w" valueReference="76" description="flow velocity at query point 2, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[2].w" valueReference="76" description="flow velocity at query point 2, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 78 -->
-    <ScalarVariable name="flow[3].u" valueReference="77" description="flow velocity at query point 3, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[3].u" valueReference="77" description="flow velocity at query point 3, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 79 -->
-    <ScalarVariable name="flow[3].v" valueReference="78" description="flow velocity at query point 3, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[3].v" valueReference="78" description="flow velocity at query point 3, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 80 -->
-    <ScalarVariable name="flow[3].w" valueReference="79" description="flow velocity at query point 3, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[3].w" valueReference="79" description="flow velocity at query point 3, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 81 -->
-    <ScalarVariable name="flow[4].u" valueReference="80" description="flow velocity at query point 4, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[4].u" valueReference="80" description="flow velocity at query point 4, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 82 -->
-    <ScalarVariable name="flow[4].v" valueReference="81" description="flow velocity at query point 4, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[4].v" valueReference="81" description="flow velocity at query point 4, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 83 -->
-    <ScalarVariable name="flow[4].w" valueReference="82" description="flow velocity at query point 4, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[4].w" valueReference="82" description="flow velocity at query point 4, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 84 -->
-    <ScalarVariable name="flow[5].u" valueReference="83" description="flow velocity at query point 5, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[5].u" valueReference="83" description="flow velocity at query point 5, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 85 -->
-    <ScalarVariable name="flow[5].v" valueReference="84" description="flow velocity at query point 5, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[5].v" valueReference="84" description="flow velocity at query point 5, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 86 -->
-    <ScalarVariable name="flow[5].w" valueReference="85" description="flow velocity at query point 5, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[5].w" valueReference="85" description="flow velocity at query point 5, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 87 -->
-    <ScalarVariable name="flow[6].u" valueReference="86" description="flow velocity at query point 6, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[6].u" valueReference="86" description="flow velocity at query point 6, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 88 -->
-    <ScalarVariable name="flow[6].v" valueReference="87" description="flow velocity at query point 6, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[6].v" valueReference="87" description="flow velocity at query point 6, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 89 -->
-    <ScalarVariable name="flow[6].w" valueReference="88" description="flow velocity at query point 6, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[6].w" valueReference="88" description="flow velocity at query point 6, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 90 -->
-    <ScalarVariable name="flow[7].u" valueReference="89" description="flow velocity at query point 7, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[7].u" valueReference="89" description="flow velocity at query point 7, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 91 -->
-    <ScalarVariable name="flow[7].v" valueReference="90" description="flow velocity at query point 7, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[7].v" valueReference="90" description="flow velocity at query point 7, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 92 -->
-    <ScalarVariable name="flow[7].w" valueReference="91" description="flow velocity at query point 7, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[7].w" valueReference="91" description="flow velocity at query point 7, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 93 -->
-    <ScalarVariable name="flow[8].u" valueReference="92" description="flow velocity at query point 8, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[8].u" valueReference="92" description="flow velocity at query point 8, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 94 -->
-    <ScalarVariable name="flow[8].v" valueReference="93" description="flow velocity at query point 8, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[8].v" valueReference="93" description="flow velocity at query point 8, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 95 -->
-    <ScalarVariable name="flow[8].w" valueReference="94" description="flow velocity at query point 8, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[8].w" valueReference="94" description="flow velocity at query point 8, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 96 -->
-    <ScalarVariable name="flow[9].u" valueReference="95" description="flow velocity at query point 9, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[9].u" valueReference="95" description="flow velocity at query point 9, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 97 -->
-    <ScalarVariable name="flow[9].v" valueReference="96" description="flow velocity at query point 9, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[9].v" valueReference="96" description="flow velocity at query point 9, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 98 -->
-    <ScalarVariable name="flow[9].w" valueReference="97" description="flow velocity at query point 9, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[9].w" valueReference="97" description="flow velocity at query point 9, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 99 -->
-    <ScalarVariable name="flow[10].u" valueReference="98" description="flow velocity at query point 10, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[10].u" valueReference="98" description="flow velocity at query point 10, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 100 -->
-    <ScalarVariable name="flow[10].v" valueReference="99" description="flow velocity at query point 10, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[10].v" valueReference="99" description="flow velocity at query point 10, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 101 -->
-    <ScalarVariable name="flow[10].w" valueReference="100" description="flow velocity at query point 10, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[10].w" valueReference="100" description="flow velocity at query point 10, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 102 -->
-    <ScalarVariable name="flow[11].u" valueReference="101" description="flow velocity at query point 11, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[11].u" valueReference="101" description="flow velocity at query point 11, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 103 -->
-    <ScalarVariable name="flow[11].v" valueReference="102" description="flow velocity at query point 11, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[11].v" valueReference="102" description="flow velocity at query point 11, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 104 -->
-    <ScalarVariable name="flow[11].w" valueReference="103" description="flow velocity at query point 11, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[11].w" valueReference="103" description="flow velocity at query point 11, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 105 -->
-    <ScalarVariable name="flow[12].u" valueReference="104" description="flow velocity at query point 12, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[12].u" valueReference="104" description="flow velocity at query point 12, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 106 -->
-    <ScalarVariable name="flow[12].v" valueReference="105" description="flow velocity at query point 12, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[12].v" valueReference="105" description="flow velocity at query point 12, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 107 -->
-    <ScalarVariable name="flow[12].w" valueReference="106" description="flow velocity at query point 12, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[12].w" valueReference="106" description="flow velocity at query point 12, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 108 -->
-    <ScalarVariable name="flow[13].u" valueReference="107" description="flow velocity at query point 13, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[13].u" valueReference="107" description="flow velocity at query point 13, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 109 -->
-    <ScalarVariable name="flow[13].v" valueReference="108" description="flow velocity at query point 13, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[13].v" valueReference="108" description="flow velocity at query point 13, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 110 -->
-    <ScalarVariable name="flow[13].w" valueReference="109" description="flow velocity at query point 13, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[13].w" valueReference="109" description="flow velocity at query point 13, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 111 -->
-    <ScalarVariable name="flow[14].u" valueReference="110" description="flow velocity at query point 14, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[14].u" valueReference="110" description="flow velocity at query point 14, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 112 -->
-    <ScalarVariable name="flow[14].v" valueReference="111" description="flow velocity at query point 14, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[14].v" valueReference="111" description="flow velocity at query point 14, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 113 -->
-    <ScalarVariable name="flow[14].w" valueReference="112" description="flow velocity at query point 14, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[14].w" valueReference="112" description="flow velocity at query point 14, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 114 -->
-    <ScalarVariable name="flow[15].u" valueReference="113" description="flow velocity at query point 15, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[15].u" valueReference="113" description="flow velocity at query point 15, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 115 -->
-    <ScalarVariable name="flow[15].v" valueReference="114" description="flow velocity at query point 15, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[15].v" valueReference="114" description="flow velocity at query point 15, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 116 -->
-    <ScalarVariable name="flow[15].w" valueReference="115" description="flow velocity at query point 15, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[15].w" valueReference="115" description="flow velocity at query point 15, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 117 -->
-    <ScalarVariable name="flow[16].u" valueReference="116" description="flow velocity at query point 16, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[16].u" valueReference="116" description="flow velocity at query point 16, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 118 -->
-    <ScalarVariable name="flow[16].v" valueReference="117" description="flow velocity at query point 16, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[16].v" valueReference="117" description="flow velocity at query point 16, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 119 -->
-    <ScalarVariable name="flow[16].w" valueReference="118" description="flow velocity at query point 16, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[16].w" valueReference="118" description="flow velocity at query point 16, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 120 -->
-    <ScalarVariable name="flow[17].u" valueReference="119" description="flow velocity at query point 17, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[17].u" valueReference="119" description="flow velocity at query point 17, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 121 -->
-    <ScalarVariable name="flow[17].v" valueReference="120" description="flow velocity at query point 17, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[17].v" valueReference="120" description="flow velocity at query point 17, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 122 -->
-    <ScalarVariable name="flow[17].w" valueReference="121" description="flow velocity at query point 17, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[17].w" valueReference="121" description="flow velocity at query point 17, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 123 -->
-    <ScalarVariable name="flow[18].u" valueReference="122" description="flow velocity at query point 18, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[18].u" valueReference="122" description="flow velocity at query point 18, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 124 -->
-    <ScalarVariable name="flow[18].v" valueReference="123" description="flow velocity at query point 18, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[18].v" valueReference="123" description="flow velocity at query point 18, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 125 -->
-    <ScalarVariable name="flow[18].w" valueReference="124" description="flow velocity at query point 18, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[18].w" valueReference="124" description="flow velocity at query point 18, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 126 -->
-    <ScalarVariable name="flow[19].u" valueReference="125" description="flow velocity at query point 19, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[19].u" valueReference="125" description="flow velocity at query point 19, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 127 -->
-    <ScalarVariable name="flow[19].v" valueReference="126" description="flow velocity at query point 19, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[19].v" valueReference="126" description="flow velocity at query point 19, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 128 -->
-    <ScalarVariable name="flow[19].w" valueReference="127" description="flow velocity at query point 19, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[19].w" valueReference="127" description="flow velocity at query point 19, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 129 -->
-    <ScalarVariable name="flow[20].u" valueReference="128" description="flow velocity at query point 20, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[20].u" valueReference="128" description="flow velocity at query point 20, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 130 -->
-    <ScalarVariable name="flow[20].v" valueReference="129" description="flow velocity at query point 20, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[20].v" valueReference="129" description="flow velocity at query point 20, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 131 -->
-    <ScalarVariable name="flow[20].w" valueReference="130" description="flow velocity at query point 20, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[20].w" valueReference="130" description="flow velocity at query point 20, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 132 -->
-    <ScalarVariable name="flow[21].u" valueReference="131" description="flow velocity at query point 21, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[21].u" valueReference="131" description="flow velocity at query point 21, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 133 -->
-    <ScalarVariable name="flow[21].v" valueReference="132" description="flow velocity at query point 21, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[21].v" valueReference="132" description="flow velocity at query point 21, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 134 -->
-    <ScalarVariable name="flow[21].w" valueReference="133" description="flow velocity at query point 21, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[21].w" valueReference="133" description="flow velocity at query point 21, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 135 -->
-    <ScalarVariable name="flow[22].u" valueReference="134" description="flow velocity at query point 22, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[22].u" valueReference="134" description="flow velocity at query point 22, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 136 -->
-    <ScalarVariable name="flow[22].v" valueReference="135" description="flow velocity at query point 22, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[22].v" valueReference="135" description="flow velocity at query point 22, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 137 -->
-    <ScalarVariable name="flow[22].w" valueReference="136" description="flow velocity at query point 22, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[22].w" valueReference="136" description="flow velocity at query point 22, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 138 -->
-    <ScalarVariable name="flow[23].u" valueReference="137" description="flow velocity at query point 23, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[23].u" valueReference="137" description="flow velocity at query point 23, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 139 -->
-    <ScalarVariable name="flow[23].v" valueReference="138" description="flow velocity at query point 23, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[23].v" valueReference="138" description="flow velocity at query point 23, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 140 -->
-    <ScalarVariable name="flow[23].w" valueReference="139" description="flow velocity at query point 23, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[23].w" valueReference="139" description="flow velocity at query point 23, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 141 -->
-    <ScalarVariable name="flow[24].u" valueReference="140" description="flow velocity at query point 24, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[24].u" valueReference="140" description="flow velocity at query point 24, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 142 -->
-    <ScalarVariable name="flow[24].v" valueReference="141" description="flow velocity at query point 24, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[24].v" valueReference="141" description="flow velocity at query point 24, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 143 -->
-    <ScalarVariable name="flow[24].w" valueReference="142" description="flow velocity at query point 24, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[24].w" valueReference="142" description="flow velocity at query point 24, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 144 -->
-    <ScalarVariable name="flow[25].u" valueReference="143" description="flow velocity at query point 25, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[25].u" valueReference="143" description="flow velocity at query point 25, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 145 -->
-    <ScalarVariable name="flow[25].v" valueReference="144" description="flow velocity at query point 25, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[25].v" valueReference="144" description="flow velocity at query point 25, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 146 -->
-    <ScalarVariable name="flow[25].w" valueReference="145" description="flow velocity at query point 25, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[25].w" valueReference="145" description="flow velocity at query point 25, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 147 -->
-    <ScalarVariable name="flow[26].u" valueReference="146" description="flow velocity at query point 26, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[26].u" valueReference="146" description="flow velocity at query point 26, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 148 -->
-    <ScalarVariable name="flow[26].v" valueReference="147" description="flow velocity at query point 26, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[26].v" valueReference="147" description="flow velocity at query point 26, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 149 -->
-    <ScalarVariable name="flow[26].w" valueReference="148" description="flow velocity at query point 26, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[26].w" valueReference="148" description="flow velocity at query point 26, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 150 -->
-    <ScalarVariable name="flow[27].u" valueReference="149" description="flow velocity at query point 27, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[27].u" valueReference="149" description="flow velocity at query point 27, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 151 -->
-    <ScalarVariable name="flow[27].v" valueReference="150" description="flow velocity at query point 27, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[27].v" valueReference="150" description="flow velocity at query point 27, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 152 -->
-    <ScalarVariable name="flow[27].w" valueReference="151" description="flow velocity at query point 27, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[27].w" valueReference="151" description="flow velocity at query point 27, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 153 -->
-    <ScalarVariable name="flow[28].u" valueReference="152" description="flow velocity at query point 28, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[28].u" valueReference="152" description="flow velocity at query point 28, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 154 -->
-    <ScalarVariable name="flow[28].v" valueReference="153" description="flow velocity at query point 28, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[28].v" valueReference="153" description="flow velocity at query point 28, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 155 -->
-    <ScalarVariable name="flow[28].w" valueReference="154" description="flow velocity at query point 28, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[28].w" valueReference="154" description="flow velocity at query point 28, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 156 -->
-    <ScalarVariable name="flow[29].u" valueReference="155" description="flow velocity at query point 29, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[29].u" valueReference="155" description="flow velocity at query point 29, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 157 -->
-    <ScalarVariable name="flow[29].v" valueReference="156" description="flow velocity at query point 29, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[29].v" valueReference="156" description="flow velocity at query point 29, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 158 -->
-    <ScalarVariable name="flow[29].w" valueReference="157" description="flow velocity at query point 29, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[29].w" valueReference="157" description="flow velocity at query point 29, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 159 -->
-    <ScalarVariable name="flow[30].u" valueReference="158" description="flow velocity at query point 30, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[30].u" valueReference="158" description="flow velocity at query point 30, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 160 -->
-    <ScalarVariable name="flow[30].v" valueReference="159" description="flow velocity at query point 30, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[30].v" valueReference="159" description="flow velocity at query point 30, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 161 -->
-    <ScalarVariable name="flow[30].w" valueReference="160" description="flow velocity at query point 30, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[30].w" valueReference="160" description="flow velocity at query point 30, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 162 -->
-    <ScalarVariable name="flow[31].u" valueReference="161" description="flow velocity at query point 31, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[31].u" valueReference="161" description="flow velocity at query point 31, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 163 -->
-    <ScalarVariable name="flow[31].v" valueReference="162" description="flow velocity at query point 31, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[31].v" valueReference="162" description="flow velocity at query point 31, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 164 -->
-    <ScalarVariable name="flow[31].w" valueReference="163" description="flow velocity at query point 31, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[31].w" valueReference="163" description="flow velocity at query point 31, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 165 -->
-    <ScalarVariable name="flow[32].u" valueReference="164" description="flow velocity at query point 32, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[32].u" valueReference="164" description="flow velocity at query point 32, ground-frame x component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 166 -->
-    <ScalarVariable name="flow[32].v" valueReference="165" description="flow velocity at query point 32, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[32].v" valueReference="165" description="flow velocity at query point 32, ground-frame y component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 167 -->
-    <ScalarVariable name="flow[32].w" valueReference="166" description="flow velocity at query point 32, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[32].w" valueReference="166" description="flow velocity at query point 32, ground-frame z component" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 168 -->
@@ -713,387 +713,387 @@
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 172 -->
-    <ScalarVariable name="query[1].x" valueReference="171" description="query point 1, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[1].x" valueReference="171" description="query point 1, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 173 -->
-    <ScalarVariable name="query[1].y" valueReference="172" description="query point 1, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[1].y" valueReference="172" description="query point 1, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 174 -->
-    <ScalarVariable name="query[1].z" valueReference="173" description="query point 1, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[1].z" valueReference="173" description="query point 1, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 175 -->
-    <ScalarVariable name="query[2].x" valueReference="174" description="query point 2, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[2].x" valueReference="174" description="query point 2, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 176 -->
-    <ScalarVariable name="query[2].y" valueReference="175" description="query point 2, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[2].y" valueReference="175" description="query point 2, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 177 -->
-    <ScalarVariable name="query[2].z" valueReference="176" description="query point 2, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[2].z" valueReference="176" description="query point 2, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 178 -->
-    <ScalarVariable name="query[3].x" valueReference="177" description="query point 3, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[3].x" valueReference="177" description="query point 3, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 179 -->
-    <ScalarVariable name="query[3].y" valueReference="178" description="query point 3, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[3].y" valueReference="178" description="query point 3, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 180 -->
-    <ScalarVariable name="query[3].z" valueReference="179" description="query point 3, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[3].z" valueReference="179" description="query point 3, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 181 -->
-    <ScalarVariable name="query[4].x" valueReference="180" description="query point 4, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[4].x" valueReference="180" description="query point 4, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 182 -->
-    <ScalarVariable name="query[4].y" valueReference="181" description="query point 4, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[4].y" valueReference="181" description="query point 4, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 183 -->
-    <ScalarVariable name="query[4].z" valueReference="182" description="query point 4, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[4].z" valueReference="182" description="query point 4, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 184 -->
-    <ScalarVariable name="query[5].x" valueReference="183" description="query point 5, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[5].x" valueReference="183" description="query point 5, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 185 -->
-    <ScalarVariable name="query[5].y" valueReference="184" description="query point 5, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[5].y" valueReference="184" description="query point 5, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 186 -->
-    <ScalarVariable name="query[5].z" valueReference="185" description="query point 5, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[5].z" valueReference="185" description="query point 5, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 187 -->
-    <ScalarVariable name="query[6].x" valueReference="186" description="query point 6, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[6].x" valueReference="186" description="query point 6, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 188 -->
-    <ScalarVariable name="query[6].y" valueReference="187" description="query point 6, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[6].y" valueReference="187" description="query point 6, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 189 -->
-    <ScalarVariable name="query[6].z" valueReference="188" description="query point 6, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[6].z" valueReference="188" description="query point 6, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 190 -->
-    <ScalarVariable name="query[7].x" valueReference="189" description="query point 7, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[7].x" valueReference="189" description="query point 7, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 191 -->
-    <ScalarVariable name="query[7].y" valueReference="190" description="query point 7, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[7].y" valueReference="190" description="query point 7, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 192 -->
-    <ScalarVariable name="query[7].z" valueReference="191" description="query point 7, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[7].z" valueReference="191" description="query point 7, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 193 -->
-    <ScalarVariable name="query[8].x" valueReference="192" description="query point 8, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[8].x" valueReference="192" description="query point 8, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 194 -->
-    <ScalarVariable name="query[8].y" valueReference="193" description="query point 8, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[8].y" valueReference="193" description="query point 8, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 195 -->
-    <ScalarVariable name="query[8].z" valueReference="194" description="query point 8, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[8].z" valueReference="194" description="query point 8, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 196 -->
-    <ScalarVariable name="query[9].x" valueReference="195" description="query point 9, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[9].x" valueReference="195" description="query point 9, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 197 -->
-    <ScalarVariable name="query[9].y" valueReference="196" description="query point 9, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[9].y" valueReference="196" description="query point 9, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 198 -->
-    <ScalarVariable name="query[9].z" valueReference="197" description="query point 9, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[9].z" valueReference="197" description="query point 9, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 199 -->
-    <ScalarVariable name="query[10].x" valueReference="198" description="query point 10, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[10].x" valueReference="198" description="query point 10, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 200 -->
-    <ScalarVariable name="query[10].y" valueReference="199" description="query point 10, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[10].y" valueReference="199" description="query point 10, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 201 -->
-    <ScalarVariable name="query[10].z" valueReference="200" description="query point 10, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[10].z" valueReference="200" description="query point 10, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 202 -->
-    <ScalarVariable name="query[11].x" valueReference="201" description="query point 11, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[11].x" valueReference="201" description="query point 11, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 203 -->
-    <ScalarVariable name="query[11].y" valueReference="202" description="query point 11, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[11].y" valueReference="202" description="query point 11, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 204 -->
-    <ScalarVariable name="query[11].z" valueReference="203" description="query point 11, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[11].z" valueReference="203" description="query point 11, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 205 -->
-    <ScalarVariable name="query[12].x" valueReference="204" description="query point 12, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[12].x" valueReference="204" description="query point 12, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 206 -->
-    <ScalarVariable name="query[12].y" valueReference="205" description="query point 12, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[12].y" valueReference="205" description="query point 12, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 207 -->
-    <ScalarVariable name="query[12].z" valueReference="206" description="query point 12, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[12].z" valueReference="206" description="query point 12, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 208 -->
-    <ScalarVariable name="query[13].x" valueReference="207" description="query point 13, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[13].x" valueReference="207" description="query point 13, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 209 -->
-    <ScalarVariable name="query[13].y" valueReference="208" description="query point 13, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[13].y" valueReference="208" description="query point 13, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 210 -->
-    <ScalarVariable name="query[13].z" valueReference="209" description="query point 13, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[13].z" valueReference="209" description="query point 13, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 211 -->
-    <ScalarVariable name="query[14].x" valueReference="210" description="query point 14, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[14].x" valueReference="210" description="query point 14, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 212 -->
-    <ScalarVariable name="query[14].y" valueReference="211" description="query point 14, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[14].y" valueReference="211" description="query point 14, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 213 -->
-    <ScalarVariable name="query[14].z" valueReference="212" description="query point 14, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[14].z" valueReference="212" description="query point 14, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 214 -->
-    <ScalarVariable name="query[15].x" valueReference="213" description="query point 15, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[15].x" valueReference="213" description="query point 15, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 215 -->
-    <ScalarVariable name="query[15].y" valueReference="214" description="query point 15, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[15].y" valueReference="214" description="query point 15, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 216 -->
-    <ScalarVariable name="query[15].z" valueReference="215" description="query point 15, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[15].z" valueReference="215" description="query point 15, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 217 -->
-    <ScalarVariable name="query[16].x" valueReference="216" description="query point 16, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[16].x" valueReference="216" description="query point 16, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 218 -->
-    <ScalarVariable name="query[16].y" valueReference="217" description="query point 16, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[16].y" valueReference="217" description="query point 16, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 219 -->
-    <ScalarVariable name="query[16].z" valueReference="218" description="query point 16, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[16].z" valueReference="218" description="query point 16, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 220 -->
-    <ScalarVariable name="query[17].x" valueReference="219" description="query point 17, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[17].x" valueReference="219" description="query point 17, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 221 -->
-    <ScalarVariable name="query[17].y" valueReference="220" description="query point 17, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[17].y" valueReference="220" description="query point 17, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 222 -->
-    <ScalarVariable name="query[17].z" valueReference="221" description="query point 17, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[17].z" valueReference="221" description="query point 17, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 223 -->
-    <ScalarVariable name="query[18].x" valueReference="222" description="query point 18, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[18].x" valueReference="222" description="query point 18, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 224 -->
-    <ScalarVariable name="query[18].y" valueReference="223" description="query point 18, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[18].y" valueReference="223" description="query point 18, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 225 -->
-    <ScalarVariable name="query[18].z" valueReference="224" description="query point 18, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[18].z" valueReference="224" description="query point 18, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 226 -->
-    <ScalarVariable name="query[19].x" valueReference="225" description="query point 19, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[19].x" valueReference="225" description="query point 19, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 227 -->
-    <ScalarVariable name="query[19].y" valueReference="226" description="query point 19, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[19].y" valueReference="226" description="query point 19, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 228 -->
-    <ScalarVariable name="query[19].z" valueReference="227" description="query point 19, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[19].z" valueReference="227" description="query point 19, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 229 -->
-    <ScalarVariable name="query[20].x" valueReference="228" description="query point 20, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[20].x" valueReference="228" description="query point 20, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 230 -->
-    <ScalarVariable name="query[20].y" valueReference="229" description="query point 20, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[20].y" valueReference="229" description="query point 20, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 231 -->
-    <ScalarVariable name="query[20].z" valueReference="230" description="query point 20, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[20].z" valueReference="230" description="query point 20, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 232 -->
-    <ScalarVariable name="query[21].x" valueReference="231" description="query point 21, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[21].x" valueReference="231" description="query point 21, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 233 -->
-    <ScalarVariable name="query[21].y" valueReference="232" description="query point 21, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[21].y" valueReference="232" description="query point 21, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 234 -->
-    <ScalarVariable name="query[21].z" valueReference="233" description="query point 21, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[21].z" valueReference="233" description="query point 21, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 235 -->
-    <ScalarVariable name="query[22].x" valueReference="234" description="query point 22, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[22].x" valueReference="234" description="query point 22, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 236 -->
-    <ScalarVariable name="query[22].y" valueReference="235" description="query point 22, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[22].y" valueReference="235" description="query point 22, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 237 -->
-    <ScalarVariable name="query[22].z" valueReference="236" description="query point 22, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[22].z" valueReference="236" description="query point 22, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 238 -->
-    <ScalarVariable name="query[23].x" valueReference="237" description="query point 23, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[23].x" valueReference="237" description="query point 23, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 239 -->
-    <ScalarVariable name="query[23].y" valueReference="238" description="query point 23, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[23].y" valueReference="238" description="query point 23, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 240 -->
-    <ScalarVariable name="query[23].z" valueReference="239" description="query point 23, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[23].z" valueReference="239" description="query point 23, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 241 -->
-    <ScalarVariable name="query[24].x" valueReference="240" description="query point 24, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[24].x" valueReference="240" description="query point 24, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 242 -->
-    <ScalarVariable name="query[24].y" valueReference="241" description="query point 24, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[24].y" valueReference="241" description="query point 24, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 243 -->
-    <ScalarVariable name="query[24].z" valueReference="242" description="query point 24, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[24].z" valueReference="242" description="query point 24, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 244 -->
-    <ScalarVariable name="query[25].x" valueReference="243" description="query point 25, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[25].x" valueReference="243" description="query point 25, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 245 -->
-    <ScalarVariable name="query[25].y" valueReference="244" description="query point 25, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[25].y" valueReference="244" description="query point 25, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 246 -->
-    <ScalarVariable name="query[25].z" valueReference="245" description="query point 25, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[25].z" valueReference="245" description="query point 25, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 247 -->
-    <ScalarVariable name="query[26].x" valueReference="246" description="query point 26, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[26].x" valueReference="246" description="query point 26, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 248 -->
-    <ScalarVariable name="query[26].y" valueReference="247" description="query point 26, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[26].y" valueReference="247" description="query point 26, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 249 -->
-    <ScalarVariable name="query[26].z" valueReference="248" description="query point 26, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[26].z" valueReference="248" description="query point 26, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 250 -->
-    <ScalarVariable name="query[27].x" valueReference="249" description="query point 27, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[27].x" valueReference="249" description="query point 27, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 251 -->
-    <ScalarVariable name="query[27].y" valueReference="250" description="query point 27, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[27].y" valueReference="250" description="query point 27, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 252 -->
-    <ScalarVariable name="query[27].z" valueReference="251" description="query point 27, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[27].z" valueReference="251" description="query point 27, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 253 -->
-    <ScalarVariable name="query[28].x" valueReference="252" description="query point 28, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[28].x" valueReference="252" description="query point 28, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 254 -->
-    <ScalarVariable name="query[28].y" valueReference="253" description="query point 28, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[28].y" valueReference="253" description="query point 28, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 255 -->
-    <ScalarVariable name="query[28].z" valueReference="254" description="query point 28, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[28].z" valueReference="254" description="query point 28, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 256 -->
-    <ScalarVariable name="query[29].x" valueReference="255" description="query point 29, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[29].x" valueReference="255" description="query point 29, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 257 -->
-    <ScalarVariable name="query[29].y" valueReference="256" description="query point 29, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[29].y" valueReference="256" description="query point 29, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 258 -->
-    <ScalarVariable name="query[29].z" valueReference="257" description="query point 29, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[29].z" valueReference="257" description="query point 29, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 259 -->
-    <ScalarVariable name="query[30].x" valueReference="258" description="query point 30, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[30].x" valueReference="258" description="query point 30, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 260 -->
-    <ScalarVariable name="query[30].y" valueReference="259" description="query point 30, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[30].y" valueReference="259" description="query point 30, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 261 -->
-    <ScalarVariable name="query[30].z" valueReference="260" description="query point 30, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[30].z" valueReference="260" description="query point 30, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 262 -->
-    <ScalarVariable name="query[31].x" valueReference="261" description="query point 31, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[31].x" valueReference="261" description="query point 31, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 263 -->
-    <ScalarVariable name="query[31].y" valueReference="262" description="query point 31, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[31].y" valueReference="262" description="query point 31, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 264 -->
-    <ScalarVariable name="query[31].z" valueReference="263" description="query point 31, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[31].z" valueReference="263" description="query point 31, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 265 -->
-    <ScalarVariable name="query[32].x" valueReference="264" description="query point 32, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[32].x" valueReference="264" description="query point 32, ground-frame x (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 266 -->
-    <ScalarVariable name="query[32].y" valueReference="265" description="query point 32, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[32].y" valueReference="265" description="query point 32, ground-frame y (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 267 -->
-    <ScalarVariable name="query[32].z" valueReference="266" description="query point 32, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[32].z" valueReference="266" description="query point 32, ground-frame z (origin at the winch, x downstream, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 268 -->

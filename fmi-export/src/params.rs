@@ -166,17 +166,27 @@ pub trait IntEnum: Sized + Copy {
     fn codes() -> &'static str;
 }
 
+/// The next slot of each base type, in declaration order.
+#[derive(Clone, Copy)]
+struct Slots([u32; 4]);
+
+impl Slots {
+    fn take(&mut self, kind: Kind) -> u32 {
+        let s = self.0[kind as usize];
+        self.0[kind as usize] += 1;
+        s
+    }
+}
+
 /// Reads a block's values in declaration order.
 pub struct Cursor<'a> {
     v: &'a Values,
-    next: [u32; 4],
+    next: Slots,
 }
 
 impl Cursor<'_> {
     fn take(&mut self, kind: Kind) -> u32 {
-        let s = self.next[kind as usize];
-        self.next[kind as usize] += 1;
-        s
+        self.next.take(kind)
     }
     pub fn real(&mut self) -> f64 {
         let s = self.take(Kind::Real);
@@ -199,14 +209,12 @@ impl Cursor<'_> {
 /// Writes a block's values in declaration order.
 pub struct Writer<'a> {
     v: &'a mut Values,
-    next: [u32; 4],
+    next: Slots,
 }
 
 impl Writer<'_> {
     fn take(&mut self, kind: Kind) -> u32 {
-        let s = self.next[kind as usize];
-        self.next[kind as usize] += 1;
-        s
+        self.next.take(kind)
     }
     pub fn real(&mut self, x: f64) {
         let s = self.take(Kind::Real);
@@ -319,14 +327,14 @@ impl<T: Variables + Default> Block<T> {
     pub fn write(&self, v: &mut Values, t: &T) {
         t.write_in(&mut Writer {
             v,
-            next: self.start,
+            next: Slots(self.start),
         });
     }
     /// The values of the block, checked.
     pub fn read(&self, v: &Values) -> Result<T, String> {
         let mut c = Cursor {
             v,
-            next: self.start,
+            next: Slots(self.start),
         };
         let scope = Scope {
             prefix: self.prefix,

@@ -31,6 +31,7 @@ use fmi_export::{
     Block, Context, Declarations, DefaultExperiment, Model, ModelInfo, StepFailure, Variables,
 };
 use kite_interface::contract::{flow_name, query_name};
+use kite_interface::{QueryCoordinates, QueryFlow};
 use params::FlowParams;
 use profile::{Profile, ProfileTable};
 use serde::{Deserialize, Serialize};
@@ -129,46 +130,18 @@ pub fn build_field(p: &Params, resources: Option<&Path>) -> Result<Field, String
     Ok(field)
 }
 
-/// A query point (`query[i].*`), where the plant wants the flow.
-#[derive(Clone, Debug, PartialEq, Variables)]
-pub struct QueryPoint {
-    /// query point {i}, ground-frame x (origin at the winch, x downstream, z up)
-    #[var(name = "x", unit = "m")]
-    pub x: f64,
-    /// query point {i}, ground-frame y (origin at the winch, x downstream, z up)
-    #[var(name = "y", unit = "m")]
-    pub y: f64,
-    /// query point {i}, ground-frame z (origin at the winch, x downstream, z up)
-    #[var(name = "z", unit = "m")]
-    pub z: f64,
-}
-
-/// The flow at a query point (`flow[i].*`).
-#[derive(Clone, Debug, PartialEq, Variables)]
-pub struct FlowAt {
-    /// flow velocity at query point {i}, ground-frame x component
-    #[var(name = "u", unit = "m/s")]
-    pub u: f64,
-    /// flow velocity at query point {i}, ground-frame y component
-    #[var(name = "v", unit = "m/s")]
-    pub v: f64,
-    /// flow velocity at query point {i}, ground-frame z component
-    #[var(name = "w", unit = "m/s")]
-    pub w: f64,
-}
-
 /// The inputs: `query[1..=N_QUERY]`.
 #[derive(Clone, Debug, PartialEq, Variables)]
 pub struct Inputs {
     #[var(nested, prefix = "query", indexed)]
-    pub query: [QueryPoint; N_QUERY],
+    pub query: [QueryCoordinates; N_QUERY],
 }
 
 /// The outputs: `flow[i]` at `query[i]`.
 #[derive(Clone, Debug, PartialEq, Variables)]
 pub struct Outputs {
     #[var(nested, prefix = "flow", indexed)]
-    pub flow: [FlowAt; N_QUERY],
+    pub flow: [QueryFlow; N_QUERY],
 }
 
 /// Where the variables sit: the same for every instance, so not part of
@@ -260,7 +233,7 @@ impl OceanFlow {
         let points = inputs.query.map(|q| [q.x, q.y, q.z]);
         let mut out = [[0.0; 3]; N_QUERY];
         let notes = field.evaluate(t, &points, &mut out, &mut self.scratch)?;
-        let flow = out.map(|[u, v, w]| FlowAt { u, v, w });
+        let flow = out.map(|[u, v, w]| QueryFlow { u, v, w });
         self.vars.outputs.write(ctx.v, &Outputs { flow });
         self.log_new_notes(ctx, &field, &points, notes);
         Ok(())

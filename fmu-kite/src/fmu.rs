@@ -7,7 +7,7 @@ use fmi_export::{
 };
 use kite_interface::attitude::euler_of;
 use kite_interface::contract::{flow_name, CTRL_NAMES, QUERY_AXES};
-use kite_interface::{load_surface_table, QueryPoint};
+use kite_interface::{load_surface_table, QueryCoordinates, QueryFlow, QueryPoint};
 use kite_vehicle::{atan2, flow_angles, SurfaceId, CONTROL_NAMES};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -28,25 +28,11 @@ pub mod status {
 /// Shortest tether the plant simulates, m.
 pub const MIN_TETHER_LENGTH: f64 = 1.0;
 
-/// The flow at a query point (`flow[i].*`), from the flow FMU.
-#[derive(Clone, Debug, PartialEq, Variables)]
-pub struct FlowIn {
-    /// flow velocity at query point {i}, ground x
-    #[var(name = "u", unit = "m/s")]
-    pub u: f64,
-    /// flow velocity at query point {i}, ground y
-    #[var(name = "v", unit = "m/s")]
-    pub v: f64,
-    /// flow velocity at query point {i}, ground z
-    #[var(name = "w", unit = "m/s")]
-    pub w: f64,
-}
-
 /// The inputs: the flow at the query points and the controller's commands.
 #[derive(Clone, Debug, PartialEq, Variables)]
 pub struct InputVars {
     #[var(nested, prefix = "flow", indexed)]
-    pub flow: [FlowIn; N_QUERY],
+    pub flow: [QueryFlow; N_QUERY],
     /// {label} deflection (sign convention in the documentation), clipped to vehicle.{label}.limit
     #[var(names = CTRL_NAMES, labels = CONTROL_NAMES, unit = "rad")]
     pub deflections: [f64; 3],
@@ -58,38 +44,22 @@ pub struct InputVars {
 impl InputVars {
     fn inputs(&self) -> Inputs {
         Inputs {
-            flow: self.flow.each_ref().map(FlowIn::velocity),
+            flow: self.flow.each_ref().map(velocity),
             deflections: self.deflections,
             winch_speed: self.winch_speed,
         }
     }
 }
 
-impl FlowIn {
-    fn velocity(&self) -> Vector3<f64> {
-        Vector3::new(self.u, self.v, self.w)
-    }
-}
-
-/// A query point (`query[i].*`), where the plant wants the flow.
-#[derive(Clone, Debug, PartialEq, Variables)]
-pub struct Point {
-    /// query point {i}, ground x
-    #[var(name = "x", unit = "m")]
-    pub x: f64,
-    /// query point {i}, ground y
-    #[var(name = "y", unit = "m")]
-    pub y: f64,
-    /// query point {i}, ground z
-    #[var(name = "z", unit = "m")]
-    pub z: f64,
+fn velocity(f: &QueryFlow) -> Vector3<f64> {
+    Vector3::new(f.u, f.v, f.w)
 }
 
 /// The outputs.
 #[derive(Clone, Debug, PartialEq, Variables)]
 pub struct OutputVars {
     #[var(nested, prefix = "query", indexed)]
-    pub query: [Point; N_QUERY],
+    pub query: [QueryCoordinates; N_QUERY],
     /// centre of mass, ground {label}
     #[var(names = ["kite.x", "kite.y", "kite.z"], labels = QUERY_AXES, unit = "m")]
     pub position: [f64; 3],
@@ -236,7 +206,7 @@ fn outputs_of(plant: &Plant, flow_cm: Vector3<f64>) -> OutputVars {
     let b = x + r * plant.params.vehicle.tether_attachment;
     let [roll, pitch, yaw] = euler_of(&r);
     let mut o = OutputVars {
-        query: points.map(|p| Point {
+        query: points.map(|p| QueryCoordinates {
             x: p.x,
             y: p.y,
             z: p.z,
@@ -321,7 +291,7 @@ impl KitePlant {
         let Some(plant) = &self.plant else {
             return Ok(None);
         };
-        let flow_cm = self.inputs(ctx)?.flow[0].velocity();
+        let flow_cm = velocity(&self.inputs(ctx)?.flow[0]);
         let o = outputs_of(plant, flow_cm);
         self.vars.outputs.write(ctx.v, &o);
         Ok(Some(o))
@@ -333,7 +303,7 @@ impl KitePlant {
             return Ok(());
         };
         let mut o = self.vars.outputs.read(ctx.v)?;
-        o.set_feedthrough(plant, self.inputs(ctx)?.flow[0].velocity());
+        o.set_feedthrough(plant, velocity(&self.inputs(ctx)?.flow[0]));
         self.vars.outputs.write(ctx.v, &o);
         Ok(())
     }

@@ -18,5 +18,5 @@ pub mod query;
 pub mod vehicle;
 
 pub use contract::Role;
-pub use query::{QueryPoint, MAX_LINKS, N_QUERY};
+pub use query::{QueryCoordinates, QueryFlow, QueryPoint, MAX_LINKS, N_QUERY};
 pub use vehicle::{load_surface_table, ControlParams, SurfaceParams, VehicleParams};

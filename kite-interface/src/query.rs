@@ -2,12 +2,43 @@
 //! (inputs `query[i].x/y/z` of the flow, outputs of the plant; the flow's
 //! answer `flow[i].u/v/w` comes back in the same order).
 
+use fmi_export::Variables;
 use kite_vehicle::SurfaceId;
 
 /// Number of query points `query[1..=N_QUERY]` (INTERFACE.md: K >= 16).
 pub const N_QUERY: usize = 32;
 /// Points after the CM and the four surfaces serve the tether links.
 pub const MAX_LINKS: usize = N_QUERY - 1 - SurfaceId::ALL.len();
+
+/// The variables `query[i].x/y/z` of one query point (an element of an
+/// indexed array: `#[var(nested, prefix = "query", indexed)]`).
+#[derive(Clone, Debug, PartialEq, Variables)]
+pub struct QueryCoordinates {
+    /// query point {i}, ground-frame x (origin at the winch, x downstream, z up)
+    #[var(name = "x", unit = "m")]
+    pub x: f64,
+    /// query point {i}, ground-frame y (origin at the winch, x downstream, z up)
+    #[var(name = "y", unit = "m")]
+    pub y: f64,
+    /// query point {i}, ground-frame z (origin at the winch, x downstream, z up)
+    #[var(name = "z", unit = "m")]
+    pub z: f64,
+}
+
+/// The variables `flow[i].u/v/w`: the flow velocity at query point `i`
+/// (`#[var(nested, prefix = "flow", indexed)]`).
+#[derive(Clone, Debug, PartialEq, Variables)]
+pub struct QueryFlow {
+    /// flow velocity at query point {i}, ground-frame x component
+    #[var(name = "u", unit = "m/s")]
+    pub u: f64,
+    /// flow velocity at query point {i}, ground-frame y component
+    #[var(name = "v", unit = "m/s")]
+    pub v: f64,
+    /// flow velocity at query point {i}, ground-frame z component
+    #[var(name = "w", unit = "m/s")]
+    pub w: f64,
+}
 
 /// One query point, by what it samples.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
