@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KitePlant" guid="{a535e515-22c6-d56d-36f6-e889784503c7}" description="Rigid ocean kite with per-surface hydrodynamics, lumped-mass tether, winch and power (paper section 2)" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KitePlant" guid="{da954a4f-4ddb-1c8f-f983-d6e11c6afbfe}" description="Rigid ocean kite with per-surface hydrodynamics, lumped-mass tether, winch and power (paper section 2)" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KitePlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -297,929 +297,932 @@
       <Integer start="0" min="0" max="2"/>
     </ScalarVariable>
     <!-- 68 -->
-    <ScalarVariable name="vehicle.surface_file" valueReference="67" description="lift/drag table of the four surfaces (CSV, format of data/kite/surfaces_avl.csv): a file name in the FMU&apos;s resources, or a path" causality="parameter" variability="fixed" initial="exact">
-      <String start="surfaces_avl.csv"/>
+    <ScalarVariable name="hydro.added_mass" valueReference="67" description="strip-theory added mass of the four surfaces on the kite&apos;s translational and rotational accelerations (equations in the FMU documentation)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- 69 -->
-    <ScalarVariable name="flow[1].u" valueReference="68" description="flow velocity at query point 1, ground x" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="vehicle.surface_file" valueReference="68" description="lift/drag table of the four surfaces (CSV, format of data/kite/surfaces_avl.csv): a file name in the FMU&apos;s resources, or a path" causality="parameter" variability="fixed" initial="exact">
+      <String start="surfaces_avl.csv"/>
     </ScalarVariable>
     <!-- 70 -->
-    <ScalarVariable name="flow[1].v" valueReference="69" description="flow velocity at query point 1, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[1].u" valueReference="69" description="flow velocity at query point 1, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 71 -->
-    <ScalarVariable name="flow[1].w" valueReference="70" description="flow velocity at query point 1, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[1].v" valueReference="70" description="flow velocity at query point 1, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 72 -->
-    <ScalarVariable name="flow[2].u" valueReference="71" description="flow velocity at query point 2, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[1].w" valueReference="71" description="flow velocity at query point 1, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 73 -->
-    <ScalarVariable name="flow[2].v" valueReference="72" description="flow velocity at query point 2, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[2].u" valueReference="72" description="flow velocity at query point 2, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 74 -->
-    <ScalarVariable name="flow[2].w" valueReference="73" description="flow velocity at query point 2, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[2].v" valueReference="73" description="flow velocity at query point 2, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 75 -->
-    <ScalarVariable name="flow[3].u" valueReference="74" description="flow velocity at query point 3, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[2].w" valueReference="74" description="flow velocity at query point 2, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 76 -->
-    <ScalarVariable name="flow[3].v" valueReference="75" description="flow velocity at query point 3, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[3].u" valueReference="75" description="flow velocity at query point 3, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 77 -->
-    <ScalarVariable name="flow[3].w" valueReference="76" description="flow velocity at query point 3, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[3].v" valueReference="76" description="flow velocity at query point 3, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 78 -->
-    <ScalarVariable name="flow[4].u" valueReference="77" description="flow velocity at query point 4, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[3].w" valueReference="77" description="flow velocity at query point 3, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 79 -->
-    <ScalarVariable name="flow[4].v" valueReference="78" description="flow velocity at query point 4, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[4].u" valueReference="78" description="flow velocity at query point 4, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 80 -->
-    <ScalarVariable name="flow[4].w" valueReference="79" description="flow velocity at query point 4, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[4].v" valueReference="79" description="flow velocity at query point 4, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 81 -->
-    <ScalarVariable name="flow[5].u" valueReference="80" description="flow velocity at query point 5, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[4].w" valueReference="80" description="flow velocity at query point 4, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 82 -->
-    <ScalarVariable name="flow[5].v" valueReference="81" description="flow velocity at query point 5, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[5].u" valueReference="81" description="flow velocity at query point 5, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 83 -->
-    <ScalarVariable name="flow[5].w" valueReference="82" description="flow velocity at query point 5, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[5].v" valueReference="82" description="flow velocity at query point 5, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 84 -->
-    <ScalarVariable name="flow[6].u" valueReference="83" description="flow velocity at query point 6, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[5].w" valueReference="83" description="flow velocity at query point 5, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 85 -->
-    <ScalarVariable name="flow[6].v" valueReference="84" description="flow velocity at query point 6, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[6].u" valueReference="84" description="flow velocity at query point 6, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 86 -->
-    <ScalarVariable name="flow[6].w" valueReference="85" description="flow velocity at query point 6, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[6].v" valueReference="85" description="flow velocity at query point 6, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 87 -->
-    <ScalarVariable name="flow[7].u" valueReference="86" description="flow velocity at query point 7, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[6].w" valueReference="86" description="flow velocity at query point 6, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 88 -->
-    <ScalarVariable name="flow[7].v" valueReference="87" description="flow velocity at query point 7, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[7].u" valueReference="87" description="flow velocity at query point 7, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 89 -->
-    <ScalarVariable name="flow[7].w" valueReference="88" description="flow velocity at query point 7, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[7].v" valueReference="88" description="flow velocity at query point 7, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 90 -->
-    <ScalarVariable name="flow[8].u" valueReference="89" description="flow velocity at query point 8, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[7].w" valueReference="89" description="flow velocity at query point 7, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 91 -->
-    <ScalarVariable name="flow[8].v" valueReference="90" description="flow velocity at query point 8, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[8].u" valueReference="90" description="flow velocity at query point 8, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 92 -->
-    <ScalarVariable name="flow[8].w" valueReference="91" description="flow velocity at query point 8, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[8].v" valueReference="91" description="flow velocity at query point 8, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 93 -->
-    <ScalarVariable name="flow[9].u" valueReference="92" description="flow velocity at query point 9, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[8].w" valueReference="92" description="flow velocity at query point 8, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 94 -->
-    <ScalarVariable name="flow[9].v" valueReference="93" description="flow velocity at query point 9, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[9].u" valueReference="93" description="flow velocity at query point 9, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 95 -->
-    <ScalarVariable name="flow[9].w" valueReference="94" description="flow velocity at query point 9, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[9].v" valueReference="94" description="flow velocity at query point 9, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 96 -->
-    <ScalarVariable name="flow[10].u" valueReference="95" description="flow velocity at query point 10, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[9].w" valueReference="95" description="flow velocity at query point 9, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 97 -->
-    <ScalarVariable name="flow[10].v" valueReference="96" description="flow velocity at query point 10, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[10].u" valueReference="96" description="flow velocity at query point 10, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 98 -->
-    <ScalarVariable name="flow[10].w" valueReference="97" description="flow velocity at query point 10, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[10].v" valueReference="97" description="flow velocity at query point 10, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 99 -->
-    <ScalarVariable name="flow[11].u" valueReference="98" description="flow velocity at query point 11, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[10].w" valueReference="98" description="flow velocity at query point 10, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 100 -->
-    <ScalarVariable name="flow[11].v" valueReference="99" description="flow velocity at query point 11, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[11].u" valueReference="99" description="flow velocity at query point 11, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 101 -->
-    <ScalarVariable name="flow[11].w" valueReference="100" description="flow velocity at query point 11, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[11].v" valueReference="100" description="flow velocity at query point 11, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 102 -->
-    <ScalarVariable name="flow[12].u" valueReference="101" description="flow velocity at query point 12, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[11].w" valueReference="101" description="flow velocity at query point 11, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 103 -->
-    <ScalarVariable name="flow[12].v" valueReference="102" description="flow velocity at query point 12, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[12].u" valueReference="102" description="flow velocity at query point 12, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 104 -->
-    <ScalarVariable name="flow[12].w" valueReference="103" description="flow velocity at query point 12, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[12].v" valueReference="103" description="flow velocity at query point 12, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 105 -->
-    <ScalarVariable name="flow[13].u" valueReference="104" description="flow velocity at query point 13, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[12].w" valueReference="104" description="flow velocity at query point 12, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 106 -->
-    <ScalarVariable name="flow[13].v" valueReference="105" description="flow velocity at query point 13, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[13].u" valueReference="105" description="flow velocity at query point 13, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 107 -->
-    <ScalarVariable name="flow[13].w" valueReference="106" description="flow velocity at query point 13, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[13].v" valueReference="106" description="flow velocity at query point 13, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 108 -->
-    <ScalarVariable name="flow[14].u" valueReference="107" description="flow velocity at query point 14, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[13].w" valueReference="107" description="flow velocity at query point 13, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 109 -->
-    <ScalarVariable name="flow[14].v" valueReference="108" description="flow velocity at query point 14, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[14].u" valueReference="108" description="flow velocity at query point 14, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 110 -->
-    <ScalarVariable name="flow[14].w" valueReference="109" description="flow velocity at query point 14, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[14].v" valueReference="109" description="flow velocity at query point 14, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 111 -->
-    <ScalarVariable name="flow[15].u" valueReference="110" description="flow velocity at query point 15, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[14].w" valueReference="110" description="flow velocity at query point 14, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 112 -->
-    <ScalarVariable name="flow[15].v" valueReference="111" description="flow velocity at query point 15, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[15].u" valueReference="111" description="flow velocity at query point 15, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 113 -->
-    <ScalarVariable name="flow[15].w" valueReference="112" description="flow velocity at query point 15, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[15].v" valueReference="112" description="flow velocity at query point 15, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 114 -->
-    <ScalarVariable name="flow[16].u" valueReference="113" description="flow velocity at query point 16, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[15].w" valueReference="113" description="flow velocity at query point 15, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 115 -->
-    <ScalarVariable name="flow[16].v" valueReference="114" description="flow velocity at query point 16, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[16].u" valueReference="114" description="flow velocity at query point 16, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 116 -->
-    <ScalarVariable name="flow[16].w" valueReference="115" description="flow velocity at query point 16, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[16].v" valueReference="115" description="flow velocity at query point 16, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 117 -->
-    <ScalarVariable name="flow[17].u" valueReference="116" description="flow velocity at query point 17, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[16].w" valueReference="116" description="flow velocity at query point 16, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 118 -->
-    <ScalarVariable name="flow[17].v" valueReference="117" description="flow velocity at query point 17, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[17].u" valueReference="117" description="flow velocity at query point 17, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 119 -->
-    <ScalarVariable name="flow[17].w" valueReference="118" description="flow velocity at query point 17, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[17].v" valueReference="118" description="flow velocity at query point 17, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 120 -->
-    <ScalarVariable name="flow[18].u" valueReference="119" description="flow velocity at query point 18, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[17].w" valueReference="119" description="flow velocity at query point 17, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 121 -->
-    <ScalarVariable name="flow[18].v" valueReference="120" description="flow velocity at query point 18, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[18].u" valueReference="120" description="flow velocity at query point 18, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 122 -->
-    <ScalarVariable name="flow[18].w" valueReference="121" description="flow velocity at query point 18, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[18].v" valueReference="121" description="flow velocity at query point 18, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 123 -->
-    <ScalarVariable name="flow[19].u" valueReference="122" description="flow velocity at query point 19, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[18].w" valueReference="122" description="flow velocity at query point 18, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 124 -->
-    <ScalarVariable name="flow[19].v" valueReference="123" description="flow velocity at query point 19, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[19].u" valueReference="123" description="flow velocity at query point 19, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 125 -->
-    <ScalarVariable name="flow[19].w" valueReference="124" description="flow velocity at query point 19, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[19].v" valueReference="124" description="flow velocity at query point 19, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 126 -->
-    <ScalarVariable name="flow[20].u" valueReference="125" description="flow velocity at query point 20, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[19].w" valueReference="125" description="flow velocity at query point 19, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 127 -->
-    <ScalarVariable name="flow[20].v" valueReference="126" description="flow velocity at query point 20, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[20].u" valueReference="126" description="flow velocity at query point 20, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 128 -->
-    <ScalarVariable name="flow[20].w" valueReference="127" description="flow velocity at query point 20, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[20].v" valueReference="127" description="flow velocity at query point 20, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 129 -->
-    <ScalarVariable name="flow[21].u" valueReference="128" description="flow velocity at query point 21, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[20].w" valueReference="128" description="flow velocity at query point 20, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 130 -->
-    <ScalarVariable name="flow[21].v" valueReference="129" description="flow velocity at query point 21, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[21].u" valueReference="129" description="flow velocity at query point 21, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 131 -->
-    <ScalarVariable name="flow[21].w" valueReference="130" description="flow velocity at query point 21, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[21].v" valueReference="130" description="flow velocity at query point 21, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 132 -->
-    <ScalarVariable name="flow[22].u" valueReference="131" description="flow velocity at query point 22, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[21].w" valueReference="131" description="flow velocity at query point 21, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 133 -->
-    <ScalarVariable name="flow[22].v" valueReference="132" description="flow velocity at query point 22, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[22].u" valueReference="132" description="flow velocity at query point 22, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 134 -->
-    <ScalarVariable name="flow[22].w" valueReference="133" description="flow velocity at query point 22, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[22].v" valueReference="133" description="flow velocity at query point 22, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 135 -->
-    <ScalarVariable name="flow[23].u" valueReference="134" description="flow velocity at query point 23, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[22].w" valueReference="134" description="flow velocity at query point 22, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 136 -->
-    <ScalarVariable name="flow[23].v" valueReference="135" description="flow velocity at query point 23, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[23].u" valueReference="135" description="flow velocity at query point 23, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 137 -->
-    <ScalarVariable name="flow[23].w" valueReference="136" description="flow velocity at query point 23, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[23].v" valueReference="136" description="flow velocity at query point 23, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 138 -->
-    <ScalarVariable name="flow[24].u" valueReference="137" description="flow velocity at query point 24, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[23].w" valueReference="137" description="flow velocity at query point 23, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 139 -->
-    <ScalarVariable name="flow[24].v" valueReference="138" description="flow velocity at query point 24, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[24].u" valueReference="138" description="flow velocity at query point 24, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 140 -->
-    <ScalarVariable name="flow[24].w" valueReference="139" description="flow velocity at query point 24, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[24].v" valueReference="139" description="flow velocity at query point 24, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 141 -->
-    <ScalarVariable name="flow[25].u" valueReference="140" description="flow velocity at query point 25, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[24].w" valueReference="140" description="flow velocity at query point 24, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 142 -->
-    <ScalarVariable name="flow[25].v" valueReference="141" description="flow velocity at query point 25, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[25].u" valueReference="141" description="flow velocity at query point 25, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 143 -->
-    <ScalarVariable name="flow[25].w" valueReference="142" description="flow velocity at query point 25, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[25].v" valueReference="142" description="flow velocity at query point 25, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 144 -->
-    <ScalarVariable name="flow[26].u" valueReference="143" description="flow velocity at query point 26, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[25].w" valueReference="143" description="flow velocity at query point 25, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 145 -->
-    <ScalarVariable name="flow[26].v" valueReference="144" description="flow velocity at query point 26, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[26].u" valueReference="144" description="flow velocity at query point 26, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 146 -->
-    <ScalarVariable name="flow[26].w" valueReference="145" description="flow velocity at query point 26, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[26].v" valueReference="145" description="flow velocity at query point 26, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 147 -->
-    <ScalarVariable name="flow[27].u" valueReference="146" description="flow velocity at query point 27, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[26].w" valueReference="146" description="flow velocity at query point 26, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 148 -->
-    <ScalarVariable name="flow[27].v" valueReference="147" description="flow velocity at query point 27, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[27].u" valueReference="147" description="flow velocity at query point 27, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 149 -->
-    <ScalarVariable name="flow[27].w" valueReference="148" description="flow velocity at query point 27, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[27].v" valueReference="148" description="flow velocity at query point 27, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 150 -->
-    <ScalarVariable name="flow[28].u" valueReference="149" description="flow velocity at query point 28, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[27].w" valueReference="149" description="flow velocity at query point 27, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 151 -->
-    <ScalarVariable name="flow[28].v" valueReference="150" description="flow velocity at query point 28, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[28].u" valueReference="150" description="flow velocity at query point 28, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 152 -->
-    <ScalarVariable name="flow[28].w" valueReference="151" description="flow velocity at query point 28, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[28].v" valueReference="151" description="flow velocity at query point 28, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 153 -->
-    <ScalarVariable name="flow[29].u" valueReference="152" description="flow velocity at query point 29, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[28].w" valueReference="152" description="flow velocity at query point 28, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 154 -->
-    <ScalarVariable name="flow[29].v" valueReference="153" description="flow velocity at query point 29, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[29].u" valueReference="153" description="flow velocity at query point 29, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 155 -->
-    <ScalarVariable name="flow[29].w" valueReference="154" description="flow velocity at query point 29, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[29].v" valueReference="154" description="flow velocity at query point 29, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 156 -->
-    <ScalarVariable name="flow[30].u" valueReference="155" description="flow velocity at query point 30, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[29].w" valueReference="155" description="flow velocity at query point 29, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 157 -->
-    <ScalarVariable name="flow[30].v" valueReference="156" description="flow velocity at query point 30, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[30].u" valueReference="156" description="flow velocity at query point 30, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 158 -->
-    <ScalarVariable name="flow[30].w" valueReference="157" description="flow velocity at query point 30, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[30].v" valueReference="157" description="flow velocity at query point 30, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 159 -->
-    <ScalarVariable name="flow[31].u" valueReference="158" description="flow velocity at query point 31, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[30].w" valueReference="158" description="flow velocity at query point 30, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 160 -->
-    <ScalarVariable name="flow[31].v" valueReference="159" description="flow velocity at query point 31, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[31].u" valueReference="159" description="flow velocity at query point 31, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 161 -->
-    <ScalarVariable name="flow[31].w" valueReference="160" description="flow velocity at query point 31, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[31].v" valueReference="160" description="flow velocity at query point 31, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 162 -->
-    <ScalarVariable name="flow[32].u" valueReference="161" description="flow velocity at query point 32, ground x" causality="input" variability="continuous">
+    <ScalarVariable name="flow[31].w" valueReference="161" description="flow velocity at query point 31, ground z" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 163 -->
-    <ScalarVariable name="flow[32].v" valueReference="162" description="flow velocity at query point 32, ground y" causality="input" variability="continuous">
+    <ScalarVariable name="flow[32].u" valueReference="162" description="flow velocity at query point 32, ground x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 164 -->
-    <ScalarVariable name="flow[32].w" valueReference="163" description="flow velocity at query point 32, ground z" causality="input" variability="continuous">
+    <ScalarVariable name="flow[32].v" valueReference="163" description="flow velocity at query point 32, ground y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 165 -->
-    <ScalarVariable name="ctrl.aileron" valueReference="164" description="aileron deflection (sign convention in the documentation), clipped to vehicle.aileron.limit" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="flow[32].w" valueReference="164" description="flow velocity at query point 32, ground z" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 166 -->
-    <ScalarVariable name="ctrl.elevator" valueReference="165" description="elevator deflection (sign convention in the documentation), clipped to vehicle.elevator.limit" causality="input" variability="continuous">
+    <ScalarVariable name="ctrl.aileron" valueReference="165" description="aileron deflection (sign convention in the documentation), clipped to vehicle.aileron.limit" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 167 -->
-    <ScalarVariable name="ctrl.rudder" valueReference="166" description="rudder deflection (sign convention in the documentation), clipped to vehicle.rudder.limit" causality="input" variability="continuous">
+    <ScalarVariable name="ctrl.elevator" valueReference="166" description="elevator deflection (sign convention in the documentation), clipped to vehicle.elevator.limit" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 168 -->
-    <ScalarVariable name="ctrl.winch_speed" valueReference="167" description="commanded spool speed, + = out" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="ctrl.rudder" valueReference="167" description="rudder deflection (sign convention in the documentation), clipped to vehicle.rudder.limit" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 169 -->
-    <ScalarVariable name="query[1].x" valueReference="168" description="query point 1, ground x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="ctrl.winch_speed" valueReference="168" description="commanded spool speed, + = out" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 170 -->
-    <ScalarVariable name="query[1].y" valueReference="169" description="query point 1, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[1].x" valueReference="169" description="query point 1, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 171 -->
-    <ScalarVariable name="query[1].z" valueReference="170" description="query point 1, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[1].y" valueReference="170" description="query point 1, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 172 -->
-    <ScalarVariable name="query[2].x" valueReference="171" description="query point 2, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[1].z" valueReference="171" description="query point 1, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 173 -->
-    <ScalarVariable name="query[2].y" valueReference="172" description="query point 2, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[2].x" valueReference="172" description="query point 2, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 174 -->
-    <ScalarVariable name="query[2].z" valueReference="173" description="query point 2, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[2].y" valueReference="173" description="query point 2, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 175 -->
-    <ScalarVariable name="query[3].x" valueReference="174" description="query point 3, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[2].z" valueReference="174" description="query point 2, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 176 -->
-    <ScalarVariable name="query[3].y" valueReference="175" description="query point 3, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[3].x" valueReference="175" description="query point 3, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 177 -->
-    <ScalarVariable name="query[3].z" valueReference="176" description="query point 3, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[3].y" valueReference="176" description="query point 3, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 178 -->
-    <ScalarVariable name="query[4].x" valueReference="177" description="query point 4, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[3].z" valueReference="177" description="query point 3, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 179 -->
-    <ScalarVariable name="query[4].y" valueReference="178" description="query point 4, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[4].x" valueReference="178" description="query point 4, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 180 -->
-    <ScalarVariable name="query[4].z" valueReference="179" description="query point 4, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[4].y" valueReference="179" description="query point 4, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 181 -->
-    <ScalarVariable name="query[5].x" valueReference="180" description="query point 5, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[4].z" valueReference="180" description="query point 4, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 182 -->
-    <ScalarVariable name="query[5].y" valueReference="181" description="query point 5, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[5].x" valueReference="181" description="query point 5, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 183 -->
-    <ScalarVariable name="query[5].z" valueReference="182" description="query point 5, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[5].y" valueReference="182" description="query point 5, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 184 -->
-    <ScalarVariable name="query[6].x" valueReference="183" description="query point 6, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[5].z" valueReference="183" description="query point 5, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 185 -->
-    <ScalarVariable name="query[6].y" valueReference="184" description="query point 6, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[6].x" valueReference="184" description="query point 6, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 186 -->
-    <ScalarVariable name="query[6].z" valueReference="185" description="query point 6, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[6].y" valueReference="185" description="query point 6, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 187 -->
-    <ScalarVariable name="query[7].x" valueReference="186" description="query point 7, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[6].z" valueReference="186" description="query point 6, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 188 -->
-    <ScalarVariable name="query[7].y" valueReference="187" description="query point 7, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[7].x" valueReference="187" description="query point 7, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 189 -->
-    <ScalarVariable name="query[7].z" valueReference="188" description="query point 7, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[7].y" valueReference="188" description="query point 7, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 190 -->
-    <ScalarVariable name="query[8].x" valueReference="189" description="query point 8, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[7].z" valueReference="189" description="query point 7, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 191 -->
-    <ScalarVariable name="query[8].y" valueReference="190" description="query point 8, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[8].x" valueReference="190" description="query point 8, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 192 -->
-    <ScalarVariable name="query[8].z" valueReference="191" description="query point 8, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[8].y" valueReference="191" description="query point 8, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 193 -->
-    <ScalarVariable name="query[9].x" valueReference="192" description="query point 9, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[8].z" valueReference="192" description="query point 8, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 194 -->
-    <ScalarVariable name="query[9].y" valueReference="193" description="query point 9, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[9].x" valueReference="193" description="query point 9, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 195 -->
-    <ScalarVariable name="query[9].z" valueReference="194" description="query point 9, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[9].y" valueReference="194" description="query point 9, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 196 -->
-    <ScalarVariable name="query[10].x" valueReference="195" description="query point 10, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[9].z" valueReference="195" description="query point 9, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 197 -->
-    <ScalarVariable name="query[10].y" valueReference="196" description="query point 10, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[10].x" valueReference="196" description="query point 10, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 198 -->
-    <ScalarVariable name="query[10].z" valueReference="197" description="query point 10, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[10].y" valueReference="197" description="query point 10, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 199 -->
-    <ScalarVariable name="query[11].x" valueReference="198" description="query point 11, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[10].z" valueReference="198" description="query point 10, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 200 -->
-    <ScalarVariable name="query[11].y" valueReference="199" description="query point 11, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[11].x" valueReference="199" description="query point 11, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 201 -->
-    <ScalarVariable name="query[11].z" valueReference="200" description="query point 11, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[11].y" valueReference="200" description="query point 11, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 202 -->
-    <ScalarVariable name="query[12].x" valueReference="201" description="query point 12, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[11].z" valueReference="201" description="query point 11, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 203 -->
-    <ScalarVariable name="query[12].y" valueReference="202" description="query point 12, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[12].x" valueReference="202" description="query point 12, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 204 -->
-    <ScalarVariable name="query[12].z" valueReference="203" description="query point 12, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[12].y" valueReference="203" description="query point 12, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 205 -->
-    <ScalarVariable name="query[13].x" valueReference="204" description="query point 13, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[12].z" valueReference="204" description="query point 12, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 206 -->
-    <ScalarVariable name="query[13].y" valueReference="205" description="query point 13, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[13].x" valueReference="205" description="query point 13, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 207 -->
-    <ScalarVariable name="query[13].z" valueReference="206" description="query point 13, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[13].y" valueReference="206" description="query point 13, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 208 -->
-    <ScalarVariable name="query[14].x" valueReference="207" description="query point 14, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[13].z" valueReference="207" description="query point 13, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 209 -->
-    <ScalarVariable name="query[14].y" valueReference="208" description="query point 14, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[14].x" valueReference="208" description="query point 14, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 210 -->
-    <ScalarVariable name="query[14].z" valueReference="209" description="query point 14, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[14].y" valueReference="209" description="query point 14, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 211 -->
-    <ScalarVariable name="query[15].x" valueReference="210" description="query point 15, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[14].z" valueReference="210" description="query point 14, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 212 -->
-    <ScalarVariable name="query[15].y" valueReference="211" description="query point 15, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[15].x" valueReference="211" description="query point 15, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 213 -->
-    <ScalarVariable name="query[15].z" valueReference="212" description="query point 15, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[15].y" valueReference="212" description="query point 15, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 214 -->
-    <ScalarVariable name="query[16].x" valueReference="213" description="query point 16, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[15].z" valueReference="213" description="query point 15, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 215 -->
-    <ScalarVariable name="query[16].y" valueReference="214" description="query point 16, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[16].x" valueReference="214" description="query point 16, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 216 -->
-    <ScalarVariable name="query[16].z" valueReference="215" description="query point 16, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[16].y" valueReference="215" description="query point 16, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 217 -->
-    <ScalarVariable name="query[17].x" valueReference="216" description="query point 17, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[16].z" valueReference="216" description="query point 16, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 218 -->
-    <ScalarVariable name="query[17].y" valueReference="217" description="query point 17, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[17].x" valueReference="217" description="query point 17, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 219 -->
-    <ScalarVariable name="query[17].z" valueReference="218" description="query point 17, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[17].y" valueReference="218" description="query point 17, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 220 -->
-    <ScalarVariable name="query[18].x" valueReference="219" description="query point 18, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[17].z" valueReference="219" description="query point 17, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 221 -->
-    <ScalarVariable name="query[18].y" valueReference="220" description="query point 18, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[18].x" valueReference="220" description="query point 18, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 222 -->
-    <ScalarVariable name="query[18].z" valueReference="221" description="query point 18, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[18].y" valueReference="221" description="query point 18, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 223 -->
-    <ScalarVariable name="query[19].x" valueReference="222" description="query point 19, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[18].z" valueReference="222" description="query point 18, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 224 -->
-    <ScalarVariable name="query[19].y" valueReference="223" description="query point 19, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[19].x" valueReference="223" description="query point 19, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 225 -->
-    <ScalarVariable name="query[19].z" valueReference="224" description="query point 19, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[19].y" valueReference="224" description="query point 19, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 226 -->
-    <ScalarVariable name="query[20].x" valueReference="225" description="query point 20, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[19].z" valueReference="225" description="query point 19, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 227 -->
-    <ScalarVariable name="query[20].y" valueReference="226" description="query point 20, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[20].x" valueReference="226" description="query point 20, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 228 -->
-    <ScalarVariable name="query[20].z" valueReference="227" description="query point 20, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[20].y" valueReference="227" description="query point 20, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 229 -->
-    <ScalarVariable name="query[21].x" valueReference="228" description="query point 21, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[20].z" valueReference="228" description="query point 20, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 230 -->
-    <ScalarVariable name="query[21].y" valueReference="229" description="query point 21, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[21].x" valueReference="229" description="query point 21, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 231 -->
-    <ScalarVariable name="query[21].z" valueReference="230" description="query point 21, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[21].y" valueReference="230" description="query point 21, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 232 -->
-    <ScalarVariable name="query[22].x" valueReference="231" description="query point 22, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[21].z" valueReference="231" description="query point 21, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 233 -->
-    <ScalarVariable name="query[22].y" valueReference="232" description="query point 22, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[22].x" valueReference="232" description="query point 22, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 234 -->
-    <ScalarVariable name="query[22].z" valueReference="233" description="query point 22, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[22].y" valueReference="233" description="query point 22, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 235 -->
-    <ScalarVariable name="query[23].x" valueReference="234" description="query point 23, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[22].z" valueReference="234" description="query point 22, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 236 -->
-    <ScalarVariable name="query[23].y" valueReference="235" description="query point 23, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[23].x" valueReference="235" description="query point 23, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 237 -->
-    <ScalarVariable name="query[23].z" valueReference="236" description="query point 23, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[23].y" valueReference="236" description="query point 23, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 238 -->
-    <ScalarVariable name="query[24].x" valueReference="237" description="query point 24, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[23].z" valueReference="237" description="query point 23, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 239 -->
-    <ScalarVariable name="query[24].y" valueReference="238" description="query point 24, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[24].x" valueReference="238" description="query point 24, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 240 -->
-    <ScalarVariable name="query[24].z" valueReference="239" description="query point 24, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[24].y" valueReference="239" description="query point 24, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 241 -->
-    <ScalarVariable name="query[25].x" valueReference="240" description="query point 25, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[24].z" valueReference="240" description="query point 24, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 242 -->
-    <ScalarVariable name="query[25].y" valueReference="241" description="query point 25, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[25].x" valueReference="241" description="query point 25, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 243 -->
-    <ScalarVariable name="query[25].z" valueReference="242" description="query point 25, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[25].y" valueReference="242" description="query point 25, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 244 -->
-    <ScalarVariable name="query[26].x" valueReference="243" description="query point 26, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[25].z" valueReference="243" description="query point 25, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 245 -->
-    <ScalarVariable name="query[26].y" valueReference="244" description="query point 26, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[26].x" valueReference="244" description="query point 26, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 246 -->
-    <ScalarVariable name="query[26].z" valueReference="245" description="query point 26, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[26].y" valueReference="245" description="query point 26, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 247 -->
-    <ScalarVariable name="query[27].x" valueReference="246" description="query point 27, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[26].z" valueReference="246" description="query point 26, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 248 -->
-    <ScalarVariable name="query[27].y" valueReference="247" description="query point 27, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[27].x" valueReference="247" description="query point 27, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 249 -->
-    <ScalarVariable name="query[27].z" valueReference="248" description="query point 27, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[27].y" valueReference="248" description="query point 27, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 250 -->
-    <ScalarVariable name="query[28].x" valueReference="249" description="query point 28, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[27].z" valueReference="249" description="query point 27, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 251 -->
-    <ScalarVariable name="query[28].y" valueReference="250" description="query point 28, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[28].x" valueReference="250" description="query point 28, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 252 -->
-    <ScalarVariable name="query[28].z" valueReference="251" description="query point 28, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[28].y" valueReference="251" description="query point 28, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 253 -->
-    <ScalarVariable name="query[29].x" valueReference="252" description="query point 29, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[28].z" valueReference="252" description="query point 28, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 254 -->
-    <ScalarVariable name="query[29].y" valueReference="253" description="query point 29, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[29].x" valueReference="253" description="query point 29, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 255 -->
-    <ScalarVariable name="query[29].z" valueReference="254" description="query point 29, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[29].y" valueReference="254" description="query point 29, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 256 -->
-    <ScalarVariable name="query[30].x" valueReference="255" description="query point 30, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[29].z" valueReference="255" description="query point 29, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 257 -->
-    <ScalarVariable name="query[30].y" valueReference="256" description="query point 30, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[30].x" valueReference="256" description="query point 30, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 258 -->
-    <ScalarVariable name="query[30].z" valueReference="257" description="query point 30, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[30].y" valueReference="257" description="query point 30, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 259 -->
-    <ScalarVariable name="query[31].x" valueReference="258" description="query point 31, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[30].z" valueReference="258" description="query point 30, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 260 -->
-    <ScalarVariable name="query[31].y" valueReference="259" description="query point 31, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[31].x" valueReference="259" description="query point 31, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 261 -->
-    <ScalarVariable name="query[31].z" valueReference="260" description="query point 31, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[31].y" valueReference="260" description="query point 31, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 262 -->
-    <ScalarVariable name="query[32].x" valueReference="261" description="query point 32, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[31].z" valueReference="261" description="query point 31, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 263 -->
-    <ScalarVariable name="query[32].y" valueReference="262" description="query point 32, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[32].x" valueReference="262" description="query point 32, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 264 -->
-    <ScalarVariable name="query[32].z" valueReference="263" description="query point 32, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[32].y" valueReference="263" description="query point 32, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 265 -->
-    <ScalarVariable name="kite.x" valueReference="264" description="centre of mass, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="query[32].z" valueReference="264" description="query point 32, ground z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 266 -->
-    <ScalarVariable name="kite.y" valueReference="265" description="centre of mass, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kite.x" valueReference="265" description="centre of mass, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 267 -->
-    <ScalarVariable name="kite.z" valueReference="266" description="centre of mass, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kite.y" valueReference="266" description="centre of mass, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 268 -->
-    <ScalarVariable name="kite.vx" valueReference="267" description="velocity of the centre of mass, ground x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="kite.z" valueReference="267" description="centre of mass, ground z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 269 -->
-    <ScalarVariable name="kite.vy" valueReference="268" description="velocity of the centre of mass, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kite.vx" valueReference="268" description="velocity of the centre of mass, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 270 -->
-    <ScalarVariable name="kite.vz" valueReference="269" description="velocity of the centre of mass, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kite.vy" valueReference="269" description="velocity of the centre of mass, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 271 -->
-    <ScalarVariable name="kite.roll" valueReference="270" description="roll of R = Rz(yaw) Ry(pitch) Rx(roll), body x aft / y starboard / z up; + = starboard wing up" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="kite.vz" valueReference="270" description="velocity of the centre of mass, ground z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 272 -->
-    <ScalarVariable name="kite.pitch" valueReference="271" description="pitch (same sequence); + = nose up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kite.roll" valueReference="271" description="roll of R = Rz(yaw) Ry(pitch) Rx(roll), body x aft / y starboard / z up; + = starboard wing up" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 273 -->
-    <ScalarVariable name="kite.yaw" valueReference="272" description="yaw (same sequence); 0 = nose upstream (-x ground)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kite.pitch" valueReference="272" description="pitch (same sequence); + = nose up" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 274 -->
-    <ScalarVariable name="kite.quat_w" valueReference="273" description="attitude quaternion, body to ground" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="kite.yaw" valueReference="273" description="yaw (same sequence); 0 = nose upstream (-x ground)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 275 -->
-    <ScalarVariable name="kite.quat_x" valueReference="274" description="attitude quaternion, body to ground" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kite.quat_w" valueReference="274" description="attitude quaternion, body to ground" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 276 -->
-    <ScalarVariable name="kite.quat_y" valueReference="275" description="attitude quaternion, body to ground" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kite.quat_x" valueReference="275" description="attitude quaternion, body to ground" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 277 -->
-    <ScalarVariable name="kite.quat_z" valueReference="276" description="attitude quaternion, body to ground" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kite.quat_y" valueReference="276" description="attitude quaternion, body to ground" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 278 -->
-    <ScalarVariable name="kite.p" valueReference="277" description="body angular rate about body x (aft)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="kite.quat_z" valueReference="277" description="attitude quaternion, body to ground" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- 279 -->
-    <ScalarVariable name="kite.q" valueReference="278" description="body angular rate about body y (starboard)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kite.p" valueReference="278" description="body angular rate about body x (aft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 280 -->
-    <ScalarVariable name="kite.r" valueReference="279" description="body angular rate about body z (up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kite.q" valueReference="279" description="body angular rate about body y (starboard)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 281 -->
-    <ScalarVariable name="kite.alpha" valueReference="280" description="angle of attack at the CM, atan2(v_z, v_x) of the apparent flow in body axes" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="kite.r" valueReference="280" description="body angular rate about body z (up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 282 -->
-    <ScalarVariable name="kite.beta" valueReference="281" description="side-slip at the CM, asin(v_y/|v|) of the apparent flow in body axes (+ = flow towards starboard)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kite.alpha" valueReference="281" description="angle of attack at the CM, atan2(v_z, v_x) of the apparent flow in body axes" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 283 -->
-    <ScalarVariable name="kite.speed" valueReference="282" description="speed of the CM over ground" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="kite.beta" valueReference="282" description="side-slip at the CM, asin(v_y/|v|) of the apparent flow in body axes (+ = flow towards starboard)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 284 -->
-    <ScalarVariable name="kite.flow_speed" valueReference="283" description="flow speed at the CM (query point 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kite.speed" valueReference="283" description="speed of the CM over ground" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 285 -->
-    <ScalarVariable name="kite.flow_u" valueReference="284" description="flow at the CM, ground x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kite.flow_speed" valueReference="284" description="flow speed at the CM (query point 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 286 -->
-    <ScalarVariable name="kite.flow_v" valueReference="285" description="flow at the CM, ground y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kite.flow_u" valueReference="285" description="flow at the CM, ground x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 287 -->
-    <ScalarVariable name="kite.flow_w" valueReference="286" description="flow at the CM, ground z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kite.flow_v" valueReference="286" description="flow at the CM, ground y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 288 -->
-    <ScalarVariable name="kite.elevation" valueReference="287" description="elevation of the bridle, atan2(z, sqrt(x^2+y^2))" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="kite.flow_w" valueReference="287" description="flow at the CM, ground z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 289 -->
-    <ScalarVariable name="kite.azimuth" valueReference="288" description="azimuth of the bridle, atan2(y, x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kite.elevation" valueReference="288" description="elevation of the bridle, atan2(z, sqrt(x^2+y^2))" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 290 -->
-    <ScalarVariable name="kite.depth" valueReference="289" description="depth of the CM below the sea surface, site.origin_depth - z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="kite.azimuth" valueReference="289" description="azimuth of the bridle, atan2(y, x)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 291 -->
-    <ScalarVariable name="tether.length" valueReference="290" description="unspooled tether length" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kite.depth" valueReference="290" description="depth of the CM below the sea surface, site.origin_depth - z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 292 -->
-    <ScalarVariable name="tether.tension" valueReference="291" description="tension of the link at the winch" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="tether.length" valueReference="291" description="unspooled tether length" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 293 -->
-    <ScalarVariable name="tether.tension_kite" valueReference="292" description="tension of the link at the kite" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tether.tension" valueReference="292" description="tension of the link at the winch" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 294 -->
-    <ScalarVariable name="tether.strain" valueReference="293" description="largest link strain (negative = all slack)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="tether.tension_kite" valueReference="293" description="tension of the link at the kite" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 295 -->
-    <ScalarVariable name="winch.speed" valueReference="294" description="actual spool speed, + = out" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tether.strain" valueReference="294" description="largest link strain (negative = all slack)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- 296 -->
-    <ScalarVariable name="power" valueReference="295" description="mechanical power at the winch, tether.tension * winch.speed (paper eq. 1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W"/>
+    <ScalarVariable name="winch.speed" valueReference="295" description="actual spool speed, + = out" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 297 -->
-    <ScalarVariable name="kite.status" valueReference="296" description="0 ok, 1 seabed reached, 2 sea surface reached, 3 tether over-strained, 4 reeled in; non-zero comes with fmi2Discard" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="power" valueReference="296" description="mechanical power at the winch, tether.tension * winch.speed (paper eq. 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- 298 -->
+    <ScalarVariable name="kite.status" valueReference="297" description="0 ok, 1 seabed reached, 2 sea surface reached, 3 tether over-strained, 4 reeled in; non-zero comes with fmi2Discard" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="169" dependencies=""/>
       <Unknown index="170" dependencies=""/>
       <Unknown index="171" dependencies=""/>
       <Unknown index="172" dependencies=""/>
@@ -1331,14 +1334,14 @@
       <Unknown index="278" dependencies=""/>
       <Unknown index="279" dependencies=""/>
       <Unknown index="280" dependencies=""/>
-      <Unknown index="281" dependencies="69 70 71"/>
-      <Unknown index="282" dependencies="69 70 71"/>
-      <Unknown index="283" dependencies=""/>
-      <Unknown index="284" dependencies="69 70 71"/>
-      <Unknown index="285" dependencies="69"/>
+      <Unknown index="281" dependencies=""/>
+      <Unknown index="282" dependencies="70 71 72"/>
+      <Unknown index="283" dependencies="70 71 72"/>
+      <Unknown index="284" dependencies=""/>
+      <Unknown index="285" dependencies="70 71 72"/>
       <Unknown index="286" dependencies="70"/>
       <Unknown index="287" dependencies="71"/>
-      <Unknown index="288" dependencies=""/>
+      <Unknown index="288" dependencies="72"/>
       <Unknown index="289" dependencies=""/>
       <Unknown index="290" dependencies=""/>
       <Unknown index="291" dependencies=""/>
@@ -1348,9 +1351,9 @@
       <Unknown index="295" dependencies=""/>
       <Unknown index="296" dependencies=""/>
       <Unknown index="297" dependencies=""/>
+      <Unknown index="298" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="169"/>
       <Unknown index="170"/>
       <Unknown index="171"/>
       <Unknown index="172"/>
@@ -1479,6 +1482,7 @@
       <Unknown index="295"/>
       <Unknown index="296"/>
       <Unknown index="297"/>
+      <Unknown index="298"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -92,6 +92,19 @@ impl Site {
     }
 }
 
+/// Hydrodynamic options of the plant (docs/REFERENCE_KITE.md "Added mass").
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Variables)]
+pub struct HydroParams {
+    /// strip-theory added mass of the four surfaces on the kite's
+    /// translational and rotational accelerations (equations in the FMU
+    /// documentation)
+    // Off by default: the reference runs had none, the controller's gains
+    // were tuned without it, and the nine standard scenarios keep their
+    // results; `defaults` flies with it on (kite-system's closed-loop test).
+    #[var(name = "hydro.added_mass", default = false)]
+    pub added_mass: bool,
+}
+
 /// Integration scheme inside a communication step.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Method {
@@ -180,6 +193,7 @@ pub struct Params {
     pub site: Site,
     pub solver: Solver,
     pub init: Initial,
+    pub hydro: HydroParams,
 }
 
 /// Every FMU parameter of the plant, in the order of their fields (the
@@ -198,6 +212,8 @@ pub struct PlantParams {
     pub site: Site,
     #[var(nested)]
     pub solver: Solver,
+    #[var(nested)]
+    pub hydro: HydroParams,
 }
 
 impl PlantParams {
@@ -210,6 +226,7 @@ impl PlantParams {
             site: self.site.clone(),
             solver: self.solver.clone(),
             init: self.init.clone(),
+            hydro: self.hydro.clone(),
         }
     }
 }
@@ -251,6 +268,7 @@ impl Params {
         self.winch.check_in(&root)?;
         self.site.check_in(&root)?;
         self.solver.check_in(&root)?;
+        self.hydro.check_in(&root)?;
         self.init.check_in(&root)
     }
 }

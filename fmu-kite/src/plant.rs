@@ -3,6 +3,7 @@
 //! reads of its state.
 
 use crate::integrate::{ImplicitEuler, Integrator, Rk4, Ros2, StepError, Stepper};
+use crate::model::added_mass::AddedMass;
 use crate::model::jacobian::Jacobian;
 use crate::model::layout::{put3, split, v3, vec3, Layout};
 use crate::model::rigid_body::rotation;
@@ -32,6 +33,8 @@ pub struct Plant {
     pub params: Params,
     table: SurfaceTable,
     inertia_inv: Matrix3<f64>,
+    /// With `hydro.added_mass`.
+    added_mass: Option<AddedMass>,
     axes: [SurfaceAxes; 4],
     y: Vec<f64>,
     jacobian: Jacobian,
@@ -52,6 +55,13 @@ impl Plant {
             .inertia
             .try_inverse()
             .ok_or("vehicle.Ixx/Iyy/Izz/Ixz: inertia not invertible")?;
+        let added_mass = match params.hydro.added_mass {
+            true => Some(AddedMass::new(
+                kite_vehicle::added_mass(&params.vehicle),
+                &params.vehicle.inertia,
+            )?),
+            false => None,
+        };
         let lay = Layout {
             n: params.tether.links,
         };
@@ -83,6 +93,7 @@ impl Plant {
             params,
             table,
             inertia_inv,
+            added_mass,
             axes,
             y,
             stepper: Stepper::default(),
@@ -203,6 +214,7 @@ impl Plant {
             table: &self.table,
             axes: &self.axes,
             inertia_inv: &self.inertia_inv,
+            added_mass: self.added_mass.as_ref(),
             u,
             jacobian: &mut self.jacobian,
         };

@@ -59,11 +59,13 @@
 //!
 //! Everything else (gravity, buoyancy, tether) belongs to the plant.
 
+pub mod added_mass;
 mod angle;
 mod hydro;
 mod table;
 mod vehicle;
 
+pub use added_mass::added_mass;
 pub use angle::atan2;
 pub use hydro::{
     control_increments, flow_angles, hydro_loads, moment_linearization, surface_axes, surface_load,

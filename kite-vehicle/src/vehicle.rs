@@ -64,6 +64,12 @@ pub struct Surface {
     pub roll: f64,
     /// Reference area of its coefficients, m^2.
     pub area: f64,
+    /// Geometric chord of the surface's strips in the added-mass model
+    /// ([`crate::added_mass`]), m: the mean chord, span / aspect ratio.
+    pub chord: f64,
+    /// Geometric span of the surface (one half-wing for the wings), m; the
+    /// aerodynamic centre is at its middle.
+    pub span: f64,
 }
 
 /// `(sin, cos)` with exact zeros at multiples of 90 deg: `cos(-pi/2)` is
@@ -160,10 +166,16 @@ impl Default for Vehicle {
     fn default() -> Self {
         let (ixx, iyy, izz, ixz) = (6303.080, 2080.666, 8320.370, 81.875);
         let dihedral = 2f64.to_radians();
-        let surface = |x, y, z, roll| Surface {
+        // Chord and span (docs/REFERENCE_KITE.md "Added mass"): wing 10 m
+        // span at aspect ratio 10, so 1 m chord, 5 m per half-wing;
+        // horizontal stabilizer 0.5 m chord at aspect ratio 8, so 4 m span;
+        // vertical stabilizer 0.6 m chord, 2 m span.
+        let surface = |x, y, z, roll, chord, span| Surface {
             aero_centre: Vector3::new(x, y, z),
             roll,
             area: 10.0,
+            chord,
+            span,
         };
         Vehicle {
             mass: 945.35,
@@ -174,10 +186,10 @@ impl Default for Vehicle {
             gravity: 9.81,
             tether_attachment: Vector3::zeros(),
             surfaces: [
-                surface(0.44372, -2.5, 0.08730, -dihedral),
-                surface(0.44372, 2.5, 0.08730, dihedral),
-                surface(6.125, 0.0, 0.0, 0.0),
-                surface(6.40295, 0.0, 1.0, -std::f64::consts::FRAC_PI_2),
+                surface(0.44372, -2.5, 0.08730, -dihedral, 1.0, 5.0),
+                surface(0.44372, 2.5, 0.08730, dihedral, 1.0, 5.0),
+                surface(6.125, 0.0, 0.0, 0.0, 0.5, 4.0),
+                surface(6.40295, 0.0, 1.0, -std::f64::consts::FRAC_PI_2, 0.6, 2.0),
             ],
             deflection_limit: [30f64.to_radians(); 3],
             controls: [
@@ -259,6 +271,14 @@ impl Vehicle {
                     id.name(),
                     s.area
                 ));
+            }
+            for (what, x) in [("chord", s.chord), ("span", s.span)] {
+                if !(x.is_finite() && x > 0.0) {
+                    return err(format!(
+                        "vehicle.{}.{what} = {x}: must be finite and > 0",
+                        id.name()
+                    ));
+                }
             }
             if s.aero_centre
                 .iter()

@@ -8,7 +8,13 @@
 //! Eliminating the positions (`kx = rx + gh kv`) and the body rates leaves
 //! the block-tridiagonal, symmetric `A = M - gh C - gh^2 K` in the
 //! velocities (C, K the velocity and position Jacobians of the forces).
+//!
+//! With added mass the kite's translational and rotational rows share the
+//! 6x6 mass matrix of [`super::added_mass`] (its ground-frame blocks at the
+//! attitude of the last refresh): `W` is multiplied by it, so that the
+//! kite's rows read `M_6 (k - r) = gh (dG/dy) k` with G the loads.
 
+use super::added_mass::KiteMass;
 use super::hydro::Hydro;
 use super::layout::{arr3, split, split_mut, vec3};
 use super::tether::{LinkConstants, LinkLoad};
@@ -37,6 +43,9 @@ pub struct Jacobian {
     /// Masses of an interior node and of the kite body in W.
     node_mass: f64,
     kite_mass: f64,
+    /// The kite's mass matrix with added mass (`hydro.added_mass`); the
+    /// scalar `kite_mass` and the inertia without.
+    added: Option<KiteMass>,
     /// Block-tridiagonal factorisation: inverted pivots and off-diagonals.
     pivot_inv: Vec<Matrix3<f64>>,
     off: Vec<Matrix3<f64>>,
@@ -63,6 +72,11 @@ struct Products {
     /// the body-rate increment from its right-hand side and the kite's kv.
     rot_inertia: Matrix3<f64>,
     rot_mv: Matrix3<f64>,
+    /// With added mass: the kite's translational side is `kite_rv rv + ..`
+    /// instead of `m rv + ..`, and its body-rate increment gets `rot_rv
+    /// rv`.
+    kite_rv: Matrix3<f64>,
+    rot_rv: Matrix3<f64>,
 }
 
 impl Jacobian {
@@ -111,6 +125,11 @@ impl Jacobian {
         (self.node_mass, self.kite_mass) = (node, kite);
     }
 
+    /// The kite's mass matrix with added mass, `None` without.
+    pub fn record_added_mass(&mut self, blocks: Option<KiteMass>) {
+        self.added = blocks;
+    }
+
     /// The blocks of link `i` (0-based) from its load.
     #[inline]
     pub fn record_link(&mut self, i: usize, l: &LinkLoad, lc: &LinkConstants) {
@@ -136,13 +155,38 @@ impl Jacobian {
     /// Build [`Products`] for `gh` (deterministic in the serialised
     /// fields, so that a restored state continues bit for bit).
     fn build_products(&mut self, gh: f64, inertia: &Matrix3<f64>) {
+        let coupling = self.added.as_ref().map(|k| self.coupling(gh, k));
         let p = &mut self.products;
         p.gh_stiff.clear();
         p.gh_stiff.extend(self.stiff.iter().map(|s| gh * s));
-        p.rot_inertia = self.rot_z * inertia;
-        p.fw_rot = gh * self.kite_fw * p.rot_inertia;
-        p.rot_mv = gh * self.rot_z * self.kite_mv;
+        match (&self.added, coupling) {
+            (Some(k), Some((fw, mv))) => {
+                // Kite rows (ground translation, body rotation):
+                // (tt + gh fv) kv - fw' kw = tt rv + tr rw + (tether),
+                // mv' kv + (rr - gh mw) kw = tr^T rv + rr rw, with
+                // fw' = gh dF/dw - tr and mv' = gh (-dM/dv) + tr^T.
+                p.rot_inertia = self.rot_z * k.rr;
+                p.fw_rot = k.tr + fw * p.rot_inertia;
+                p.rot_mv = self.rot_z * mv;
+                p.rot_rv = self.rot_z * k.tr.transpose();
+                p.kite_rv = k.tt + fw * p.rot_rv;
+            }
+            _ => {
+                p.rot_inertia = self.rot_z * inertia;
+                p.fw_rot = gh * self.kite_fw * p.rot_inertia;
+                p.rot_mv = gh * self.rot_z * self.kite_mv;
+            }
+        }
         p.gh = gh;
+    }
+
+    /// `(gh dF/dw - tr, gh (-dM/dv) + tr^T)`: the kite's couplings of
+    /// translation and rotation in W with added mass.
+    fn coupling(&self, gh: f64, k: &KiteMass) -> (Matrix3<f64>, Matrix3<f64>) {
+        (
+            gh * self.kite_fw - k.tr,
+            gh * self.kite_mv + k.tr.transpose(),
+        )
     }
 
     /// Factor `A = M - gh C - gh^2 K` (block tridiagonal, symmetric) from
@@ -156,19 +200,17 @@ impl Jacobian {
             } else {
                 self.node_mass
             };
-            let mut a = id * mass;
+            let mut a = match (&self.added, j == n) {
+                (Some(k), true) => k.tt,
+                _ => id * mass,
+            };
             for i in [j, j + 1] {
                 if i <= n {
                     a += gh * (self.damp[i - 1] + self.drag[i - 1]) + gh * gh * self.stiff[i - 1];
                 }
             }
             if j == n {
-                // Rotation eliminated: its rows are
-                // (I - gh dM/dw) kw + gh (-dM/dv) kv = I rw.
-                self.rot_z = (inertia - gh * self.kite_mw)
-                    .try_inverse()
-                    .ok_or("singular rotational matrix")?;
-                a += gh * self.kite_fv + gh * gh * self.kite_fw * self.rot_z * self.kite_mv;
+                a += self.eliminate_rotation(gh, inertia)?;
             }
             // off[j-1] couples bodies j and j+1 through link j+1.
             if j < n {
@@ -189,6 +231,27 @@ impl Jacobian {
         }
         self.build_products(gh, inertia);
         Ok(())
+    }
+
+    /// Set `rot_z` and return the kite's share of its pivot from the
+    /// eliminated rotation. Its rows are (I - gh dM/dw) kw + gh (-dM/dv) kv
+    /// = I rw; with added mass, [`Jacobian::build_products`].
+    fn eliminate_rotation(
+        &mut self,
+        gh: f64,
+        inertia: &Matrix3<f64>,
+    ) -> Result<Matrix3<f64>, String> {
+        let rotational = self.added.as_ref().map_or(*inertia, |k| k.rr);
+        self.rot_z = (rotational - gh * self.kite_mw)
+            .try_inverse()
+            .ok_or("singular rotational matrix")?;
+        Ok(match &self.added {
+            None => gh * self.kite_fv + gh * gh * self.kite_fw * self.rot_z * self.kite_mv,
+            Some(k) => {
+                let (fw, mv) = self.coupling(gh, k);
+                gh * self.kite_fv + fw * self.rot_z * mv
+            }
+        })
     }
 
     /// `k = W^-1 r`: the translational rows couple along the tether, the
@@ -218,8 +281,12 @@ impl Jacobian {
             } else {
                 p.gh_stiff[j + 1] * (vec3(&rx[j + 1]) - vec3(&rx[j]))
             };
-            let m = if kite { self.kite_mass } else { self.node_mass };
-            let mut b = m * vec3(&rv[j]) - t_lower + t_upper;
+            let mut b = match (kite, &self.added) {
+                (true, Some(_)) => p.kite_rv * vec3(&rv[j]),
+                (true, None) => self.kite_mass * vec3(&rv[j]),
+                (false, _) => self.node_mass * vec3(&rv[j]),
+            } - t_lower
+                + t_upper;
             if kite {
                 b += p.fw_rot * rw;
             }
@@ -240,7 +307,10 @@ impl Jacobian {
             kx[j] = arr3(&(vec3(&rx[j]) + gh * next));
         }
         // `next` is now the kite's kv.
-        let kw = p.rot_inertia * rw - p.rot_mv * next;
+        let mut kw = p.rot_inertia * rw - p.rot_mv * next;
+        if self.added.is_some() {
+            kw += p.rot_rv * vec3(&rv[n - 1]);
+        }
         k_rest[4..7].copy_from_slice(kw.as_slice());
     }
 }

@@ -1,10 +1,12 @@
 //! The plant's equations of motion, one concept per module: the state
 //! vector ([`layout`]), the hydrodynamic loads ([`hydro`]), the tether
-//! ([`tether`]), the rigid body ([`rigid_body`]), the winch ([`winch`]) and
+//! ([`tether`]), the rigid body ([`rigid_body`]) and its added mass
+//! ([`added_mass`]), the winch ([`winch`]) and
 //! the Jacobian of the linearly implicit integrators ([`jacobian`]);
 //! [`Equations`] assembles them into the right-hand side the integrators
 //! advance.
 
+pub mod added_mass;
 pub mod hydro;
 pub mod jacobian;
 pub mod layout;
@@ -14,6 +16,7 @@ pub mod winch;
 
 use crate::integrate::System;
 use crate::params::{Params, N_QUERY};
+use added_mass::AddedMass;
 use hydro::Hydro;
 use jacobian::Jacobian;
 use kite_vehicle::{control_increments, SurfaceAxes, SurfaceTable};
@@ -56,13 +59,16 @@ pub struct Equations<'a> {
     pub table: &'a SurfaceTable,
     pub axes: &'a [SurfaceAxes; 4],
     pub inertia_inv: &'a Matrix3<f64>,
+    /// With `hydro.added_mass`.
+    pub added_mass: Option<&'a AddedMass>,
     pub u: &'a Inputs,
     pub jacobian: &'a mut Jacobian,
 }
 
 impl System for Equations<'_> {
     /// Kite: `m a = R F_hydro + (B - m g) z + F_tether` and Euler's
-    /// equations ([`rigid_body`]); tether nodes: the link loads
+    /// equations ([`rigid_body`]), coupled by the added mass with
+    /// `hydro.added_mass` ([`added_mass`]); tether nodes: the link loads
     /// ([`tether`]); spool: [`winch`].
     #[inline]
     fn rhs(&mut self, y: &[f64], dy: &mut [f64], jac: bool) {
@@ -88,6 +94,10 @@ impl System for Equations<'_> {
             self.jacobian
                 .record_hydro(hydro, &r, &vk, &w, (&f_hydro, &m_kite));
             self.jacobian.record_masses(masses);
+            let blocks = self
+                .added_mass
+                .map(|a| a.ground_blocks(masses.1, &veh.inertia, &r));
+            self.jacobian.record_added_mass(blocks);
         }
         let (f_static, m_buoyancy) = rigid_body::weight_and_buoyancy(veh, &r);
         let mut f_kite = f_hydro + f_static;
@@ -108,7 +118,15 @@ impl System for Equations<'_> {
         rigid_body::translation(dx, dv, v, masses, &f_kite);
 
         rigid_body::quaternion_rate(&rest[..4], &w, &mut drest[..4]);
-        let dw = rigid_body::angular_acceleration(&veh.inertia, self.inertia_inv, &m_kite, &w);
+        let dw = match self.added_mass {
+            None => rigid_body::angular_acceleration(&veh.inertia, self.inertia_inv, &m_kite, &w),
+            Some(am) => {
+                let moment = m_kite - w.cross(&(veh.inertia * w));
+                let (a, dw) = am.accelerations(masses.1, &r, &f_kite, &moment);
+                dv[n - 1] = layout::arr3(&a);
+                dw
+            }
+        };
         drest[4..7].copy_from_slice(dw.as_slice());
 
         (drest[7], drest[8]) = winch::spool_rates(&self.params.winch, self.u.winch_speed, rest[8]);
