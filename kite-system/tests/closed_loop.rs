@@ -79,6 +79,20 @@ fn twice_the_default_step_still_flies() {
 }
 
 #[test]
+fn defaults_fly_with_added_mass() {
+    // The plant's added mass (8.6 t in heave, 10x Ixx in roll) against a
+    // controller tuned without it: five minutes, laps of about 91 s.
+    let mut setup = Setup::default();
+    setup.plant.push(("hydro.added_mass", Value::Boolean(true)));
+    let sys = System::new(&setup, default_step()).unwrap();
+    let s = fly(&sys, 300.0, 1, usize::MAX);
+    report("constant flow, added mass", &s);
+    assert!(s.lost.is_none(), "{:?}", s.lost);
+    assert!(s.laps >= 2 && s.rms_angle_deg <= 3.0, "{} laps", s.laps);
+    assert!(s.mean_power > 0.0);
+}
+
+#[test]
 fn a_gauss_seidel_master_flies_the_same() {
     // The commands feed through from the inputs and the memory is committed
     // only by fmi2DoStep, so the order plant -> flow -> controller gives the
