@@ -332,3 +332,69 @@ fn open_loop_flight_converges_in_the_internal_step() {
         coarse.power
     );
 }
+
+/// The open-loop start with the aileron at `aileron`, `hydro.added_mass` =
+/// `added_mass`, solver `method` at `max_step`.
+fn open_loop_start(
+    aileron: f64,
+    added_mass: bool,
+    method: Method,
+    max_step: f64,
+) -> (Plant, Inputs) {
+    let c = OpenLoop::default();
+    let mut p = c.params;
+    p.hydro.added_mass = added_mass;
+    p.solver.method = method;
+    p.solver.max_step = max_step;
+    let mut u = Inputs::uniform(Vector3::new(c.flow_speed, 0.0, 0.0));
+    u.deflections = [aileron, 0.0, 0.0];
+    (Plant::new(p, reference_table()).unwrap(), u)
+}
+
+#[test]
+fn with_added_mass_ros2_converges_to_fine_rk4() {
+    // 3 s after a 0.1 rad aileron step, against RK4 at 5e-5 s (converged
+    // to 1e-7 m/s). Measured |dv| at the default 3.3 ms, 1 ms, 0.25 ms:
+    // 0.160, 0.030, 0.009 m/s with added mass (0.048, 0.0074, 0.0006
+    // without): ROS2 converges, at a lower observed order than without.
+    let comm = fmu_kite::DEFAULT_COMM_STEP;
+    let (mut rk4, u) = open_loop_start(0.1, true, Method::Rk4, 5e-5);
+    run(&mut rk4, &u, 3.0, comm);
+    let error = |max_step: f64| {
+        let (mut ros2, _) = open_loop_start(0.1, true, Method::Ros2, max_step);
+        run(&mut ros2, &u, 3.0, comm);
+        (ros2.kite_velocity() - rk4.kite_velocity()).norm()
+    };
+    let (coarse, fine) = (error(fmu_kite::DEFAULT_INTERNAL_STEP), error(1e-3));
+    println!("|dv| = {coarse:.2e} m/s at the default step, {fine:.2e} m/s at 1 ms");
+    assert!(coarse < 0.25 && fine < coarse / 3.0, "{coarse:e}, {fine:e}");
+}
+
+#[test]
+fn added_mass_slows_the_roll_rate_response_to_an_aileron_step() {
+    // Roll-rate change against the zero-aileron start, 1 ms samples: the
+    // roll added inertia (67,300 kg m^2 against Ixx = 6,303) stretches its
+    // rise time about tenfold (measured 7 ms -> 57 ms to 63 % of 0.16-0.18
+    // rad/s at 0.1 rad).
+    let rise = |added_mass: bool| {
+        let step = 1e-3;
+        let (mut base, u0) = open_loop_start(0.0, added_mass, Method::Ros2, step);
+        let (mut plant, u) = open_loop_start(0.1, added_mass, Method::Ros2, step);
+        let dp: Vec<f64> = (0..300)
+            .map(|_| {
+                base.advance(&u0, step).unwrap();
+                plant.advance(&u, step).unwrap();
+                plant.omega().x - base.omega().x
+            })
+            .collect();
+        let peak = dp.iter().fold(0.0_f64, |m, v| m.max(*v));
+        let k63 = dp.iter().position(|v| *v >= 0.63 * peak).unwrap();
+        (k63 + 1) as f64 * step
+    };
+    let (without, with) = (rise(false), rise(true));
+    println!("rise to 63 %: {without} s without, {with} s with added mass");
+    assert!(
+        without < 0.015 && with > 5.0 * without,
+        "{without} s, {with} s"
+    );
+}

@@ -358,3 +358,79 @@ fn hydro_jacobian(
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{DMatrix, DVector};
+
+    fn mat(seed: f64) -> Matrix3<f64> {
+        Matrix3::from_fn(|i, j| ((i * 3 + j) as f64 * 0.7 + seed).sin())
+    }
+
+    /// One link: W's solve against the dense system of the kite's rows
+    /// (`M (k - r) = gh (dG/dy) k`, positions `kx = rx + gh kv`).
+    #[test]
+    fn solve_with_added_mass_matches_the_dense_system() {
+        let mut jac = Jacobian::new(1);
+        let spd = |m: Matrix3<f64>, d: f64| m * m.transpose() + Matrix3::identity() * d;
+        jac.stiff[0] = spd(mat(0.1), 1.0) * 1e3;
+        jac.damp[0] = spd(mat(0.2), 1.0) * 1e2;
+        jac.drag[0] = spd(mat(0.3), 1.0) * 10.0;
+        (jac.kite_fv, jac.kite_fw, jac.kite_mv, jac.kite_mw) = (
+            mat(0.4) * 50.0,
+            mat(0.5) * 30.0,
+            mat(0.6) * 20.0,
+            mat(0.7) * 40.0,
+        );
+        jac.kite_mass = 950.0;
+        let inertia = spd(mat(0.8), 2000.0);
+        let k = KiteMass {
+            tt: spd(mat(0.9), 950.0) * 3.0,
+            tr: mat(1.0) * 400.0,
+            rr: inertia + spd(mat(1.1), 100.0) * 5.0,
+        };
+        jac.added = Some(k);
+        let gh = 0.004;
+        jac.factor(gh, &inertia).unwrap();
+        let r: Vec<f64> = (0..15).map(|i| (i as f64 * 1.3).cos()).collect();
+        let mut out = vec![0.0; 15];
+        jac.solve(gh, &inertia, &r, &mut out);
+        // Unknowns (kx, kv, kw) = 9; rows: kx - gh kv = rx;
+        // tt (kv - rv) + tr (kw - rw) = gh (-S kx - (D + drag + fv) kv + fw kw);
+        // tr^T (kv - rv) + rr (kw - rw) = gh (-mv kv + mw kw).
+        let mut a = DMatrix::<f64>::zeros(9, 9);
+        let mut b = DVector::<f64>::zeros(9);
+        let set = |a: &mut DMatrix<f64>, i: usize, j: usize, m: &Matrix3<f64>| {
+            let mut v = a.view_mut((i, j), (3, 3));
+            v += m;
+        };
+        let id = Matrix3::identity();
+        let rx = Vector3::new(r[0], r[1], r[2]);
+        let rv = Vector3::new(r[3], r[4], r[5]);
+        let rw = Vector3::new(r[10], r[11], r[12]);
+        set(&mut a, 0, 0, &id);
+        set(&mut a, 0, 3, &(-gh * id));
+        b.rows_mut(0, 3).copy_from(&rx);
+        set(&mut a, 3, 0, &(gh * jac.stiff[0]));
+        set(
+            &mut a,
+            3,
+            3,
+            &(k.tt + gh * (jac.damp[0] + jac.drag[0] + jac.kite_fv)),
+        );
+        set(&mut a, 3, 6, &(k.tr - gh * jac.kite_fw));
+        b.rows_mut(3, 3).copy_from(&(k.tt * rv + k.tr * rw));
+        set(&mut a, 6, 3, &(k.tr.transpose() + gh * jac.kite_mv));
+        set(&mut a, 6, 6, &(k.rr - gh * jac.kite_mw));
+        b.rows_mut(6, 3)
+            .copy_from(&(k.tr.transpose() * rv + k.rr * rw));
+        let x = a.lu().solve(&b).unwrap();
+        let got = [&out[0..3], &out[3..6], &out[10..13]].concat();
+        for (i, (g, e)) in got.iter().zip(x.iter()).enumerate() {
+            assert!((g - e).abs() <= 1e-10 * (1.0 + e.abs()), "{i}: {g} vs {e}");
+        }
+        assert_eq!(&out[6..10], &r[6..10]);
+        assert_eq!(&out[13..15], &r[13..15]);
+    }
+}
