@@ -354,9 +354,8 @@ fn open_loop_start(
 #[test]
 fn with_added_mass_ros2_converges_to_fine_rk4() {
     // 3 s after a 0.1 rad aileron step, against RK4 at 5e-5 s (converged
-    // to 1e-7 m/s). Measured |dv| at the default 3.3 ms, 1 ms, 0.25 ms:
-    // 0.160, 0.030, 0.009 m/s with added mass (0.048, 0.0074, 0.0006
-    // without): ROS2 converges, at a lower observed order than without.
+    // to 1e-7 m/s). Measured |dv|: 0.028 m/s at the default 3.3 ms step,
+    // 0.0027 m/s at 1 ms (without added mass 0.048 and 0.0074).
     let comm = fmu_kite::DEFAULT_COMM_STEP;
     let (mut rk4, u) = open_loop_start(0.1, true, Method::Rk4, 5e-5);
     run(&mut rk4, &u, 3.0, comm);
@@ -367,7 +366,7 @@ fn with_added_mass_ros2_converges_to_fine_rk4() {
     };
     let (coarse, fine) = (error(fmu_kite::DEFAULT_INTERNAL_STEP), error(1e-3));
     println!("|dv| = {coarse:.2e} m/s at the default step, {fine:.2e} m/s at 1 ms");
-    assert!(coarse < 0.25 && fine < coarse / 3.0, "{coarse:e}, {fine:e}");
+    assert!(coarse < 0.05 && fine < coarse / 5.0, "{coarse:e}, {fine:e}");
 }
 
 #[test]
@@ -397,4 +396,46 @@ fn added_mass_slows_the_roll_rate_response_to_an_aileron_step() {
         without < 0.015 && with > 5.0 * without,
         "{without} s, {with} s"
     );
+}
+
+#[test]
+fn with_added_mass_the_w_solve_tends_to_the_identity() {
+    // k = W^-1 r -> r as gh -> 0 for every state component: the kite's
+    // body rates couple to its own velocity increment through the O(1)
+    // added-mass block, not to another body's.
+    use fmu_kite::integrate::System;
+    use fmu_kite::model::{added_mass::AddedMass, jacobian::Jacobian, Equations};
+    let mut p = OpenLoop::default().params;
+    p.hydro.added_mass = true;
+    let table = reference_table();
+    let y = Plant::new(p.clone(), table.clone())
+        .unwrap()
+        .state()
+        .to_vec();
+    let axes = kite_vehicle::surface_axes(&p.vehicle);
+    let inertia_inv = p.vehicle.inertia.try_inverse().unwrap();
+    let am = AddedMass::new(kite_vehicle::added_mass(&p.vehicle), &p.vehicle.inertia).unwrap();
+    let mut u = Inputs::uniform(Vector3::new(1.43, 0.0, 0.0));
+    u.deflections = [0.1, 0.0, 0.0];
+    let mut jacobian = Jacobian::new(p.tether.links);
+    let mut eq = Equations {
+        params: &p,
+        table: &table,
+        axes: &axes,
+        inertia_inv: &inertia_inv,
+        added_mass: Some(&am),
+        u: &u,
+        jacobian: &mut jacobian,
+    };
+    let mut r = vec![0.0; y.len()];
+    eq.rhs(&y, &mut r, true);
+    let gh = 1e-7;
+    eq.factor(gh).unwrap();
+    let mut k = vec![0.0; y.len()];
+    eq.solve(gh, &r, &mut k);
+    let lay = Layout { n: p.tether.links };
+    let (kw, rw) = (v3(&k, lay.omega()), v3(&r, lay.omega()));
+    assert!((kw - rw).norm() < 1e-4 * rw.norm(), "{kw} vs {rw}");
+    let (kv, rv) = (v3(&k, lay.vel(lay.n)), v3(&r, lay.vel(lay.n)));
+    assert!((kv - rv).norm() < 1e-4 * rv.norm(), "{kv} vs {rv}");
 }
