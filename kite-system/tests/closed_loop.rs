@@ -81,11 +81,11 @@ fn twice_the_default_step_still_flies() {
 #[test]
 fn defaults_fly_with_added_mass() {
     // The plant's added mass (8.6 t in heave, 10x Ixx in roll) against a
-    // controller tuned without it: five minutes, laps of about 91 s.
+    // controller tuned without it: seven minutes, laps of about 91 s.
     let mut setup = Setup::default();
     setup.plant.push(("hydro.added_mass", Value::Boolean(true)));
     let sys = System::new(&setup, default_step()).unwrap();
-    let s = fly(&sys, 300.0, 1, usize::MAX);
+    let s = fly(&sys, 420.0, 1, usize::MAX);
     report("constant flow, added mass", &s);
     assert!(s.lost.is_none(), "{:?}", s.lost);
     assert!(s.laps >= 2 && s.rms_angle_deg <= 3.0, "{} laps", s.laps);
