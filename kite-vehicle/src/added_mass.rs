@@ -4,13 +4,13 @@
 //!
 //! A flat plate of chord `c` accelerated normal to its plane carries the
 //! fluid mass `rho pi (c/2)^2` per unit span (Newman, *Marine
-//! Hydrodynamics*, 1977, section 4.13, table 4.3: the ellipse of half-axes
-//! `a = c/2`, `b -> 0`); along its plane and along its span it carries
+//! Hydrodynamics*, 1977, chapter 4, the added-mass table of two-dimensional
+//! sections: the ellipse of half-axes `a = c/2`, `b -> 0`); along its plane and along its span it carries
 //! none. Rotating about its mid-chord it adds `rho pi (c/2)^4 / 8` per unit
 //! span (same table). Strip theory sums the strips along the span, so a
-//! surface `s` of chord `c_s` and span `b_s` (the chord taken uniform; the
-//! reference wing's 0.8 taper lowers its integral of `c^2` by 1 %
-//! against the mean chord's, within the method's accuracy) contributes,
+//! surface `s` of chord `c_s` and span `b_s` (the chord taken uniform: at
+//! the same mean chord the reference wing's 0.8 taper raises the integral
+//! of `c^2` by 0.4 %, within the method's accuracy) contributes,
 //! with its normal `n`, span axis `e` and the strip centroid
 //! `r = aero_centre + (c_s/4) x_body` (mid-chord: the quarter-chord
 //! aerodynamic centre plus a quarter chord aft, where the plate's

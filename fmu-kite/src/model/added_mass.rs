@@ -11,7 +11,7 @@
 //! acceleration, `F` (ground) and `M` (body) the loads of the rigid-body
 //! equations ([`super::rigid_body`]). This is Fossen's `M_A nu_r'` term
 //! (*Handbook of Marine Craft Hydrodynamics and Motion Control*, 2011,
-//! sections 6.3-6.4; Newman, *Marine Hydrodynamics*, 4.13) with the
+//! chapter 6; Newman, *Marine Hydrodynamics*, chapter 4) with the
 //! translational part of the fluid's reaction on the acceleration seen from
 //! the ground, `R A_vv R^T a`.
 //!

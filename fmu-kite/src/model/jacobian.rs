@@ -309,7 +309,8 @@ impl Jacobian {
         let kw = match self.added {
             // `next` is the first body's kv, which is the kite's only for
             // N = 1: with rot_mv = O(gh) the W stays a valid W-matrix, and
-            // the standard results rest on it (see the crate's issue list).
+            // the standard results rest on it (pairing the kite's, as
+            // below, moves them: a change of its own).
             None => p.rot_inertia * rw - p.rot_mv * next,
             // With added mass rot_mv is O(1): the kite's kv, or the
             // increments would not tend to r as gh -> 0.
