@@ -338,3 +338,110 @@ fn open_loop_flight_converges_in_the_internal_step() {
         coarse.power
     );
 }
+
+/// The open-loop start with the aileron at `aileron`, `hydro.added_mass` =
+/// `added_mass`, solver `method` at `max_step`.
+fn open_loop_start(
+    aileron: f64,
+    added_mass: bool,
+    method: Method,
+    max_step: f64,
+) -> (Plant, Inputs) {
+    let c = OpenLoop::default();
+    let mut p = c.params;
+    p.hydro.added_mass = added_mass;
+    p.solver.method = method;
+    p.solver.max_step = max_step;
+    let mut u = Inputs::uniform(Vector3::new(c.flow_speed, 0.0, 0.0));
+    u.deflections = [aileron, 0.0, 0.0];
+    (Plant::new(p, reference_table()).unwrap(), u)
+}
+
+#[test]
+fn with_added_mass_ros2_converges_to_fine_rk4() {
+    // 3 s after a 0.1 rad aileron step, against RK4 at 5e-5 s (converged
+    // to 1e-7 m/s). Measured |dv|: 0.028 m/s at the default 3.3 ms step,
+    // 0.0027 m/s at 1 ms (without added mass 0.048 and 0.0074).
+    let comm = fmu_kite::DEFAULT_COMM_STEP;
+    let (mut rk4, u) = open_loop_start(0.1, true, Method::Rk4, 5e-5);
+    run(&mut rk4, &u, 3.0, comm);
+    let error = |max_step: f64| {
+        let (mut ros2, _) = open_loop_start(0.1, true, Method::Ros2, max_step);
+        run(&mut ros2, &u, 3.0, comm);
+        (ros2.kite_velocity() - rk4.kite_velocity()).norm()
+    };
+    let (coarse, fine) = (error(fmu_kite::DEFAULT_INTERNAL_STEP), error(1e-3));
+    println!("|dv| = {coarse:.2e} m/s at the default step, {fine:.2e} m/s at 1 ms");
+    assert!(coarse < 0.05 && fine < coarse / 5.0, "{coarse:e}, {fine:e}");
+}
+
+#[test]
+fn added_mass_slows_the_roll_rate_response_to_an_aileron_step() {
+    // Roll-rate change against the zero-aileron start, 1 ms samples: the
+    // roll added inertia (67,300 kg m^2 against Ixx = 6,303) stretches its
+    // rise time about tenfold (measured 7 ms -> 57 ms to 63 % of 0.16-0.18
+    // rad/s at 0.1 rad).
+    let rise = |added_mass: bool| {
+        let step = 1e-3;
+        let (mut base, u0) = open_loop_start(0.0, added_mass, Method::Ros2, step);
+        let (mut plant, u) = open_loop_start(0.1, added_mass, Method::Ros2, step);
+        let dp: Vec<f64> = (0..300)
+            .map(|_| {
+                base.advance(&u0, step).unwrap();
+                plant.advance(&u, step).unwrap();
+                plant.omega().x - base.omega().x
+            })
+            .collect();
+        let peak = dp.iter().fold(0.0_f64, |m, v| m.max(*v));
+        let k63 = dp.iter().position(|v| *v >= 0.63 * peak).unwrap();
+        (k63 + 1) as f64 * step
+    };
+    let (without, with) = (rise(false), rise(true));
+    println!("rise to 63 %: {without} s without, {with} s with added mass");
+    assert!(
+        without < 0.015 && with > 5.0 * without,
+        "{without} s, {with} s"
+    );
+}
+
+#[test]
+fn with_added_mass_the_w_solve_tends_to_the_identity() {
+    // k = W^-1 r -> r as gh -> 0 for every state component: the kite's
+    // body rates couple to its own velocity increment through the O(1)
+    // added-mass block, not to another body's.
+    use fmu_kite::integrate::System;
+    use fmu_kite::model::{added_mass::AddedMass, jacobian::Jacobian, Equations};
+    let mut p = OpenLoop::default().params;
+    p.hydro.added_mass = true;
+    let table = reference_table();
+    let y = Plant::new(p.clone(), table.clone())
+        .unwrap()
+        .state()
+        .to_vec();
+    let axes = kite_vehicle::surface_axes(&p.vehicle);
+    let inertia_inv = p.vehicle.inertia.try_inverse().unwrap();
+    let am = AddedMass::new(kite_vehicle::added_mass(&p.vehicle), &p.vehicle.inertia).unwrap();
+    let mut u = Inputs::uniform(Vector3::new(1.43, 0.0, 0.0));
+    u.deflections = [0.1, 0.0, 0.0];
+    let mut jacobian = Jacobian::new(p.tether.links);
+    let mut eq = Equations {
+        params: &p,
+        table: &table,
+        axes: &axes,
+        inertia_inv: &inertia_inv,
+        added_mass: Some(&am),
+        u: &u,
+        jacobian: &mut jacobian,
+    };
+    let mut r = vec![0.0; y.len()];
+    eq.rhs(&y, &mut r, true);
+    let gh = 1e-7;
+    eq.factor(gh).unwrap();
+    let mut k = vec![0.0; y.len()];
+    eq.solve(gh, &r, &mut k);
+    let lay = Layout { n: p.tether.links };
+    let (kw, rw) = (v3(&k, lay.omega()), v3(&r, lay.omega()));
+    assert!((kw - rw).norm() < 1e-4 * rw.norm(), "{kw} vs {rw}");
+    let (kv, rv) = (v3(&k, lay.vel(lay.n)), v3(&r, lay.vel(lay.n)));
+    assert!((kv - rv).norm() < 1e-4 * rv.norm(), "{kv} vs {rv}");
+}

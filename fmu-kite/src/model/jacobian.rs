@@ -8,7 +8,13 @@
 //! Eliminating the positions (`kx = rx + gh kv`) and the body rates leaves
 //! the block-tridiagonal, symmetric `A = M - gh C - gh^2 K` in the
 //! velocities (C, K the velocity and position Jacobians of the forces).
+//!
+//! With added mass the kite's translational and rotational rows share the
+//! 6x6 mass matrix of [`super::added_mass`] (its ground-frame blocks at the
+//! attitude of the last refresh): `W` is multiplied by it, so that the
+//! kite's rows read `M_6 (k - r) = gh (dG/dy) k` with G the loads.
 
+use super::added_mass::KiteMass;
 use super::hydro::Hydro;
 use super::layout::{arr3, split, split_mut, vec3};
 use super::tether::{LinkConstants, LinkLoad};
@@ -37,6 +43,9 @@ pub struct Jacobian {
     /// Masses of an interior node and of the kite body in W.
     node_mass: f64,
     kite_mass: f64,
+    /// The kite's mass matrix with added mass (`hydro.added_mass`); the
+    /// scalar `kite_mass` and the inertia without.
+    added: Option<KiteMass>,
     /// Block-tridiagonal factorisation: inverted pivots and off-diagonals.
     pivot_inv: Vec<Matrix3<f64>>,
     off: Vec<Matrix3<f64>>,
@@ -63,6 +72,11 @@ struct Products {
     /// the body-rate increment from its right-hand side and the kite's kv.
     rot_inertia: Matrix3<f64>,
     rot_mv: Matrix3<f64>,
+    /// With added mass: the kite's translational side is `kite_rv rv + ..`
+    /// instead of `m rv + ..`, and its body-rate increment gets `rot_rv
+    /// rv`.
+    kite_rv: Matrix3<f64>,
+    rot_rv: Matrix3<f64>,
 }
 
 impl Jacobian {
@@ -111,6 +125,11 @@ impl Jacobian {
         (self.node_mass, self.kite_mass) = (node, kite);
     }
 
+    /// The kite's mass matrix with added mass, `None` without.
+    pub fn record_added_mass(&mut self, blocks: Option<KiteMass>) {
+        self.added = blocks;
+    }
+
     /// The blocks of link `i` (0-based) from its load.
     #[inline]
     pub fn record_link(&mut self, i: usize, l: &LinkLoad, lc: &LinkConstants) {
@@ -136,13 +155,38 @@ impl Jacobian {
     /// Build [`Products`] for `gh` (deterministic in the serialised
     /// fields, so that a restored state continues bit for bit).
     fn build_products(&mut self, gh: f64, inertia: &Matrix3<f64>) {
+        let coupling = self.added.as_ref().map(|k| self.coupling(gh, k));
         let p = &mut self.products;
         p.gh_stiff.clear();
         p.gh_stiff.extend(self.stiff.iter().map(|s| gh * s));
-        p.rot_inertia = self.rot_z * inertia;
-        p.fw_rot = gh * self.kite_fw * p.rot_inertia;
-        p.rot_mv = gh * self.rot_z * self.kite_mv;
+        match (&self.added, coupling) {
+            (Some(k), Some((fw, mv))) => {
+                // Kite rows (ground translation, body rotation):
+                // (tt + gh fv) kv - fw' kw = tt rv + tr rw + (tether),
+                // mv' kv + (rr - gh mw) kw = tr^T rv + rr rw, with
+                // fw' = gh dF/dw - tr and mv' = gh (-dM/dv) + tr^T.
+                p.rot_inertia = self.rot_z * k.rr;
+                p.fw_rot = k.tr + fw * p.rot_inertia;
+                p.rot_mv = self.rot_z * mv;
+                p.rot_rv = self.rot_z * k.tr.transpose();
+                p.kite_rv = k.tt + fw * p.rot_rv;
+            }
+            _ => {
+                p.rot_inertia = self.rot_z * inertia;
+                p.fw_rot = gh * self.kite_fw * p.rot_inertia;
+                p.rot_mv = gh * self.rot_z * self.kite_mv;
+            }
+        }
         p.gh = gh;
+    }
+
+    /// `(gh dF/dw - tr, gh (-dM/dv) + tr^T)`: the kite's couplings of
+    /// translation and rotation in W with added mass.
+    fn coupling(&self, gh: f64, k: &KiteMass) -> (Matrix3<f64>, Matrix3<f64>) {
+        (
+            gh * self.kite_fw - k.tr,
+            gh * self.kite_mv + k.tr.transpose(),
+        )
     }
 
     /// Factor `A = M - gh C - gh^2 K` (block tridiagonal, symmetric) from
@@ -156,19 +200,17 @@ impl Jacobian {
             } else {
                 self.node_mass
             };
-            let mut a = id * mass;
+            let mut a = match (&self.added, j == n) {
+                (Some(k), true) => k.tt,
+                _ => id * mass,
+            };
             for i in [j, j + 1] {
                 if i <= n {
                     a += gh * (self.damp[i - 1] + self.drag[i - 1]) + gh * gh * self.stiff[i - 1];
                 }
             }
             if j == n {
-                // Rotation eliminated: its rows are
-                // (I - gh dM/dw) kw + gh (-dM/dv) kv = I rw.
-                self.rot_z = (inertia - gh * self.kite_mw)
-                    .try_inverse()
-                    .ok_or("singular rotational matrix")?;
-                a += gh * self.kite_fv + gh * gh * self.kite_fw * self.rot_z * self.kite_mv;
+                a += self.eliminate_rotation(gh, inertia)?;
             }
             // off[j-1] couples bodies j and j+1 through link j+1.
             if j < n {
@@ -189,6 +231,27 @@ impl Jacobian {
         }
         self.build_products(gh, inertia);
         Ok(())
+    }
+
+    /// Set `rot_z` and return the kite's share of its pivot from the
+    /// eliminated rotation. Its rows are (I - gh dM/dw) kw + gh (-dM/dv) kv
+    /// = I rw; with added mass, [`Jacobian::build_products`].
+    fn eliminate_rotation(
+        &mut self,
+        gh: f64,
+        inertia: &Matrix3<f64>,
+    ) -> Result<Matrix3<f64>, String> {
+        let rotational = self.added.as_ref().map_or(*inertia, |k| k.rr);
+        self.rot_z = (rotational - gh * self.kite_mw)
+            .try_inverse()
+            .ok_or("singular rotational matrix")?;
+        Ok(match &self.added {
+            None => gh * self.kite_fv + gh * gh * self.kite_fw * self.rot_z * self.kite_mv,
+            Some(k) => {
+                let (fw, mv) = self.coupling(gh, k);
+                gh * self.kite_fv + fw * self.rot_z * mv
+            }
+        })
     }
 
     /// `k = W^-1 r`: the translational rows couple along the tether, the
@@ -218,8 +281,12 @@ impl Jacobian {
             } else {
                 p.gh_stiff[j + 1] * (vec3(&rx[j + 1]) - vec3(&rx[j]))
             };
-            let m = if kite { self.kite_mass } else { self.node_mass };
-            let mut b = m * vec3(&rv[j]) - t_lower + t_upper;
+            let mut b = match (kite, &self.added) {
+                (true, Some(_)) => p.kite_rv * vec3(&rv[j]),
+                (true, None) => self.kite_mass * vec3(&rv[j]),
+                (false, _) => self.node_mass * vec3(&rv[j]),
+            } - t_lower
+                + t_upper;
             if kite {
                 b += p.fw_rot * rw;
             }
@@ -239,8 +306,18 @@ impl Jacobian {
             kv[j] = arr3(&next);
             kx[j] = arr3(&(vec3(&rx[j]) + gh * next));
         }
-        // `next` is now the kite's kv.
-        let kw = p.rot_inertia * rw - p.rot_mv * next;
+        let kw = match self.added {
+            // `next` is the first body's kv, which is the kite's only for
+            // N = 1: with rot_mv = O(gh) the W stays a valid W-matrix, and
+            // the standard results rest on it (pairing the kite's, as
+            // below, moves them: a change of its own).
+            None => p.rot_inertia * rw - p.rot_mv * next,
+            // With added mass rot_mv is O(1): the kite's kv, or the
+            // increments would not tend to r as gh -> 0.
+            Some(_) => {
+                p.rot_inertia * rw - p.rot_mv * vec3(&kv[n - 1]) + p.rot_rv * vec3(&rv[n - 1])
+            }
+        };
         k_rest[4..7].copy_from_slice(kw.as_slice());
     }
 }
@@ -287,4 +364,80 @@ fn hydro_jacobian(
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{DMatrix, DVector};
+
+    fn mat(seed: f64) -> Matrix3<f64> {
+        Matrix3::from_fn(|i, j| ((i * 3 + j) as f64 * 0.7 + seed).sin())
+    }
+
+    /// One link: W's solve against the dense system of the kite's rows
+    /// (`M (k - r) = gh (dG/dy) k`, positions `kx = rx + gh kv`).
+    #[test]
+    fn solve_with_added_mass_matches_the_dense_system() {
+        let mut jac = Jacobian::new(1);
+        let spd = |m: Matrix3<f64>, d: f64| m * m.transpose() + Matrix3::identity() * d;
+        jac.stiff[0] = spd(mat(0.1), 1.0) * 1e3;
+        jac.damp[0] = spd(mat(0.2), 1.0) * 1e2;
+        jac.drag[0] = spd(mat(0.3), 1.0) * 10.0;
+        (jac.kite_fv, jac.kite_fw, jac.kite_mv, jac.kite_mw) = (
+            mat(0.4) * 50.0,
+            mat(0.5) * 30.0,
+            mat(0.6) * 20.0,
+            mat(0.7) * 40.0,
+        );
+        jac.kite_mass = 950.0;
+        let inertia = spd(mat(0.8), 2000.0);
+        let k = KiteMass {
+            tt: spd(mat(0.9), 950.0) * 3.0,
+            tr: mat(1.0) * 400.0,
+            rr: inertia + spd(mat(1.1), 100.0) * 5.0,
+        };
+        jac.added = Some(k);
+        let gh = 0.004;
+        jac.factor(gh, &inertia).unwrap();
+        let r: Vec<f64> = (0..15).map(|i| (i as f64 * 1.3).cos()).collect();
+        let mut out = vec![0.0; 15];
+        jac.solve(gh, &inertia, &r, &mut out);
+        // Unknowns (kx, kv, kw) = 9; rows: kx - gh kv = rx;
+        // tt (kv - rv) + tr (kw - rw) = gh (-S kx - (D + drag + fv) kv + fw kw);
+        // tr^T (kv - rv) + rr (kw - rw) = gh (-mv kv + mw kw).
+        let mut a = DMatrix::<f64>::zeros(9, 9);
+        let mut b = DVector::<f64>::zeros(9);
+        let set = |a: &mut DMatrix<f64>, i: usize, j: usize, m: &Matrix3<f64>| {
+            let mut v = a.view_mut((i, j), (3, 3));
+            v += m;
+        };
+        let id = Matrix3::identity();
+        let rx = Vector3::new(r[0], r[1], r[2]);
+        let rv = Vector3::new(r[3], r[4], r[5]);
+        let rw = Vector3::new(r[10], r[11], r[12]);
+        set(&mut a, 0, 0, &id);
+        set(&mut a, 0, 3, &(-gh * id));
+        b.rows_mut(0, 3).copy_from(&rx);
+        set(&mut a, 3, 0, &(gh * jac.stiff[0]));
+        set(
+            &mut a,
+            3,
+            3,
+            &(k.tt + gh * (jac.damp[0] + jac.drag[0] + jac.kite_fv)),
+        );
+        set(&mut a, 3, 6, &(k.tr - gh * jac.kite_fw));
+        b.rows_mut(3, 3).copy_from(&(k.tt * rv + k.tr * rw));
+        set(&mut a, 6, 3, &(k.tr.transpose() + gh * jac.kite_mv));
+        set(&mut a, 6, 6, &(k.rr - gh * jac.kite_mw));
+        b.rows_mut(6, 3)
+            .copy_from(&(k.tr.transpose() * rv + k.rr * rw));
+        let x = a.lu().solve(&b).unwrap();
+        let got = [&out[0..3], &out[3..6], &out[10..13]].concat();
+        for (i, (g, e)) in got.iter().zip(x.iter()).enumerate() {
+            assert!((g - e).abs() <= 1e-10 * (1.0 + e.abs()), "{i}: {g} vs {e}");
+        }
+        assert_eq!(&out[6..10], &r[6..10]);
+        assert_eq!(&out[13..15], &r[13..15]);
+    }
 }
