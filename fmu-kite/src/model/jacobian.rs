@@ -306,17 +306,13 @@ impl Jacobian {
             kv[j] = arr3(&next);
             kx[j] = arr3(&(vec3(&rx[j]) + gh * next));
         }
+        // The body rates pair with the kite's kv (the last body's; `next`
+        // is the first body's after the back substitution).
+        let kv_kite = vec3(&kv[n - 1]);
         let kw = match self.added {
-            // `next` is the first body's kv, which is the kite's only for
-            // N = 1: with rot_mv = O(gh) the W stays a valid W-matrix, and
-            // the standard results rest on it (pairing the kite's, as
-            // below, moves them: a change of its own).
-            None => p.rot_inertia * rw - p.rot_mv * next,
-            // With added mass rot_mv is O(1): the kite's kv, or the
-            // increments would not tend to r as gh -> 0.
-            Some(_) => {
-                p.rot_inertia * rw - p.rot_mv * vec3(&kv[n - 1]) + p.rot_rv * vec3(&rv[n - 1])
-            }
+            None => p.rot_inertia * rw - p.rot_mv * kv_kite,
+            // With added mass the rates also see the kite's rv directly.
+            Some(_) => p.rot_inertia * rw - p.rot_mv * kv_kite + p.rot_rv * vec3(&rv[n - 1]),
         };
         k_rest[4..7].copy_from_slice(kw.as_slice());
     }
