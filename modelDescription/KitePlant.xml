@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KitePlant" guid="{14e22b89-70b5-5b7a-3891-10ac704f508f}" description="Rigid ocean kite with per-surface hydrodynamics, lumped-mass tether, winch and power (paper section 2)" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KitePlant" guid="{ae41be9c-4233-4b2e-5320-5d9fafdba300}" description="Rigid ocean kite with per-surface hydrodynamics, lumped-mass tether, winch and power (paper section 2)" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KitePlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -298,7 +298,7 @@
     </ScalarVariable>
     <!-- 68 -->
     <ScalarVariable name="hydro.added_mass" valueReference="67" description="strip-theory added mass of the four surfaces on the kite&apos;s translational and rotational accelerations (equations in the FMU documentation)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="false"/>
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- 69 -->
     <ScalarVariable name="vehicle.surface_file" valueReference="68" description="lift/drag table of the four surfaces (CSV, format of data/kite/surfaces_avl.csv): a file name in the FMU&apos;s resources, or a path" causality="parameter" variability="fixed" initial="exact">

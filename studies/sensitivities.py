@@ -31,11 +31,13 @@ CONVERGED = [
     "plant.tether.damper=strain_rate",
     "plant.vehicle.dynamic_pressure=crossflow",
     "controller.vehicle.dynamic_pressure=crossflow",
+    "plant.hydro.added_mass=true",
 ]
 
 E = 50e9  # tether.youngs_modulus default, Pa
 VARIANTS = [
     ("base", []),
+    ("added mass off", ["plant.hydro.added_mass=false"]),
     ("E x 0.5", [f"plant.tether.youngs_modulus={0.5 * E}"]),
     ("E x 2", [f"plant.tether.youngs_modulus={2 * E}"]),
     ("E x 10", [f"plant.tether.youngs_modulus={10 * E}"]),
@@ -56,12 +58,6 @@ VARIANTS = [
 ]
 
 
-def has_parameter(name):
-    """Is `plant.NAME` declared (the added-mass option may be absent)?"""
-    md = ROOT / "modelDescription" / "KitePlant.xml"
-    return f'name="{name}"' in md.read_text()
-
-
 def run(out, scenario, label, sets):
     d = out / "runs" / scenario / label.replace(" ", "_")
     args = [KITESIM, "run", scenario, "--out", str(d), "--no-plots"]
@@ -79,12 +75,8 @@ def main():
         sys.exit(__doc__)
     out = Path(sys.argv[1])
     out.mkdir(parents=True, exist_ok=True)
-    variants = list(VARIANTS)
-    if has_parameter("hydro.added_mass"):
-        variants.insert(1, ("added mass on", ["plant.hydro.added_mass=true"]))
-        variants.insert(2, ("added mass off", ["plant.hydro.added_mass=false"]))
     rows = []
-    for label, sets in variants:
+    for label, sets in VARIANTS:
         row = {"variant": label, "settings": " ".join(sets) or "-"}
         for s in SCENARIOS:
             r = run(out, s, label, sets)

@@ -164,10 +164,13 @@ pub struct HydroParams {
     /// strip-theory added mass of the four surfaces on the kite's
     /// translational and rotational accelerations (equations in the FMU
     /// documentation)
-    // Off by default: the reference runs had none, the controller's gains
-    // were tuned without it, and the nine standard scenarios keep their
-    // results; `defaults` flies with it on (kite-system's closed-loop test).
-    #[var(name = "hydro.added_mass", default = false)]
+    // On by default: in water it is 9x the kite's mass in heave and 11x
+    // its roll inertia, real physics that the converged model keeps; the
+    // controller, tuned without it, flies as well with it (Cp 1.412 against
+    // 1.426, RMS path angle 1.71 against 1.74 deg at the 10 ms step) and
+    // still at a 0.1-0.2 s step, where it loses the path without.
+    // The reference code had none: the scenarios' [paper.plant] turn it off.
+    #[var(name = "hydro.added_mass", default = true)]
     pub added_mass: bool,
 }
 
