@@ -39,7 +39,11 @@ fn cargo(dir: &Path) -> Command {
 }
 
 fn run(mut cmd: Command) -> Result<(), String> {
+    // No task reads input: an inherited stdin (a pipe of whatever runs
+    // xtask) reached rustc's target probe, which reads its program from
+    // stdin, and failed the build.
     let status = cmd
+        .stdin(std::process::Stdio::null())
         .status()
         .map_err(|e| format!("cannot start {cmd:?}: {e}"))?;
     if status.success() {
