@@ -493,3 +493,51 @@ pub struct VarInfo {
     pub max: Option<f64>,
     pub tunable: bool,
 }
+
+/// An enum carried by a String variable: `name` is the variable's text of
+/// each value. `string_enum!(pub enum Model { A = "a", B = "b" })` gives
+/// the enum (with the caller's attributes), `ALL`, `name`, `from_name` and
+/// its [`Scalar`] impl: declared as a String, read once into the enum (a
+/// text that names no value is an error naming the variable), so that a
+/// model compares values, never strings.
+#[macro_export]
+macro_rules! string_enum {
+    ($(#[$m:meta])* $vis:vis enum $name:ident { $($(#[$vm:meta])* $variant:ident = $text:literal),+ $(,)? }) => {
+        $(#[$m])*
+        $vis enum $name { $($(#[$vm])* $variant),+ }
+
+        impl $name {
+            pub const ALL: &'static [$name] = &[$($name::$variant),+];
+
+            /// The text of the value in the String variable.
+            pub fn name(self) -> &'static str {
+                match self { $($name::$variant => $text),+ }
+            }
+
+            pub fn from_name(text: &str) -> ::core::option::Option<Self> {
+                Self::ALL.iter().copied().find(|v| v.name() == text)
+            }
+        }
+
+        impl $crate::params::Scalar for $name {
+            const KIND: $crate::Kind = $crate::Kind::String;
+            fn declare(&self, d: &mut $crate::Declarations, s: &$crate::params::Spec) {
+                $crate::params::Scalar::declare(&self.name().to_string(), d, s)
+            }
+            fn read(
+                c: &mut $crate::params::Cursor,
+                scope: &$crate::params::Scope,
+                name: &str,
+            ) -> ::core::result::Result<Self, ::std::string::String> {
+                let text = c.string();
+                Self::from_name(text).ok_or_else(|| {
+                    let all: ::std::vec::Vec<_> = Self::ALL.iter().map(|v| ::std::format!("`{}`", v.name())).collect();
+                    ::std::format!("{} = {text}: must be {}", scope.name(name), all.join(" or "))
+                })
+            }
+            fn write(&self, w: &mut $crate::params::Writer) {
+                w.string(self.name())
+            }
+        }
+    };
+}

@@ -297,3 +297,39 @@ fn dependencies_of_a_non_output_are_a_declaration_error() {
     Block::<In>::inputs(&mut d);
     d.set_dependencies(0, &[]);
 }
+
+fmi_export::string_enum! {
+    /// A choice carried by a String variable.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    enum Shape {
+        Round = "round",
+        Flat = "flat",
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Variables)]
+struct Choice {
+    /// shape
+    #[var(name = "shape", default = Shape::Flat)]
+    shape: Shape,
+}
+
+#[test]
+fn a_string_enum_is_a_string_variable_read_into_its_value() {
+    let mut d = Declarations::new();
+    let b = Block::<Choice>::declare(&mut d);
+    let v = d.by_name("shape").unwrap();
+    assert_eq!(
+        (v.kind, v.start.clone()),
+        (Kind::String, Some(Start::String("flat".into())))
+    );
+    let mut values = d.start_values();
+    assert_eq!(b.read(&values).unwrap().shape, Shape::Flat);
+    b.write(
+        &mut values,
+        &Choice {
+            shape: Shape::Round,
+        },
+    );
+    assert_eq!(b.read(&values).unwrap().shape, Shape::Round);
+}

@@ -45,65 +45,35 @@ pub struct TetherParams {
     // The cross-flow principle is what a cylinder feels (no axial pressure
     // drag); the reference form adds about 1.5 kN along the tether at the
     // default flight. The scenarios' [paper.plant] keep the reference form.
-    #[var(name = "tether.drag_model", default = "crossflow", check = DragModel::check)]
-    pub drag_model: String,
+    #[var(name = "tether.drag_model", default = DragModel::Crossflow)]
+    pub drag_model: DragModel,
     /// what a link's damper resists: `strain_rate` (dl/dt - L'/N, the link's
     /// elongation less the rest length the winch pays out) or
     /// `elongation_rate` (dl/dt, the reference code's form)
     // The reference form also damps the paying out itself: c L' (5.9 kN at
     // 0.5 m/s on the 125 m default tether) against the reel-out and for it
     // on the reel-in. The scenarios' [paper.plant] keep the reference form.
-    #[var(name = "tether.damper", default = "strain_rate", check = Damper::check)]
-    pub damper: String,
+    #[var(name = "tether.damper", default = Damper::StrainRate)]
+    pub damper: Damper,
 }
 
-/// The values of `tether.damper` (model/tether.rs has the equations).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Damper {
-    StrainRate,
-    ElongationRate,
-}
-
-impl Damper {
-    pub const ALL: [Damper; 2] = [Damper::StrainRate, Damper::ElongationRate];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Damper::StrainRate => "strain_rate",
-            Damper::ElongationRate => "elongation_rate",
-        }
-    }
-
-    fn check(name: String) -> Result<(), String> {
-        match Damper::ALL.iter().any(|m| m.name() == name) {
-            true => Ok(()),
-            false => Err("must be `strain_rate` or `elongation_rate`".into()),
-        }
+fmi_export::string_enum! {
+    /// The values of `tether.damper` (model/tether.rs has the equations).
+    #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+    #[serde(rename_all = "snake_case")]
+    pub enum Damper {
+        StrainRate = "strain_rate",
+        ElongationRate = "elongation_rate",
     }
 }
 
-/// The values of `tether.drag_model` (model/tether.rs has the equations).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum DragModel {
-    Crossflow,
-    Reference,
-}
-
-impl DragModel {
-    pub const ALL: [DragModel; 2] = [DragModel::Crossflow, DragModel::Reference];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            DragModel::Crossflow => "crossflow",
-            DragModel::Reference => "reference",
-        }
-    }
-
-    fn check(name: String) -> Result<(), String> {
-        match DragModel::ALL.iter().any(|m| m.name() == name) {
-            true => Ok(()),
-            false => Err("must be `crossflow` or `reference`".into()),
-        }
+fmi_export::string_enum! {
+    /// The values of `tether.drag_model` (model/tether.rs has the equations).
+    #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+    #[serde(rename_all = "snake_case")]
+    pub enum DragModel {
+        Crossflow = "crossflow",
+        Reference = "reference",
     }
 }
 

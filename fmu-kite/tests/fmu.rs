@@ -260,3 +260,26 @@ fn fmu_state_round_trip_reproduces_the_run() {
     k.restore_state(&saved).unwrap();
     assert_eq!(run(&mut k), a, "bit-identical after restoring the state");
 }
+
+/// The String-valued choices are read into their values: a text that
+/// names none is an error naming the variable and the choices.
+#[test]
+fn an_unknown_model_choice_is_an_error_naming_the_choices() {
+    let mut k = plant();
+    k.set_string("tether.drag_model", "axial").unwrap();
+    let e = k.init(0.0).unwrap_err();
+    assert!(
+        e.message
+            .contains("tether.drag_model = axial: must be `crossflow` or `reference`"),
+        "{}",
+        e.message
+    );
+    let mut k = plant();
+    k.set_string("tether.damper", "reference").unwrap();
+    k.set_string("tether.drag_model", "reference").unwrap();
+    assert!(k
+        .init(0.0)
+        .unwrap_err()
+        .message
+        .contains("tether.damper = reference"));
+}

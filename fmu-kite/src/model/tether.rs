@@ -79,11 +79,11 @@ impl LinkConstants {
             net_up: g * (rho_w - t.density) * volume,
             drag_factor: 0.5 * rho_w * t.cd_normal * t.diameter,
             inv_rest: n / length,
-            rest_rate: match t.damper == Damper::StrainRate.name() {
+            rest_rate: match t.damper == Damper::StrainRate {
                 true => spool / n,
                 false => 0.0,
             },
-            crossflow: t.drag_model == DragModel::Crossflow.name(),
+            crossflow: t.drag_model == DragModel::Crossflow,
         }
     }
 }
@@ -305,7 +305,7 @@ mod drag_and_damping {
     fn constants(model: DragModel, spool: f64) -> LinkConstants {
         let t = TetherParams {
             links: 5,
-            drag_model: model.name().into(),
+            drag_model: model,
             ..Default::default()
         };
         LinkConstants::new(&t, (125.0, spool), 945.35, 1000.0, 9.81)
@@ -345,7 +345,7 @@ mod drag_and_damping {
 
     #[test]
     fn drag_damping_is_the_derivative_of_the_drag() {
-        for model in DragModel::ALL {
+        for &model in DragModel::ALL {
             let lc = constants(model, 0.0);
             let l = load(&lc);
             let z = Vector3::zeros();
@@ -393,7 +393,7 @@ mod drag_and_damping {
         // The reference form damps the paying out as well.
         let t = TetherParams {
             links: 5,
-            damper: Damper::ElongationRate.name().into(),
+            damper: Damper::ElongationRate,
             ..Default::default()
         };
         let reference = LinkConstants::new(&t, (125.0, 2.0), 945.35, 1000.0, 9.81);
