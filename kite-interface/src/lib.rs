@@ -6,6 +6,10 @@
 //! - [`query`]: the query-point layout (CM, surface i, link j) and
 //!   [`N_QUERY`];
 //! - [`attitude`]: the z-y-x Euler convention of `kite.roll/pitch/yaw`;
+//! - [`sphere`]: the ground frame's sphere around the winch (azimuth,
+//!   elevation, the tangent plane and its velocity angle);
+//! - [`path`]: the target figure-8 (the controller role's `path.*`
+//!   parameters), its path variable `s`, the nearest point `s*` and laps;
 //! - [`vehicle`]: the `vehicle.*` parameter block and the rule that finds
 //!   `vehicle.surface_file`;
 //! - [`contract`]: the roles (plant, flow, controller) and the variables
@@ -14,7 +18,9 @@
 
 pub mod attitude;
 pub mod contract;
+pub mod path;
 pub mod query;
+pub mod sphere;
 pub mod vehicle;
 
 pub use contract::Role;

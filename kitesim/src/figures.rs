@@ -70,7 +70,7 @@ pub fn read_columns(
 
 /// Two complete laps for Fig. 4-6: the last two complete laps of the
 /// statistics window (the flight has settled there).
-fn two_laps(laps: &[Lap]) -> Option<(f64, f64)> {
+pub(crate) fn two_laps(laps: &[Lap]) -> Option<(f64, f64)> {
     match laps.len() {
         0 => None,
         1 => Some((laps[0].t_start, laps[0].t_end)),
@@ -208,7 +208,7 @@ fn path_plot(
 /// The controller's target path from its parameters (docs/REFERENCE_KITE.md:
 /// lambda(st) = lambda0 + a sin(st) / (1 + (a/b)^2 cos^2(st)),
 /// phi(st) = phi0 + (a/b)^2 sin(st) cos(st) / (1 + (a/b)^2 cos^2(st))).
-fn booth_target(p: &Prepared) -> Option<Vec<(f64, f64)>> {
+pub(crate) fn booth_target(p: &Prepared) -> Option<Vec<(f64, f64)>> {
     let a = p.real_parameter("controller", "path.a")?;
     let b = p.real_parameter("controller", "path.b")?;
     let phi0 = p.real_parameter("controller", "path.mean_elevation")?;

@@ -7,12 +7,16 @@
 //! - [`run`]: a run of a scenario: the master's results plus the lap
 //!   statistics ([`laps`]), the figures ([`figures`], [`flowplane`] for
 //!   Fig. 3, drawn with [`chart`]) and summary.json;
-//! - [`table2`]: the paper's eight cases against its Table 2 ([`paper`]).
+//! - [`metrics`]: what a run is measured by, from the plant's outputs alone;
+//! - [`table2`]: the paper's eight cases against its Table 2 ([`paper`]);
+//! - [`compare`]: controllers side by side in scenarios.
 
 pub mod chart;
+pub mod compare;
 pub mod figures;
 pub mod flowplane;
 pub mod laps;
+pub mod metrics;
 pub mod paper;
 pub mod run;
 pub mod scenario;

@@ -6,7 +6,7 @@ use fmi_master::master::Outcome;
 use fmi_master::scenario::Scenario;
 use fmi_master::ssp;
 use kitesim::run::{self, FmuCache, Limits, Options};
-use kitesim::{scenario_dir, scenario_path, table2};
+use kitesim::{compare, scenario_dir, scenario_path, table2};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -77,6 +77,27 @@ enum Command {
     /// Run the paper's eight Table 2 cases in parallel and compare.
     Table2 {
         /// Output directory (default: out/table2).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+        #[command(flatten)]
+        common: Common,
+    },
+    /// Fly controllers in scenarios side by side (the stock one as `stock`)
+    /// and compare them by the plant-side metrics.
+    Compare {
+        /// Scenario names (see `kitesim list`) or files.
+        scenarios: Vec<String>,
+        /// A controller FMU to compare: NAME=PATH (NAME names its column
+        /// value and run directory).
+        #[arg(long = "controller", value_name = "NAME=PATH")]
+        controllers: Vec<String>,
+        /// Leave the stock controller out.
+        #[arg(long)]
+        no_stock: bool,
+        /// Output directory (default: out/compare).
         #[arg(long)]
         out: Option<PathBuf>,
         /// Worker threads (default: all cores).
@@ -261,12 +282,7 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
                 limits: limits(&common),
                 cancel: signal.clone(),
             };
-            let n = threads.unwrap_or_else(|| {
-                std::thread::available_parallelism()
-                    .map(|n| n.get())
-                    .unwrap_or(1)
-            });
-            let rows = table2::run_all(&req, n);
+            let rows = table2::run_all(&req, threads.unwrap_or_else(cores));
             let md = table2::write(&out, &rows)?;
             say!("{md}");
             say!("results in {}", out.display());
@@ -276,6 +292,22 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
                 ExitCode::from(1)
             })
         }
+        Command::Compare {
+            scenarios,
+            controllers,
+            no_stock,
+            out,
+            threads,
+            common,
+        } => run_compare(
+            &scenarios,
+            &controllers,
+            no_stock,
+            out,
+            threads,
+            &common,
+            signal,
+        ),
         Command::Ssp {
             scenario,
             out,
@@ -293,6 +325,67 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
             Ok(ExitCode::SUCCESS)
         }
     }
+}
+
+/// Worker threads by default: every core.
+fn cores() -> usize {
+    std::thread::available_parallelism()
+        .map(|n| n.get())
+        .unwrap_or(1)
+}
+
+/// `kitesim compare`: every argument checked, every run prepared, then
+/// the runs; exit 1 if any did not complete.
+fn run_compare(
+    scenarios: &[String],
+    controllers: &[String],
+    no_stock: bool,
+    out: Option<PathBuf>,
+    threads: Option<usize>,
+    common: &Common,
+    signal: &Arc<AtomicUsize>,
+) -> Result<ExitCode, String> {
+    if scenarios.is_empty() {
+        return Err("compare: name at least one scenario (see `kitesim list`)".into());
+    }
+    if let Some(f) = common.fmus.iter().find(|f| f.starts_with("controller=")) {
+        return Err(format!(
+            "compare: --fmu {f}: give controllers as --controller NAME=PATH"
+        ));
+    }
+    let fmu_dir = common.fmu_dir.clone().unwrap_or_else(kitesim::fmu_dir);
+    let stock = (!no_stock).then(|| fmu_dir.join("KiteController.fmu"));
+    if let Some(s) = stock.as_ref().filter(|s| !s.is_file()) {
+        return Err(format!(
+            "compare: the stock controller {} does not exist (package it with `cargo xtask fmu`, or give --no-stock)",
+            s.display()
+        ));
+    }
+    let controllers = compare::controllers(controllers, stock)?;
+    let out = out.unwrap_or_else(compare::default_out);
+    let scen = common.scenarios.clone().unwrap_or_else(scenario_dir);
+    let req = compare::Request {
+        scenarios,
+        controllers: &controllers,
+        scenario_dir: &scen,
+        fmu_dir: &fmu_dir,
+        out: &out,
+        stop: common.stop,
+        step: common.step,
+        fmu_overrides: &common.fmus,
+        sets: &common.sets,
+        limits: limits(common),
+        cancel: signal.clone(),
+    };
+    let rows = compare::run_all(&req, threads.unwrap_or_else(cores))?;
+    let md = compare::write(&out, &rows)?;
+    say!("{md}");
+    say!("results in {}", out.display());
+    Ok(if rows.iter().all(|r| r.status == "completed") {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
 }
 
 /// `kitesim run`: the run into `out`, its SSP file, and its result on the
@@ -315,15 +408,24 @@ fn run_scenario(
     };
     check_limits(&p, &opts.limits, opts.csv)?;
     let f = run::execute(&p, &opts)?;
-    let line = format!("{}: {}", p.scenario.name, run::describe(&f));
+    let line = run::result_line(&f, &p.scenario.name);
     say!("{line}");
+    let name = &p.scenario.name;
     if matches!(f.outcome, Outcome::Interrupted { .. }) {
-        eprintln!("kitesim: {line}; partial results in {}", out.display());
+        eprintln!(
+            "kitesim: {name}: {}; partial results in {}",
+            run::describe(&f),
+            out.display()
+        );
         return Ok(ExitCode::from(1));
     }
     ssp::write(&p, &out.join("system.ssp"), TOOL)?;
     if f.outcome != Outcome::Completed {
-        eprintln!("kitesim: {line}; results so far in {}", out.display());
+        eprintln!(
+            "kitesim: {name}: {}; results so far in {}",
+            run::describe(&f),
+            out.display()
+        );
         return Ok(ExitCode::from(1));
     }
     let t = &f.summary["timing"];

@@ -1,16 +1,17 @@
 //! One kite run: fmi-master's checked run ([`prepare`]) executed with the
 //! lap statistics beside the results file, then the figures and
-//! summary.json (the master's entries plus mean power, flow, Cp and laps).
+//! summary.json (the master's entries plus mean power, flow, Cp, laps and
+//! the [`crate::metrics`]); [`parallel`] runs many on worker threads.
 
-use crate::laps::{self, Lap, Laps, Means};
+use crate::laps::{self, Lap, Laps, Means, Setup};
 use crate::scenario::Study;
 use fmi_master::master::{self, Outcome};
 use fmi_master::record;
 pub use fmi_master::run::{prepare, FmuCache, Limits, Prepared};
 use serde_json::json;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::AtomicUsize;
-use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
 
 /// The default bounds of a run, 100 times the longest standard scenario
 /// (2000 s at 0.01 s: 200,000 steps, about 2.5 s of this machine's time)
@@ -113,7 +114,7 @@ pub fn execute(p: &Prepared, opts: &Options) -> Result<Finished, String> {
     }
     p.check_limits(&opts.limits, opts.csv)?;
     clear_outputs(&opts.out)?;
-    let mut laps = Laps::new(&master::layout(&p.members()));
+    let mut laps = Laps::new(&master::layout(&p.members()), Setup::of(p));
     let run = fmi_master::run::execute(
         p,
         &fmi_master::run::Options {
@@ -155,6 +156,14 @@ pub fn execute(p: &Prepared, opts: &Options) -> Result<Finished, String> {
                     .collect::<Vec<_>>()),
             ),
             ("lap_details", json!(laps.laps)),
+            (
+                "metrics",
+                metrics(&laps, &means, study.skip_laps, &run.report.outcome),
+            ),
+            (
+                "metrics_window",
+                json!(metrics_window(&means, &run.report.outcome)),
+            ),
         ]
         .map(|(k, v)| (k.to_string(), v)),
     );
@@ -169,26 +178,90 @@ pub fn execute(p: &Prepared, opts: &Options) -> Result<Finished, String> {
     })
 }
 
-/// The one-line result of a run for the terminal.
+/// summary.json's `metrics`: over the window of the means, null for a run
+/// that did not complete (its numbers would describe a flight cut short).
+fn metrics(laps: &Laps, means: &Means, skip_laps: usize, outcome: &Outcome) -> serde_json::Value {
+    if *outcome != Outcome::Completed {
+        return crate::metrics::to_json(None);
+    }
+    let (sums, drift) = laps.window_metrics(skip_laps);
+    let w = crate::metrics::Window {
+        laps: laps.laps.len(),
+        mean_power_kw: means.power_kw,
+        power_coefficient: laps::power_coefficient(means.power_kw, means.flow_mps),
+        drift_m_per_lap: drift,
+    };
+    crate::metrics::to_json(Some((&w, &sums)))
+}
+
+/// What the metrics are over, in words.
+fn metrics_window(means: &Means, outcome: &Outcome) -> String {
+    if *outcome != Outcome::Completed {
+        return "none: the run did not complete".into();
+    }
+    format!(
+        "{}; laps: every complete lap, counted from the plant's kite.x/y/z on the scenario's path",
+        means.window
+    )
+}
+
+/// The one-line result of a run for the terminal: the means of a
+/// completed run; for any other, what stopped it first and no mean power.
 pub fn describe(f: &Finished) -> String {
-    let head = format!(
-        "mean power {:.2} kW, mean flow {:.3} m/s, {} laps",
-        f.means.power_kw,
-        f.means.flow_mps,
-        f.laps.len()
-    );
+    let laps = f.laps.len();
     match &f.outcome {
-        Outcome::Completed => head,
+        Outcome::Completed => format!(
+            "mean power {:.2} kW, mean flow {:.3} m/s, {laps} laps",
+            f.means.power_kw, f.means.flow_mps,
+        ),
         Outcome::Discarded {
             time,
             role,
             message,
-        } => format!("{head}; STOPPED at t = {time} s: {role} discarded the step: {message}"),
+        } => format!("STOPPED at t = {time} s: {role} discarded the step: {message}"),
         Outcome::Failed {
             time,
             role,
             message,
-        } => format!("{head}; FAILED at t = {time} s in {role}: {message}"),
-        Outcome::Interrupted { time } => format!("{head}; INTERRUPTED at t = {time} s"),
+        } => format!("FAILED at t = {time} s in {role}: {message}"),
+        Outcome::Interrupted { time } => format!("INTERRUPTED at t = {time} s"),
     }
+}
+
+/// The run's line on the terminal: `NAME: ` and the means of a completed
+/// run; any other starts with what stopped it ([`describe`]).
+pub fn result_line(f: &Finished, name: &str) -> String {
+    match f.outcome {
+        Outcome::Completed => format!("{name}: {}", describe(f)),
+        _ => format!(
+            "{}; {name}: no result ({} laps flown)",
+            describe(f),
+            f.laps.len()
+        ),
+    }
+}
+
+/// `run(j)` for every job `j` in `0..jobs` on `threads` worker threads
+/// (each takes the next job in order); the results in job order.
+pub fn parallel<T: Send>(jobs: usize, threads: usize, run: impl Fn(usize) -> T + Sync) -> Vec<T> {
+    let next = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<T>>> = Mutex::new((0..jobs).map(|_| None).collect());
+    std::thread::scope(|sc| {
+        for _ in 0..threads.clamp(1, jobs.max(1)) {
+            sc.spawn(|| loop {
+                let j = next.fetch_add(1, Ordering::Relaxed);
+                if j >= jobs {
+                    break;
+                }
+                let r = run(j);
+                results.lock().unwrap()[j] = Some(r);
+            });
+        }
+    });
+    results
+        .into_inner()
+        .unwrap()
+        .into_iter()
+        .map(|r| r.expect("every job ran"))
+        .collect()
 }

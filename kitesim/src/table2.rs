@@ -21,7 +21,7 @@ use fmi_master::record;
 use fmi_master::scenario::Scenario;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicUsize;
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 
 /// Which model a case runs in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -126,78 +126,74 @@ fn run_case(
     }
 }
 
-/// Run the cases of both models on `threads` worker threads; rows in
-/// Table 2's order, the paper's model first.
+/// Run the cases of both models on `threads` worker threads
+/// ([`run::parallel`]); rows in Table 2's order, the paper's model first.
+/// The turbulent cases run first, then the constant-flow cases at their
+/// partners' mean flow.
 pub fn run_all(req: &Request, threads: usize) -> Vec<Row> {
     let cache = FmuCache::default();
     let cases = table2();
     let n = cases.len();
-    let results: Mutex<Vec<Option<Row>>> =
-        Mutex::new((0..MODELS.len() * n).map(|_| None).collect());
-    let run_phase = |jobs: Vec<usize>| {
-        let queue = Mutex::new(jobs);
-        std::thread::scope(|sc| {
-            for _ in 0..threads.max(1) {
-                sc.spawn(|| loop {
-                    let Some(job) = queue.lock().unwrap().pop() else {
-                        break;
-                    };
-                    let (model, i) = (MODELS[job / n], job % n);
-                    let PaperCase {
-                        case,
-                        tether_m: tether,
-                        scenario,
-                        ..
-                    } = &cases[i];
-                    let (case, tether, scenario) = (case.as_str(), *tether, scenario.as_str());
-                    let constant =
-                        partner(i).map(|j| match &results.lock().unwrap()[job - i + j] {
-                            Some(Row {
-                                result: Ok((flow, ..)),
-                                ..
-                            }) => Ok(*flow),
-                            _ => Err(format!(
-                                "{} did not complete, so its constant-flow twin has no speed",
-                                cases[j].scenario
-                            )),
-                        });
-                    let result = match constant {
-                        Some(Err(e)) => Err(e),
-                        Some(Ok(v)) => run_case(req, &cache, model, scenario, Some(v)),
-                        None => run_case(req, &cache, model, scenario, None),
-                    };
-                    let tag = if model == Model::Paper {
-                        ""
-                    } else {
-                        " (converged)"
-                    };
-                    match &result {
-                        Ok((.., line)) => eprintln!("{scenario}{tag}: {line}"),
-                        Err(e) => eprintln!("{scenario}{tag}: {e}"),
-                    }
-                    results.lock().unwrap()[job] = Some(Row {
-                        model,
-                        case,
-                        tether,
-                        scenario,
-                        result,
-                    });
-                });
+    let job = |job: usize, constant: Option<Result<f64, String>>| -> Row {
+        let (model, i) = (MODELS[job / n], job % n);
+        let PaperCase {
+            case,
+            tether_m: tether,
+            scenario,
+            ..
+        } = &cases[i];
+        let (case, tether, scenario) = (case.as_str(), *tether, scenario.as_str());
+        let result = match constant {
+            Some(Err(e)) => Err(e),
+            Some(Ok(v)) => run_case(req, &cache, model, scenario, Some(v)),
+            None => run_case(req, &cache, model, scenario, None),
+        };
+        let tag = if model == Model::Paper {
+            ""
+        } else {
+            " (converged)"
+        };
+        match &result {
+            Ok((.., line)) => eprintln!("{scenario}{tag}: {line}"),
+            Err(e) => eprintln!("{scenario}{tag}: {e}"),
+        }
+        Row {
+            model,
+            case,
+            tether,
+            scenario,
+            result,
+        }
+    };
+    let (turbulent, constant): (Vec<usize>, Vec<usize>) =
+        (0..MODELS.len() * n).partition(|&job| partner(job % n).is_none());
+    let first = run::parallel(turbulent.len(), threads, |k| job(turbulent[k], None));
+    let second = run::parallel(constant.len(), threads, |k| {
+        let c = constant[k];
+        let i = c % n;
+        let twin = partner(i).map(|j| c - i + j);
+        let speed = twin.map(|t| {
+            match turbulent
+                .iter()
+                .position(|&x| x == t)
+                .map(|k| &first[k].result)
+            {
+                Some(Ok((flow, ..))) => Ok(*flow),
+                _ => Err(format!(
+                    "{} did not complete, so its constant-flow twin has no speed",
+                    cases[t % n].scenario
+                )),
             }
         });
-    };
-    // Popped from the back: the paper's model first.
-    let (turbulent, constant): (Vec<usize>, Vec<usize>) = (0..MODELS.len() * n)
-        .rev()
-        .partition(|&job| partner(job % n).is_none());
-    run_phase(turbulent);
-    run_phase(constant);
-    results
-        .into_inner()
-        .unwrap()
+        job(c, speed)
+    });
+    let mut rows: Vec<(usize, Row)> = turbulent
         .into_iter()
-        .map(|r| r.unwrap())
-        .collect()
+        .zip(first)
+        .chain(constant.into_iter().zip(second))
+        .collect();
+    rows.sort_by_key(|r| r.0);
+    rows.into_iter().map(|r| r.1).collect()
 }
 
 /// The turbulent case whose mean flow a constant case flies at.
