@@ -114,7 +114,17 @@ pub fn execute(p: &Prepared, opts: &Options) -> Result<Finished, String> {
     }
     p.check_limits(&opts.limits, opts.csv)?;
     clear_outputs(&opts.out)?;
-    let mut laps = Laps::new(&master::layout(&p.members()), Setup::of(p));
+    let setup = Setup::of(p);
+    let has_controller = p.fmus.iter().any(|(role, _)| role == "controller");
+    if setup.path.is_none() && has_controller {
+        eprintln!(
+            "kitesim: warning: {}: the controller has no path.a, path.b, path.mean_elevation, \
+             path.mean_azimuth (contract parameters): no laps, no path error, statistics over \
+             the whole run",
+            p.scenario.name
+        );
+    }
+    let mut laps = Laps::new(&master::layout(&p.members()), setup);
     let run = fmi_master::run::execute(
         p,
         &fmi_master::run::Options {
