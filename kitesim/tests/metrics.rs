@@ -249,3 +249,75 @@ fn bad_compare_arguments_are_one_line_errors() {
         assert!(!d.path().join("c").exists(), "{args:?} wrote output");
     }
 }
+
+#[test]
+fn a_discarded_kite_run_says_stopped_first_and_has_null_metrics() {
+    kite_fmus();
+    let d = tempfile::tempdir().unwrap();
+    // A figure-8 centred 0.02 rad above a seabed winch: the kite reaches
+    // the seabed within seconds and the plant discards the step.
+    let (code, out, err) = kitesim(
+        &[
+            "run",
+            "defaults",
+            "--stop",
+            "100",
+            "--no-plots",
+            "--out",
+            "o",
+            "--set",
+            "controller.path.mean_elevation=0.02",
+        ],
+        d.path(),
+    );
+    assert_eq!(code, 1, "{err}");
+    let first = out.lines().next().unwrap_or("");
+    assert!(
+        first.starts_with("STOPPED at t = ") && first.contains("seabed"),
+        "{out}"
+    );
+    assert!(!out.contains("mean power"), "{out}");
+    let s = summary(&d.path().join("o"));
+    assert_eq!(s["status"], "discarded");
+    assert!(NAMES.iter().all(|n| s["metrics"][*n].is_null()), "{s}");
+}
+
+#[test]
+fn a_controller_without_the_contract_path_is_warned_about_and_counts_no_laps() {
+    kite_fmus();
+    let d = tempfile::tempdir().unwrap();
+    let ctrl = d.path().join("NoPath.fmu");
+    derive(
+        &fmu_dir().join("KiteController.fmu"),
+        &ctrl,
+        &[(r#"name="path.a""#, r#"name="path.width""#)],
+    );
+    let arg = format!("controller={}", ctrl.display());
+    let (code, _, err) = kitesim(
+        &[
+            "run",
+            "defaults",
+            "--stop",
+            "100",
+            "--no-plots",
+            "--out",
+            "o",
+            "--fmu",
+            &arg,
+        ],
+        d.path(),
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("warning: defaults: the controller has no path.a"),
+        "{err}"
+    );
+    let s = summary(&d.path().join("o"));
+    assert_eq!(s["metrics"]["laps"], 0);
+    assert!(s["metrics"]["rms_path_error_deg"].is_null());
+    assert!(s["metrics"]["mean_power_kw"].as_f64().unwrap() > 0.0);
+    assert!(s["metrics_window"]
+        .as_str()
+        .unwrap()
+        .starts_with("whole run"));
+}
