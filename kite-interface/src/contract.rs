@@ -166,6 +166,11 @@ fn plant_state() -> Vec<Var> {
         "velocity of the centre of mass, ground frame",
     );
     xyz(
+        ["kite.flow_u", "kite.flow_v", "kite.flow_w"],
+        "m/s",
+        "flow velocity at the centre of mass, ground frame",
+    );
+    xyz(
         ["kite.roll", "kite.pitch", "kite.yaw"],
         "rad",
         "attitude (documented sequence)",
@@ -189,6 +194,24 @@ fn plant_state() -> Vec<Var> {
             O,
             "m/s",
             "flow speed at the centre of mass",
+        ),
+        real(
+            "kite.elevation",
+            O,
+            "rad",
+            "elevation of the bridle seen from the winch, atan2(z, sqrt(x^2 + y^2))",
+        ),
+        real(
+            "kite.azimuth",
+            O,
+            "rad",
+            "azimuth of the bridle seen from the winch, atan2(y, x)",
+        ),
+        real(
+            "kite.depth",
+            O,
+            "m",
+            "depth of the centre of mass below the sea surface",
         ),
         real("tether.length", O, "m", "unspooled tether length"),
         real("tether.tension", O, "N", "tension magnitude at the winch"),
@@ -226,6 +249,9 @@ fn controller_inputs() -> Vec<Var> {
         "kite.q",
         "kite.r",
         "kite.beta",
+        "kite.flow_u",
+        "kite.flow_v",
+        "kite.flow_w",
         "tether.length",
     ];
     plant_state()
