@@ -181,3 +181,56 @@ fn contract_json_is_current() {
          `UPDATE_CONTRACT=1 cargo test -p kite-interface` and commit it"
     );
 }
+
+fn controllers_md() -> String {
+    std::fs::read_to_string(docs().join("CONTROLLERS.md")).unwrap()
+}
+
+/// The (name, unit) rows of the table under `title` in CONTROLLERS.md.
+fn guide_table(title: &str) -> BTreeSet<(String, Option<String>)> {
+    let doc = controllers_md();
+    rows(section(&doc, title))
+        .iter()
+        .flat_map(|r| {
+            backticked(&r[0])
+                .into_iter()
+                .map(|n| (n, Some(r[1].clone())))
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
+fn names_units(vars: &[Var]) -> BTreeSet<(String, Option<String>)> {
+    vars.iter()
+        .map(|v| (v.name.clone(), v.unit.map(str::to_string)))
+        .collect()
+}
+
+#[test]
+fn controller_guide_inputs_are_the_plant_outputs_but_the_query_points() {
+    let plant: Vec<Var> = of(Role::Plant, Causality::Output)
+        .into_iter()
+        .filter(|v| !v.name.starts_with("query["))
+        .collect();
+    assert_eq!(
+        guide_table("## What a controller may read"),
+        names_units(&plant)
+    );
+    // Every input the contract gives the controller is in that table.
+    let table = guide_table("## What a controller may read");
+    for v in of(Role::Controller, Causality::Input) {
+        assert!(table.contains(&(v.name.clone(), v.unit.map(str::to_string))));
+    }
+}
+
+#[test]
+fn controller_guide_commands_and_parameters_are_the_contract() {
+    assert_eq!(
+        guide_table("## What a controller must output"),
+        names_units(&of(Role::Controller, Causality::Output))
+    );
+    assert_eq!(
+        guide_table("## The parameters every scenario sets"),
+        names_units(&of(Role::Controller, Causality::Parameter))
+    );
+}
