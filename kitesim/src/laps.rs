@@ -8,7 +8,12 @@
 //! scenario or the FMU's defaults set them) is found from `kite.x/y/z` and
 //! `kite.vx/vy/vz` by the stock controller's own search, and a lap ends
 //! where `s*` passes a whole number. Any controller's laps are counted
-//! alike, and the stock controller's are its `path.lap` to the step.
+//! alike, and the stock controller's are its `path.lap` to the step. The
+//! search's settings are the stock defaults ([`Search::default`]): a
+//! scenario's stock tuning (`path.alpha0` of the 50 m cases) enters only
+//! the global search's choice between the branches at the crossing, at
+//! the start and after the kite was lost, and every standard scenario's
+//! laps are the same either way.
 //!
 //! Means are over complete laps, leaving out the first `skip_laps` (the
 //! spooling controller adapts its reel-in window after each lap, so the
