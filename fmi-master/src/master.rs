@@ -511,10 +511,62 @@ impl<S: Source> Runner<'_, '_, S> {
         timed: Option<bool>,
     ) -> Result<(), Fail> {
         for i in range {
+            self.finite(i)?;
             self.batch(i, timed)
                 .map_err(|e| (self.batches[i].member, e))?;
         }
         Ok(())
+    }
+
+    /// Before Reals are set into an FMU: each is finite, else the failure
+    /// is the FMU that output it (a NaN command is the controller's fault,
+    /// not that of the plant that would refuse it), naming the variable.
+    fn finite(&self, i: usize) -> Result<(), Fail> {
+        let b = &self.batches[i];
+        if !b.set || b.ty != VarType::Real {
+            return Ok(());
+        }
+        let real = &self.store.real;
+        // No early exit: a branch-free pass over the few runs of a batch.
+        let bad = b.runs.iter().fold(false, |bad, &(first, len)| {
+            real[first..first + len]
+                .iter()
+                .fold(bad, |bad, x| bad | !x.is_finite())
+        });
+        if !bad {
+            return Ok(());
+        }
+        let (k, &slot) = b
+            .slots
+            .iter()
+            .enumerate()
+            .find(|(_, &s)| !real[s].is_finite())
+            .expect("a non-finite value is in one of the batch's slots");
+        let from = self
+            .store
+            .slot
+            .iter()
+            .find(|(_, &(ty, s))| ty == VarType::Real && s == slot)
+            .map(|(r, _)| *r)
+            .expect("every Real slot belongs to an output");
+        let md = self.members[b.member].fmu.md();
+        let to = md
+            .variables
+            .iter()
+            .find(|v| v.vr == b.vrs[k] && v.causality == crate::md::Causality::Input)
+            .map_or("?", |v| v.name.as_str());
+        let (src, dst) = (&self.members[from.member].role, &self.members[b.member].role);
+        let name = &self.members[from.member].fmu.md().variables[from.var].name;
+        Err((
+            from.member,
+            CallError {
+                status: fmi2_types::Status::Error.raw(),
+                message: format!(
+                    "{src}: output `{name}` is {}; not set into input `{to}` of {dst}",
+                    real[slot]
+                ),
+            },
+        ))
     }
 
     /// One get or set batch. The clock brackets the FMU call alone (two
@@ -760,19 +812,17 @@ pub fn run<S: Source>(
         steps_timed += timing as u64;
         for m in 0..members.len() {
             let res = match r.feeds.get(m) {
-                Some(feed) => r
-                    .batches_in(feed.clone(), timing.then_some(false))
-                    .map_err(|(_, e)| e),
+                Some(feed) => r.batches_in(feed.clone(), timing.then_some(false)),
                 None => Ok(()),
             }
-            .and_then(|_| r.inst[m].do_step(t, h));
+            .and_then(|_| r.inst[m].do_step(t, h).map_err(|e| (m, e)));
             if timing {
                 let t2 = r.clock.now();
                 r.in_fmu[m] += r.clock.span(t1, t2);
                 t1 = t2;
             }
-            if let Err(e) = res {
-                failed = Some((m, e));
+            if let Err(fail) = res {
+                failed = Some(fail);
                 break;
             }
         }
@@ -842,4 +892,182 @@ pub fn run<S: Source>(
         timing,
         log: r.log,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmu::LogMessage;
+    use crate::md::{self, ModelDescription};
+    use std::ffi::c_int;
+
+    /// A unit with one Real output `cmd` (vr 0) that becomes `bad` from
+    /// step `bad_from` on, and one Real input (vr 1) that refuses NaN as
+    /// a real FMU would.
+    struct Fake {
+        md: ModelDescription,
+        bad: f64,
+        bad_from: u32,
+    }
+
+    struct FakeUnit {
+        steps: u32,
+        bad: f64,
+        bad_from: u32,
+    }
+
+    fn desc(output: &str, input: &str) -> ModelDescription {
+        md::parse(&format!(
+            r#"<fmiModelDescription fmiVersion="2.0" modelName="F" guid="g"><CoSimulation modelIdentifier="F"/>
+            <DefaultExperiment stepSize="0.1"/><ModelVariables>
+            <ScalarVariable name="{output}" valueReference="0" causality="output"><Real unit="1"/></ScalarVariable>
+            <ScalarVariable name="{input}" valueReference="1" causality="input"><Real unit="1" start="0"/></ScalarVariable>
+            </ModelVariables><ModelStructure><Outputs><Unknown index="1" dependencies=""/></Outputs></ModelStructure></fmiModelDescription>"#
+        ))
+        .unwrap()
+    }
+
+    impl Source for Fake {
+        type Unit<'a> = FakeUnit;
+        fn md(&self) -> &ModelDescription {
+            &self.md
+        }
+        fn origin(&self) -> String {
+            "fake".into()
+        }
+        fn instantiate(&self, _name: &str) -> Result<FakeUnit, String> {
+            Ok(FakeUnit {
+                steps: 0,
+                bad: self.bad,
+                bad_from: self.bad_from,
+            })
+        }
+    }
+
+    fn ok<T>(x: T) -> Result<T, CallError> {
+        Ok(x)
+    }
+
+    impl Unit for FakeUnit {
+        fn setup_experiment(&mut self, _: f64, _: Option<f64>) -> Result<(), CallError> {
+            ok(())
+        }
+        fn enter_initialization_mode(&mut self) -> Result<(), CallError> {
+            ok(())
+        }
+        fn exit_initialization_mode(&mut self) -> Result<(), CallError> {
+            ok(())
+        }
+        fn do_step(&mut self, _: f64, _: f64) -> Result<c_int, CallError> {
+            self.steps += 1;
+            ok(0)
+        }
+        fn terminate(&mut self) -> Result<(), CallError> {
+            ok(())
+        }
+        fn get_real(&mut self, _: &[u32], out: &mut [f64]) -> Result<(), CallError> {
+            out[0] = if self.steps >= self.bad_from {
+                self.bad
+            } else {
+                1.0
+            };
+            ok(())
+        }
+        fn set_real(&mut self, _: &[u32], v: &[f64]) -> Result<(), CallError> {
+            if v[0].is_nan() {
+                return Err(CallError {
+                    status: fmi2_types::Status::Error.raw(),
+                    message: "fmi2SetReal: cannot be set to NaN".into(),
+                });
+            }
+            ok(())
+        }
+        fn get_integer(&mut self, _: &[u32], _: &mut [i32]) -> Result<(), CallError> {
+            ok(())
+        }
+        fn set_integer(&mut self, _: &[u32], _: &[i32]) -> Result<(), CallError> {
+            ok(())
+        }
+        fn get_boolean(&mut self, _: &[u32], _: &mut [i32]) -> Result<(), CallError> {
+            ok(())
+        }
+        fn set_boolean(&mut self, _: &[u32], _: &[i32]) -> Result<(), CallError> {
+            ok(())
+        }
+        fn get_string(&mut self, _: &[u32], _: &mut [String]) -> Result<(), CallError> {
+            ok(())
+        }
+        fn set_string(&mut self, _: &[u32], _: &[String]) -> Result<(), CallError> {
+            ok(())
+        }
+        fn take_log(&self) -> Vec<LogMessage> {
+            Vec::new()
+        }
+    }
+
+    struct Nobody;
+    impl Observer for Nobody {
+        fn sample(&mut self, _: u64, _: f64, _: &Store) {}
+    }
+
+    /// A pilot whose command turns `bad` at its third step, wired into a
+    /// body; the run's outcome.
+    fn fly(bad: f64, ordering: Ordering) -> Outcome {
+        let pilot = Fake {
+            md: desc("cmd", "state"),
+            bad,
+            bad_from: 3,
+        };
+        let body = Fake {
+            md: desc("state", "cmd"),
+            bad: 0.0,
+            bad_from: u32::MAX,
+        };
+        let members = [
+            Member {
+                role: "body".into(),
+                fmu: &body,
+                parameters: vec![],
+            },
+            Member {
+                role: "pilot".into(),
+                fmu: &pilot,
+                parameters: vec![],
+            },
+        ];
+        let mds = [("body", &body.md), ("pilot", &pilot.md)];
+        let schedule = crate::system::wire(&mds).unwrap();
+        let settings = Settings {
+            start: 0.0,
+            stop: 1.0,
+            step: 0.1,
+            ordering,
+        };
+        run(&members, &schedule, &settings, &mut Nobody, &mut |_| {})
+            .unwrap()
+            .outcome
+    }
+
+    #[test]
+    fn a_non_finite_output_is_blamed_on_its_fmu() {
+        for ordering in [Ordering::Jacobi, Ordering::GaussSeidel] {
+            for (bad, text) in [(f64::NAN, "NaN"), (f64::INFINITY, "inf")] {
+                let Outcome::Failed {
+                    time,
+                    role,
+                    message,
+                } = fly(bad, ordering)
+                else {
+                    panic!("{ordering:?} {bad}: not a failure");
+                };
+                assert_eq!(role, "pilot", "{message}");
+                assert_eq!(
+                    message,
+                    format!("pilot: output `cmd` is {text}; not set into input `cmd` of body")
+                );
+                assert!((time - 0.3).abs() < 1e-12, "{time}");
+            }
+        }
+        assert_eq!(fly(1.0, Ordering::Jacobi), Outcome::Completed);
+    }
 }

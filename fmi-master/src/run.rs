@@ -337,17 +337,22 @@ pub fn execute(p: &Prepared, opts: &Options, study: &mut dyn Observer) -> Result
     if opts.csv {
         std::fs::rename(&csv_tmp, &csv_path).map_err(|e| format!("{}: {e}", csv_path.display()))?;
     }
-    let log: String = report
-        .log
-        .iter()
-        .map(|(r, s, m)| format!("{r} [{}] {m}\n", fmi2_types::Status::name_of(*s)))
+    // The wiring's warnings first: they hold before the first step.
+    let wiring = p.schedule.warnings.iter().map(|w| format!("master [warning] {w}\n"));
+    let log: String = wiring
+        .chain(
+            report
+                .log
+                .iter()
+                .map(|(r, s, m)| format!("{r} [{}] {m}\n", fmi2_types::Status::name_of(*s))),
+        )
         .collect();
     record::write_atomic(&opts.out.join("log.txt"), log.as_bytes())?;
     Ok(Executed { report })
 }
 
 /// The run's entries of summary.json: the scenario, how it ended, the
-/// settings, parameters, FMUs and timing.
+/// settings, the wiring's warnings, parameters, FMUs and timing.
 pub fn summary_json(
     p: &Prepared,
     r: &master::Report,
@@ -396,6 +401,7 @@ pub fn summary_json(
         "end_time": r.end_time,
         "step": p.settings.step,
         "ordering": "jacobi, outputs resolved in feedthrough order at each communication point",
+        "warnings": p.schedule.warnings,
         "parameters": p.parameters_json(),
         "fmus": p.fmus.iter().map(|(role, f)| (role.clone(), json!({
             "path": f.path.display().to_string(),

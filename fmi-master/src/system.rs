@@ -3,9 +3,11 @@
 //! Every input of one FMU is fed by the one output of another FMU with
 //! exactly the same name. Checked here, each failure naming the variables:
 //! an input no other FMU outputs, an output name offered by two FMUs, a
-//! connection whose base types or units differ, and an algebraic loop (a
-//! cycle through direct-feedthrough outputs, which a fixed-step master
-//! cannot resolve without iteration).
+//! connection whose base types or two declared units differ, and an
+//! algebraic loop (a cycle through direct-feedthrough outputs, which a
+//! fixed-step master cannot resolve without iteration). A connection with
+//! a unit on one side only is accepted (FMI 2.0 does not require units)
+//! and reported in [`Schedule::warnings`], one line per pair of FMUs.
 //!
 //! The result is a [`Schedule`]: the order in which outputs are read and
 //! inputs are written at every communication point so that each input gets
@@ -47,6 +49,9 @@ pub enum Stage {
 pub struct Schedule {
     pub connections: Vec<Connection>,
     pub stages: Vec<Stage>,
+    /// What was accepted but deserves a look (connections with a unit on
+    /// one side only), one line per pair of FMUs.
+    pub warnings: Vec<String>,
 }
 
 /// Wire `members` (role name, modelDescription) by the name rule.
@@ -69,6 +74,8 @@ pub fn wire(members: &[(&str, &ModelDescription)]) -> Result<Schedule, String> {
     }
     let mut connections = Vec::new();
     let mut errors = Vec::new();
+    // (source member, destination member) -> the inputs concerned.
+    let mut unitless: std::collections::BTreeMap<(usize, usize), Vec<&str>> = Default::default();
     for (m, (role, md)) in members.iter().enumerate() {
         for (var, v) in md.inputs() {
             let Some(&from) = offered.get(v.name.as_str()).filter(|f| f.member != m) else {
@@ -88,6 +95,16 @@ pub fn wire(members: &[(&str, &ModelDescription)]) -> Result<Schedule, String> {
                     v.name,
                     v.ty.name()
                 ));
+            } else if src.unit != v.unit && (src.unit.is_empty() || v.unit.is_empty()) {
+                unitless
+                    .entry((from.member, m))
+                    .or_default()
+                    .push(v.name.as_str());
+                connections.push(Connection {
+                    from,
+                    to: VarRef { member: m, var },
+                    ty: v.ty.family(),
+                });
             } else if src.unit != v.unit {
                 let show = |u: &str| {
                     if u.is_empty() {
@@ -116,10 +133,37 @@ pub fn wire(members: &[(&str, &ModelDescription)]) -> Result<Schedule, String> {
         return Err(errors.join("; "));
     }
     let stages = schedule(members, &connections)?;
+    let warnings = unitless
+        .into_iter()
+        .map(|((from, to), names)| unit_warning(members[from].0, members[to].0, &names))
+        .collect();
     Ok(Schedule {
         connections,
         stages,
+        warnings,
     })
+}
+
+/// How many names a warning lists before "and N more".
+const LISTED: usize = 4;
+
+/// The one line for the connections from `from` into `to` with a unit on
+/// one side only.
+fn unit_warning(from: &str, to: &str, names: &[&str]) -> String {
+    let mut list = names
+        .iter()
+        .take(LISTED)
+        .map(|n| format!("`{n}`"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    if names.len() > LISTED {
+        list += &format!(" and {} more", names.len() - LISTED);
+    }
+    let n = names.len();
+    let s = if n == 1 { "" } else { "s" };
+    format!(
+        "{n} connection{s} from {from} to {to} with a unit on one side only, accepted (FMI 2.0 does not require units): {list}"
+    )
 }
 
 /// Feedthrough depth of every output and input: an output that depends on
@@ -294,6 +338,7 @@ mod tests {
         let (p, f, c) = (body(), source(), pilot());
         let s = wire(&[("body", &p), ("source", &f), ("pilot", &c)]).unwrap();
         assert_eq!(s.connections.len(), 4);
+        assert!(s.warnings.is_empty(), "{:?}", s.warnings);
         let order: Vec<String> = s
             .stages
             .iter()
@@ -334,6 +379,22 @@ mod tests {
         );
         let e = wire(&[("body", &p), ("source", &f), ("pilot", &c_deg)]).unwrap_err();
         assert!(e.contains(r#"unit mismatch: output `ctrl` of pilot has unit "deg", input `ctrl` of body has unit "rad""#), "{e}");
+        let c_none = fake(
+            "C",
+            &[
+                ("speed", "input", "Real", "", None),
+                ("ctrl", "output", "Real", "", Some("")),
+            ],
+        );
+        let s = wire(&[("body", &p), ("source", &f), ("pilot", &c_none)]).unwrap();
+        assert_eq!(s.connections.len(), 4);
+        assert_eq!(
+            s.warnings,
+            [
+                "1 connection from body to pilot with a unit on one side only, accepted (FMI 2.0 does not require units): `speed`",
+                "1 connection from pilot to body with a unit on one side only, accepted (FMI 2.0 does not require units): `ctrl`",
+            ]
+        );
         let c_int = fake(
             "C",
             &[
@@ -347,6 +408,15 @@ mod tests {
                 "type mismatch: output `ctrl` of pilot is Integer, input `ctrl` of body is Real"
             ),
             "{e}"
+        );
+    }
+
+    #[test]
+    fn unitless_connections_are_one_line_per_pair() {
+        let names = ["a", "b", "c", "d", "e", "f"];
+        assert_eq!(
+            unit_warning("plant", "controller", &names),
+            "6 connections from plant to controller with a unit on one side only, accepted (FMI 2.0 does not require units): `a`, `b`, `c`, `d` and 2 more"
         );
     }
 

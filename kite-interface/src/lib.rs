@@ -10,10 +10,13 @@
 //!   `vehicle.surface_file`;
 //! - [`contract`]: the roles (plant, flow, controller) and the variables
 //!   each must have, with their types, causalities, units and which role
-//!   feeds each input; `docs/contract.json` is its JSON form.
+//!   feeds each input; `docs/contract.json` is its JSON form;
+//! - [`fit`]: whether one FMU can fill a role, every shortfall in a
+//!   sentence (`kitesim check`).
 
 pub mod attitude;
 pub mod contract;
+pub mod fit;
 pub mod query;
 pub mod vehicle;
 

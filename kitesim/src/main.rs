@@ -306,6 +306,9 @@ fn run_scenario(
 ) -> Result<ExitCode, String> {
     let cache = FmuCache::default();
     let p = run::prepare(s, &cache, common.stop, common.step)?;
+    for w in &p.schedule.warnings {
+        eprintln!("kitesim: warning: {w}");
+    }
     let opts = Options {
         plots,
         progress: true,

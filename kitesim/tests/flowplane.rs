@@ -29,6 +29,7 @@ fn fig3_samples_the_flow_fmu_on_the_y_z_plane() {
         schedule: Schedule {
             connections: vec![],
             stages: vec![],
+            warnings: vec![],
         },
         settings: Settings {
             start: 0.0,
