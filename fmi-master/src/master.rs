@@ -290,6 +290,23 @@ struct Batch {
     runs: Vec<(usize, usize)>,
 }
 
+/// Whether every value is finite, in about one instruction per value:
+/// `x - x` is 0 for a finite x and NaN for NaN or an infinity, and NaN
+/// stays NaN through the sums; four lanes so that the sums vectorise.
+fn all_finite(xs: &[f64]) -> bool {
+    let mut acc = [0.0f64; 4];
+    let mut chunks = xs.chunks_exact(4);
+    for c in &mut chunks {
+        for k in 0..4 {
+            acc[k] += c[k] - c[k];
+        }
+    }
+    for (k, x) in chunks.remainder().iter().enumerate() {
+        acc[k] += x - x;
+    }
+    acc[0] + acc[1] + acc[2] + acc[3] == 0.0
+}
+
 /// Runs of consecutive values in `slots` (see [`Batch::runs`]).
 fn runs(slots: &[usize]) -> Vec<(usize, usize)> {
     let mut out: Vec<(usize, usize)> = Vec::new();
@@ -527,13 +544,10 @@ impl<S: Source> Runner<'_, '_, S> {
             return Ok(());
         }
         let real = &self.store.real;
-        // No early exit: a branch-free pass over the few runs of a batch.
-        let bad = b.runs.iter().fold(false, |bad, &(first, len)| {
-            real[first..first + len]
-                .iter()
-                .fold(bad, |bad, x| bad | !x.is_finite())
-        });
-        if !bad {
+        if b.runs
+            .iter()
+            .all(|&(first, len)| all_finite(&real[first..first + len]))
+        {
             return Ok(());
         }
         let (k, &slot) = b
@@ -555,7 +569,10 @@ impl<S: Source> Runner<'_, '_, S> {
             .iter()
             .find(|v| v.vr == b.vrs[k] && v.causality == crate::md::Causality::Input)
             .map_or("?", |v| v.name.as_str());
-        let (src, dst) = (&self.members[from.member].role, &self.members[b.member].role);
+        let (src, dst) = (
+            &self.members[from.member].role,
+            &self.members[b.member].role,
+        );
         let name = &self.members[from.member].fmu.md().variables[from.var].name;
         Err((
             from.member,
@@ -1046,6 +1063,21 @@ mod tests {
         run(&members, &schedule, &settings, &mut Nobody, &mut |_| {})
             .unwrap()
             .outcome
+    }
+
+    #[test]
+    fn all_finite_finds_any_nan_or_infinity() {
+        for n in 0..11 {
+            let ok: Vec<f64> = (0..n).map(|i| i as f64 * -1e300).collect();
+            assert!(all_finite(&ok));
+            for i in 0..n {
+                for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                    let mut v = ok.clone();
+                    v[i] = bad;
+                    assert!(!all_finite(&v), "{v:?}");
+                }
+            }
+        }
     }
 
     #[test]

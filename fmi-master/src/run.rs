@@ -338,7 +338,11 @@ pub fn execute(p: &Prepared, opts: &Options, study: &mut dyn Observer) -> Result
         std::fs::rename(&csv_tmp, &csv_path).map_err(|e| format!("{}: {e}", csv_path.display()))?;
     }
     // The wiring's warnings first: they hold before the first step.
-    let wiring = p.schedule.warnings.iter().map(|w| format!("master [warning] {w}\n"));
+    let wiring = p
+        .schedule
+        .warnings
+        .iter()
+        .map(|w| format!("master [warning] {w}\n"));
     let log: String = wiring
         .chain(
             report

@@ -161,14 +161,18 @@ fn causality_words(role: Role, v: &crate::contract::Var, got: &str) -> String {
             let readers: Vec<&str> = Role::ALL
                 .into_iter()
                 .filter(|r| {
-                    r.spec().variables.iter().any(|x| {
-                        x.name == v.name && x.causality == Causality::Input && x.required
-                    })
+                    r.spec()
+                        .variables
+                        .iter()
+                        .any(|x| x.name == v.name && x.causality == Causality::Input && x.required)
                 })
                 .map(Role::name)
                 .collect();
             match readers.as_slice() {
-                [] => format!("{head}; the contract has it as an output of the {}", role.name()),
+                [] => format!(
+                    "{head}; the contract has it as an output of the {}",
+                    role.name()
+                ),
                 r => format!("{head}; the {} needs it as an output", r.join(" and the ")),
             }
         }
