@@ -50,6 +50,30 @@ fmi_functions! {
 /// large tool-exported models reach a few MB.
 const MAX_MODEL_DESCRIPTION: u64 = 64 << 20;
 
+/// The modelDescription of the FMU at `path`, read from the zip without
+/// unpacking it or loading its binary; errors name the file.
+pub fn read_model_description(path: &Path) -> Result<ModelDescription, String> {
+    use std::io::Read;
+    let err = |m: String| format!("{}: {m}", path.display());
+    let file = std::fs::File::open(path).map_err(|e| err(e.to_string()))?;
+    let mut zip =
+        zip::ZipArchive::new(file).map_err(|e| err(format!("not a valid FMU zip: {e}")))?;
+    let entry = zip
+        .by_name("modelDescription.xml")
+        .map_err(|e| err(format!("no modelDescription.xml: {e}")))?;
+    let mut xml = String::new();
+    entry
+        .take(MAX_MODEL_DESCRIPTION + 1)
+        .read_to_string(&mut xml)
+        .map_err(|e| err(format!("modelDescription.xml: {e}")))?;
+    if xml.len() as u64 > MAX_MODEL_DESCRIPTION {
+        return Err(err(format!(
+            "modelDescription.xml is larger than {MAX_MODEL_DESCRIPTION} bytes"
+        )));
+    }
+    md::parse(&xml).map_err(|e| err(format!("modelDescription.xml {e}")))
+}
+
 /// One unpacked and loaded FMU; any number of instances may be made of it,
 /// from any thread (FMI 2.0 allows several instances per process unless
 /// canBeInstantiatedOnlyOncePerProcess, which the caller is told via `md`).

@@ -291,18 +291,18 @@ struct Batch {
 }
 
 /// Whether every value is finite, in about one instruction per value:
-/// `x - x` is 0 for a finite x and NaN for NaN or an infinity, and NaN
+/// `x * 0` is 0 for a finite x and NaN for NaN or an infinity, and NaN
 /// stays NaN through the sums; four lanes so that the sums vectorise.
 fn all_finite(xs: &[f64]) -> bool {
     let mut acc = [0.0f64; 4];
     let mut chunks = xs.chunks_exact(4);
     for c in &mut chunks {
         for k in 0..4 {
-            acc[k] += c[k] - c[k];
+            acc[k] += c[k] * 0.0;
         }
     }
     for (k, x) in chunks.remainder().iter().enumerate() {
-        acc[k] += x - x;
+        acc[k] += x * 0.0;
     }
     acc[0] + acc[1] + acc[2] + acc[3] == 0.0
 }

@@ -60,6 +60,8 @@ pub struct ModelDescription {
     pub fmi_version: String,
     pub model_name: String,
     pub guid: String,
+    /// generationTool ("" when none), e.g. "PythonFMU 0.7.0".
+    pub generation_tool: String,
     pub model_identifier: String,
     pub can_handle_variable_step: bool,
     pub default_start: Option<f64>,
@@ -133,6 +135,7 @@ pub fn parse(text: &str) -> Result<ModelDescription, String> {
         fmi_version: String::new(),
         model_name: String::new(),
         guid: String::new(),
+        generation_tool: String::new(),
         model_identifier: String::new(),
         can_handle_variable_step: false,
         default_start: None,
@@ -229,6 +232,7 @@ fn element(e: &BytesStart, md: &mut ModelDescription, st: &mut ParseState) -> Re
             md.fmi_version = attr(e, "fmiVersion")?.unwrap_or_default();
             md.model_name = attr(e, "modelName")?.unwrap_or_default();
             md.guid = attr(e, "guid")?.ok_or("fmiModelDescription has no guid")?;
+            md.generation_tool = attr(e, "generationTool")?.unwrap_or_default();
         }
         b"CoSimulation" => {
             md.model_identifier =

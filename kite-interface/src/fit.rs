@@ -70,7 +70,7 @@ pub fn fit(role: Role, fmu: &Candidate, others: &[(Role, &Candidate)]) -> Vec<Pr
     other_unitless(&spec, fmu, &mut unitless);
     if !unitless.is_empty() {
         out.push(warning(format!(
-            "{} Real{} declare no unit, taken as the contract's (FMI 2.0 does not require units): {}",
+            "{} Real{} declare no unit (the contract's in brackets; FMI 2.0 does not require units and the master accepts them): {}",
             unitless.len(),
             if unitless.len() == 1 { "" } else { "s" },
             unitless.join(", ")
@@ -285,11 +285,13 @@ fn outputs_unique(fmu: &Candidate, others: &[(Role, &Candidate)], out: &mut Vec<
     }
 }
 
-/// The FMU's other inputs, outputs and parameters that are Reals without
-/// a unit (the contract's are listed by [`contract_variables`]).
+/// The FMU's other inputs and outputs that are Reals without a unit (the
+/// contract's are listed by [`contract_variables`]). Units matter where a
+/// value crosses to another FMU; a tuning parameter of one model only is
+/// its author's business.
 fn other_unitless(spec: &RoleSpec, fmu: &Candidate, unitless: &mut Vec<String>) {
     for d in &fmu.variables {
-        let interface = matches!(d.causality, "input" | "output" | "parameter");
+        let interface = matches!(d.causality, "input" | "output");
         let in_contract = spec.variables.iter().any(|v| v.name == d.name);
         if interface && !in_contract && d.ty == "Real" && d.unit.is_none_or(str::is_empty) {
             unitless.push(format!("`{}`", d.name));
@@ -459,6 +461,7 @@ mod tests {
         vars.retain(|v| v.0 != "path.a" && v.0 != "kite.roll");
         vars.push(("kite.rol".into(), "input", "Real", Some("rad")));
         vars.push(("gain".into(), "parameter", "Real", None));
+        vars.push(("sonar.range".into(), "output", "Real", None));
         let c = candidate(&vars, 0.02);
         let p = check(&c);
         let want = [
@@ -466,7 +469,7 @@ mod tests {
             "Error: `ctrl.rudder` has unit \"deg\"; the contract says \"rad\"",
             "Error: `path.a` missing: the contract's controller declares it as parameter Real [1] (Lemniscate of Booth parameters)",
             "Error: input `kite.rol` is fed by no other role; did you mean `kite.roll` (an output of the plant)?",
-            "Warning: 2 Reals declare no unit, taken as the contract's (FMI 2.0 does not require units): `ctrl.elevator` [rad], `gain`",
+            "Warning: 2 Reals declare no unit (the contract's in brackets; FMI 2.0 does not require units and the master accepts them): `ctrl.elevator` [rad], `sonar.range`",
             "Warning: default step 0.02 s; the system steps at 0.01 s, the other roles' default, so this FMU is stepped 2.000x as often as its author chose",
         ];
         for w in want {

@@ -7,9 +7,11 @@
 //! - [`run`]: a run of a scenario: the master's results plus the lap
 //!   statistics ([`laps`]), the figures ([`figures`], [`flowplane`] for
 //!   Fig. 3, drawn with [`chart`]) and summary.json;
-//! - [`table2`]: the paper's eight cases against its Table 2 ([`paper`]).
+//! - [`table2`]: the paper's eight cases against its Table 2 ([`paper`]);
+//! - [`check`]: whether an FMU can fill a role (`kitesim check`).
 
 pub mod chart;
+pub mod check;
 pub mod figures;
 pub mod flowplane;
 pub mod laps;

@@ -85,6 +85,21 @@ enum Command {
         #[command(flatten)]
         common: Common,
     },
+    /// Can each FMU fill its role in the standard system? One problem a
+    /// line; exit 0 when every one can (warnings allowed), 2 when not.
+    Check {
+        /// The FMU to check and its role (plant, flow, controller).
+        #[arg(value_name = "ROLE=PATH", required = true)]
+        targets: Vec<String>,
+        /// Directory of the standard FMUs that play the other roles
+        /// (default: as for `run`).
+        #[arg(long)]
+        fmu_dir: Option<PathBuf>,
+        /// The Python 3 whose libpython a pythonfmu FMU is run with
+        /// (default: python3, then python, on PATH).
+        #[arg(long, value_name = "PATH")]
+        python: Option<PathBuf>,
+    },
     /// Write a scenario as an SSP 1.0 file (SystemStructure.ssd plus FMUs).
     Ssp {
         scenario: String,
@@ -275,6 +290,18 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
             } else {
                 ExitCode::from(1)
             })
+        }
+        Command::Check {
+            targets,
+            fmu_dir,
+            python: _,
+        } => {
+            let fmu_dir = fmu_dir.unwrap_or_else(kitesim::fmu_dir);
+            let report = kitesim::check::check(&targets, &fmu_dir)?;
+            for l in &report.lines {
+                say!("{l}");
+            }
+            Ok(ExitCode::from(if report.fits { 0 } else { 2 }))
         }
         Command::Ssp {
             scenario,
