@@ -83,8 +83,10 @@ pub struct Fmu {
     /// Unpacked content; removed when the Fmu is dropped.
     dir: tempfile::TempDir,
     f: Functions,
-    // Dropped last: the function pointers above point into it.
+    // Dropped after the functions: their pointers point into it.
     _lib: libloading::Library,
+    /// The libpython the binary needs ([`crate::python`]), if it does.
+    _python: Option<libloading::Library>,
 }
 
 // SAFETY: the function table is plain code pointers; FMI 2.0 instances are
@@ -95,6 +97,13 @@ unsafe impl Sync for Fmu {}
 impl Fmu {
     /// Unpack and load `path`; every error names the file.
     pub fn load(path: &Path) -> Result<Fmu, String> {
+        Fmu::load_with(path, None)
+    }
+
+    /// [`Fmu::load`], with the Python 3 whose libpython a binary that
+    /// embeds CPython is given (default: `python3`, then `python`, on
+    /// PATH; see [`crate::python`]).
+    pub fn load_with(path: &Path, python: Option<&Path>) -> Result<Fmu, String> {
         let err = |m: String| format!("{}: {m}", path.display());
         let file = std::fs::File::open(path).map_err(|e| err(e.to_string()))?;
         let mut zip =
@@ -124,6 +133,7 @@ impl Fmu {
                 so.strip_prefix(dir.path()).unwrap_or(&so).display()
             )));
         }
+        let python = needs_libpython(&so, python).map_err(err)?;
         // SAFETY: loading an FMU binary runs its initialisers; that is what
         // every FMI master does.
         let lib = unsafe { libloading::Library::new(&so) }
@@ -135,6 +145,7 @@ impl Fmu {
             dir,
             f,
             _lib: lib,
+            _python: python,
         })
     }
 
@@ -184,7 +195,30 @@ impl Fmu {
     }
 }
 
-fn platform_dir() -> &'static str {
+/// The libpython the binary `so` needs, loaded, if it needs one.
+#[cfg(unix)]
+fn needs_libpython(
+    so: &Path,
+    python: Option<&Path>,
+) -> Result<Option<libloading::Library>, String> {
+    if !crate::python::needs_python(so)? {
+        return Ok(None);
+    }
+    crate::python::load_libpython(python)
+        .map(Some)
+        .map_err(|e| format!("the binary embeds Python (pythonfmu): {e}"))
+}
+
+#[cfg(not(unix))]
+fn needs_libpython(
+    _so: &Path,
+    _python: Option<&Path>,
+) -> Result<Option<libloading::Library>, String> {
+    Ok(None)
+}
+
+/// The folder of `binaries/` for this platform (FMI 2.0 section 2.1).
+pub fn platform_dir() -> &'static str {
     match (std::env::consts::OS, std::env::consts::ARCH) {
         ("linux", "x86") => "linux32",
         ("linux", _) => "linux64",

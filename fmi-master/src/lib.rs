@@ -5,6 +5,7 @@
 //!
 //! - [`fmu`]: unpack, read the modelDescription ([`md`]), load the binary,
 //!   call the C ABI (the variadic logger is a small C shim, `c/logger.c`);
+//!   [`python`]: the libpython that a pythonfmu FMU's binary expects;
 //! - [`local`]: models of the fmi-export layer run in this process through
 //!   the same C-ABI code path; both behind the [`unit`] traits;
 //! - [`system`]: wiring by name and the interface checks;
@@ -20,6 +21,8 @@ pub mod fmu;
 pub mod local;
 pub mod master;
 pub mod md;
+#[cfg(unix)]
+pub mod python;
 pub mod record;
 pub mod run;
 pub mod scenario;

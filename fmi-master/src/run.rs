@@ -21,9 +21,20 @@ use std::sync::{Arc, Mutex};
 #[derive(Default)]
 pub struct FmuCache {
     loaded: Mutex<HashMap<PathBuf, Arc<Fmu>>>,
+    /// The Python 3 for FMUs that embed one ([`Fmu::load_with`]).
+    python: Option<PathBuf>,
 }
 
 impl FmuCache {
+    /// A cache whose FMUs that embed Python use `python` (`None`: the one
+    /// on PATH).
+    pub fn with_python(python: Option<PathBuf>) -> FmuCache {
+        FmuCache {
+            python,
+            ..FmuCache::default()
+        }
+    }
+
     pub fn get(&self, path: &Path) -> Result<Arc<Fmu>, String> {
         let key = path
             .canonicalize()
@@ -31,7 +42,7 @@ impl FmuCache {
         if let Some(f) = self.loaded.lock().unwrap().get(&key) {
             return Ok(f.clone());
         }
-        let f = Arc::new(Fmu::load(path)?);
+        let f = Arc::new(Fmu::load_with(path, self.python.as_deref())?);
         self.loaded.lock().unwrap().insert(key, f.clone());
         Ok(f)
     }

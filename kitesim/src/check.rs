@@ -13,7 +13,7 @@
 use crate::scenario::STANDARD_ROLES;
 use fmi_master::md::ModelDescription;
 use kite_interface::contract::Declared;
-use kite_interface::fit::{self, Candidate, Severity};
+use kite_interface::fit::{self, Candidate, Problem, Severity};
 use kite_interface::Role;
 use std::path::{Path, PathBuf};
 
@@ -93,7 +93,9 @@ fn candidate(md: &ModelDescription) -> Candidate<'_> {
 /// Check every `ROLE=PATH` of `args` against the others (those given,
 /// else the standard FMUs of `fmu_dir`). Unreadable files and bad
 /// arguments are errors; shortfalls are lines of the report.
-pub fn check(args: &[String], fmu_dir: &Path) -> Result<Report, String> {
+/// An FMU whose binary embeds Python (pythonfmu's) is also checked for
+/// the Python that would run it (`python`, else the one on PATH).
+pub fn check(args: &[String], fmu_dir: &Path, python: Option<&Path>) -> Result<Report, String> {
     let mut given: Vec<Member> = Vec::new();
     for a in args {
         let (role, path) = target(a)?;
@@ -121,7 +123,10 @@ pub fn check(args: &[String], fmu_dir: &Path) -> Result<Report, String> {
             .filter(|(r, _)| *r != m.role)
             .map(|(r, c)| (*r, c))
             .collect();
-        let problems = fit::fit(m.role, &cands[i].1, &others);
+        let mut problems = fit::fit(m.role, &cands[i].1, &others);
+        if let Some(e) = python_problem(m, python)? {
+            problems.insert(0, e);
+        }
         let head = format!("{} {}", m.role.name(), m.path.display());
         for p in &problems {
             let word = match p.severity {
@@ -145,3 +150,40 @@ pub fn check(args: &[String], fmu_dir: &Path) -> Result<Report, String> {
     }
     Ok(Report { lines, fits })
 }
+
+/// The binary of `m` for this platform, if it embeds Python, against the
+/// Python that would run it.
+fn python_problem(m: &Member, python: Option<&Path>) -> Result<Option<Problem>, String> {
+    use std::io::Read;
+    let name = format!(
+        "binaries/{}/{}{}",
+        fmi_master::fmu::platform_dir(),
+        m.md.model_identifier,
+        std::env::consts::DLL_SUFFIX
+    );
+    let err = |e: String| format!("{} {}: {e}", m.role.name(), m.path.display());
+    let file = std::fs::File::open(&m.path).map_err(|e| err(e.to_string()))?;
+    let mut zip =
+        zip::ZipArchive::new(file).map_err(|e| err(format!("not a valid FMU zip: {e}")))?;
+    let Ok(entry) = zip.by_name(&name) else {
+        return Ok(Some(Problem {
+            severity: Severity::Error,
+            text: format!("no binary for this platform: {name} missing"),
+        }));
+    };
+    let mut data = Vec::new();
+    entry
+        .take(MAX_BINARY)
+        .read_to_end(&mut data)
+        .map_err(|e| err(format!("{name}: {e}")))?;
+    if !fmi_master::python::needs_python_bytes(&data) {
+        return Ok(None);
+    }
+    Ok(fmi_master::python::probe(python).err().map(|e| Problem {
+        severity: Severity::Error,
+        text: format!("the binary embeds Python (pythonfmu): {e}"),
+    }))
+}
+
+/// The largest binary read for its symbols (this project's are 2-10 MB).
+const MAX_BINARY: u64 = 1 << 30;

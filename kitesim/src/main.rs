@@ -49,6 +49,9 @@ struct Common {
     /// Directory of the scenario files (default: $KITESIM_SCENARIOS, else the workspace's scenarios/).
     #[arg(long)]
     scenarios: Option<PathBuf>,
+    /// The Python 3 whose libpython a pythonfmu FMU is run with (default: python3, then python, on PATH).
+    #[arg(long, value_name = "PATH")]
+    python: Option<PathBuf>,
 }
 
 #[derive(Subcommand)]
@@ -275,6 +278,7 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
                 sets: &common.sets,
                 limits: limits(&common),
                 cancel: signal.clone(),
+                python: common.python.clone(),
             };
             let n = threads.unwrap_or_else(|| {
                 std::thread::available_parallelism()
@@ -294,10 +298,10 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
         Command::Check {
             targets,
             fmu_dir,
-            python: _,
+            python,
         } => {
             let fmu_dir = fmu_dir.unwrap_or_else(kitesim::fmu_dir);
-            let report = kitesim::check::check(&targets, &fmu_dir)?;
+            let report = kitesim::check::check(&targets, &fmu_dir, python.as_deref())?;
             for l in &report.lines {
                 say!("{l}");
             }
@@ -313,7 +317,7 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
             if let Some(d) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
                 std::fs::create_dir_all(d).map_err(|e| format!("{}: {e}", d.display()))?;
             }
-            let cache = FmuCache::default();
+            let cache = FmuCache::with_python(common.python.clone());
             let p = run::prepare(s, &cache, common.stop, common.step)?;
             ssp::write(&p, &out, TOOL)?;
             say!("wrote {}", out.display());
@@ -331,7 +335,7 @@ fn run_scenario(
     common: &Common,
     signal: &Arc<AtomicUsize>,
 ) -> Result<ExitCode, String> {
-    let cache = FmuCache::default();
+    let cache = FmuCache::with_python(common.python.clone());
     let p = run::prepare(s, &cache, common.stop, common.step)?;
     for w in &p.schedule.warnings {
         eprintln!("kitesim: warning: {w}");

@@ -77,6 +77,8 @@ pub struct Request<'a> {
     pub limits: run::Limits,
     /// Ends the runs once nonzero (the signal handler's).
     pub cancel: Arc<AtomicUsize>,
+    /// The Python 3 for FMUs that embed one (`None`: the one on PATH).
+    pub python: Option<PathBuf>,
 }
 
 fn load(req: &Request, model: Model, name: &str) -> Result<Scenario, String> {
@@ -129,7 +131,7 @@ fn run_case(
 /// Run the cases of both models on `threads` worker threads; rows in
 /// Table 2's order, the paper's model first.
 pub fn run_all(req: &Request, threads: usize) -> Vec<Row> {
-    let cache = FmuCache::default();
+    let cache = FmuCache::with_python(req.python.clone());
     let cases = table2();
     let n = cases.len();
     let results: Mutex<Vec<Option<Row>>> =
