@@ -528,28 +528,42 @@ impl<S: Source> Runner<'_, '_, S> {
         timed: Option<bool>,
     ) -> Result<(), Fail> {
         for i in range {
-            self.finite(i)?;
+            if !self.finite_set(i) {
+                return Err(self.not_finite(i));
+            }
             self.batch(i, timed)
                 .map_err(|e| (self.batches[i].member, e))?;
         }
         Ok(())
     }
 
-    /// Before Reals are set into an FMU: each is finite, else the failure
-    /// is the FMU that output it (a NaN command is the controller's fault,
-    /// not that of the plant that would refuse it), naming the variable.
-    fn finite(&self, i: usize) -> Result<(), Fail> {
+    /// Before Reals are set into an FMU: whether each is finite (else the
+    /// failure is the FMU that output it, [`Runner::not_finite`]). A batch
+    /// of several runs is gathered into `buf_real` here, where
+    /// [`Runner::batch`] sets it from, so that the check is one pass over
+    /// contiguous values.
+    fn finite_set(&mut self, i: usize) -> bool {
         let b = &self.batches[i];
         if !b.set || b.ty != VarType::Real {
-            return Ok(());
+            return true;
         }
         let real = &self.store.real;
-        if b.runs
-            .iter()
-            .all(|&(first, len)| all_finite(&real[first..first + len]))
-        {
-            return Ok(());
+        if let [(first, len)] = b.runs[..] {
+            return all_finite(&real[first..first + len]);
         }
+        self.buf_real.clear();
+        for &(first, len) in &b.runs {
+            self.buf_real.extend_from_slice(&real[first..first + len]);
+        }
+        all_finite(&self.buf_real)
+    }
+
+    /// The failure of a batch that holds a NaN or infinity: the FMU that
+    /// output it (a NaN command is the controller's fault, not that of the
+    /// plant that would refuse it), naming the variable.
+    fn not_finite(&self, i: usize) -> Fail {
+        let b = &self.batches[i];
+        let real = &self.store.real;
         let (k, &slot) = b
             .slots
             .iter()
@@ -574,7 +588,7 @@ impl<S: Source> Runner<'_, '_, S> {
             &self.members[b.member].role,
         );
         let name = &self.members[from.member].fmu.md().variables[from.var].name;
-        Err((
+        (
             from.member,
             CallError {
                 status: fmi2_types::Status::Error.raw(),
@@ -583,7 +597,7 @@ impl<S: Source> Runner<'_, '_, S> {
                     real[slot]
                 ),
             },
-        ))
+        )
     }
 
     /// One get or set batch. The clock brackets the FMU call alone (two
@@ -635,11 +649,7 @@ impl<S: Source> Runner<'_, '_, S> {
                 }
             }
             (VarType::Real, true) => {
-                self.buf_real.clear();
-                for &(first, len) in &b.runs {
-                    self.buf_real
-                        .extend_from_slice(&st.real[first..first + len]);
-                }
+                // Gathered from the store by `finite_set`.
                 let buf = &self.buf_real;
                 timed(&mut || inst.set_real(&b.vrs, buf))?;
             }
