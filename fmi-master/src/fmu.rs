@@ -133,7 +133,8 @@ impl Fmu {
                 so.strip_prefix(dir.path()).unwrap_or(&so).display()
             )));
         }
-        let python = needs_libpython(&so, python).map_err(err)?;
+        let bundled = dir.path().join(BUNDLED_PYTHONFMU).is_file();
+        let python = needs_libpython(&so, python, bundled).map_err(err)?;
         // SAFETY: loading an FMU binary runs its initialisers; that is what
         // every FMI master does.
         let lib = unsafe { libloading::Library::new(&so) }
@@ -195,16 +196,21 @@ impl Fmu {
     }
 }
 
-/// The libpython the binary `so` needs, loaded, if it needs one.
+/// Where `pythonfmu build` puts its own copy of the pythonfmu package.
+pub const BUNDLED_PYTHONFMU: &str = "resources/pythonfmu/__init__.py";
+
+/// The libpython the binary `so` needs, loaded, if it needs one
+/// (`bundled`: the FMU brings its pythonfmu package).
 #[cfg(unix)]
 fn needs_libpython(
     so: &Path,
     python: Option<&Path>,
+    bundled: bool,
 ) -> Result<Option<libloading::Library>, String> {
     if !crate::python::needs_python(so)? {
         return Ok(None);
     }
-    crate::python::load_libpython(python)
+    crate::python::load_libpython(python, bundled)
         .map(Some)
         .map_err(|e| format!("the binary embeds Python (pythonfmu): {e}"))
 }
@@ -213,6 +219,7 @@ fn needs_libpython(
 fn needs_libpython(
     _so: &Path,
     _python: Option<&Path>,
+    _bundled: bool,
 ) -> Result<Option<libloading::Library>, String> {
     Ok(None)
 }

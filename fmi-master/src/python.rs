@@ -11,9 +11,13 @@
 //! through the prefix compiled into libpython, and a virtual environment's
 //! packages not at all. So PYTHONHOME (the Python's base prefix) is set
 //! when its standard library is not where libpython would look, and
-//! PYTHONPATH (the environment's site-packages) when the Python is a
-//! virtual environment; each only if unset, and once a process (the
-//! values stay set, so a later FMU finds them set). These are the only
+//! PYTHONPATH (the environment's site-packages, for the packages the
+//! model imports, e.g. numpy) when the Python is a virtual environment;
+//! each only if unset, and once a process (the values stay set, so a later
+//! FMU finds them set). The `pythonfmu` package itself need not be in that
+//! Python: `pythonfmu build` copies it into the FMU's `resources/`, which
+//! the binary puts on `sys.path`; only an FMU without that copy needs a
+//! Python that has it. These are the only
 //! changes to the process besides the library itself, which is never
 //! unloaded (RTLD_NODELETE: the interpreter's threads and exit handlers
 //! outlive any one FMU).
@@ -160,11 +164,12 @@ pub fn needs_python_bytes(data: &[u8]) -> bool {
     })
 }
 
-/// Whether [`load_libpython`] would find what it needs (a Python 3 that
-/// imports pythonfmu, with a shared libpython), without loading anything;
-/// `Ok` holds which Python and library.
-pub fn probe(python: Option<&Path>) -> Result<String, String> {
-    let (exe, f, lib) = resolve(python)?;
+/// Whether [`load_libpython`] would find what it needs (a Python 3 with
+/// a shared libpython, that imports pythonfmu unless the FMU brings its
+/// own: `bundled`), without loading anything; `Ok` holds which Python and
+/// library.
+pub fn probe(python: Option<&Path>, bundled: bool) -> Result<String, String> {
+    let (exe, f, lib) = resolve(python, bundled)?;
     Ok(format!(
         "{} (Python {}), {}",
         exe.display(),
@@ -174,16 +179,16 @@ pub fn probe(python: Option<&Path>) -> Result<String, String> {
 }
 
 /// The Python, what it says of itself, and its shared libpython.
-fn resolve(python: Option<&Path>) -> Result<(PathBuf, Facts, PathBuf), String> {
+fn resolve(python: Option<&Path>, bundled: bool) -> Result<(PathBuf, Facts, PathBuf), String> {
     let exe = find_python(python)?;
     let f = ask(&exe)?;
     let who = format!("{} (Python {})", exe.display(), f.version);
     if !f.version.starts_with('3') {
         return Err(format!("{who}: not a Python 3"));
     }
-    if f.pythonfmu.is_none() {
+    if f.pythonfmu.is_none() && !bundled {
         return Err(format!(
-            "{who} has no pythonfmu package, which the FMU's binary imports (`{} -m pip install pythonfmu`, or give --python PATH of a Python that has it)",
+            "{who} has no pythonfmu package, and the FMU brings none (no resources/pythonfmu/): `{} -m pip install pythonfmu`, or give --python PATH of a Python that has it",
             exe.display()
         ));
     }
@@ -199,10 +204,10 @@ fn resolve(python: Option<&Path>) -> Result<(PathBuf, Facts, PathBuf), String> {
 }
 
 /// Load the shared libpython of `python` (or of the Python on PATH) with
-/// RTLD_GLOBAL, after checking that it can import pythonfmu; errors name
-/// what is missing.
-pub fn load_libpython(python: Option<&Path>) -> Result<libloading::Library, String> {
-    let (exe, f, lib) = resolve(python)?;
+/// RTLD_GLOBAL, after checking that it can import pythonfmu unless the FMU
+/// brings its own (`bundled`); errors name what is missing.
+pub fn load_libpython(python: Option<&Path>, bundled: bool) -> Result<libloading::Library, String> {
+    let (exe, f, lib) = resolve(python, bundled)?;
     let who = format!("{} (Python {})", exe.display(), f.version);
     if !same_dir(&f.stdlib_default, &f.stdlib) {
         set_if_unset("PYTHONHOME", f.base_prefix.as_ref());

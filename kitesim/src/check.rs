@@ -179,10 +179,15 @@ fn python_problem(m: &Member, python: Option<&Path>) -> Result<Option<Problem>, 
     if !fmi_master::python::needs_python_bytes(&data) {
         return Ok(None);
     }
-    Ok(fmi_master::python::probe(python).err().map(|e| Problem {
-        severity: Severity::Error,
-        text: format!("the binary embeds Python (pythonfmu): {e}"),
-    }))
+    let bundled = zip
+        .file_names()
+        .any(|n| n == fmi_master::fmu::BUNDLED_PYTHONFMU);
+    Ok(fmi_master::python::probe(python, bundled)
+        .err()
+        .map(|e| Problem {
+            severity: Severity::Error,
+            text: format!("the binary embeds Python (pythonfmu): {e}"),
+        }))
 }
 
 /// The largest binary read for its symbols (this project's are 2-10 MB).

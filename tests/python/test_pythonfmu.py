@@ -15,6 +15,7 @@ import os
 import pathlib
 import subprocess
 import sys
+import zipfile
 
 import pytest
 
@@ -96,11 +97,20 @@ def test_without_a_usable_python_the_error_is_clear(controller, tmp_path):
     one_line_error(run(controller, tmp_path / "b", env={"PATH": str(empty)}),
                    "the binary embeds Python (pythonfmu): no python3 or python on PATH "
                    "(install a Python 3 with pythonfmu, or give --python PATH)")
-    # A Python without pythonfmu: a fresh virtual environment.
+    # A Python without pythonfmu (a fresh virtual environment) is enough:
+    # `pythonfmu build` copies the package into the FMU's resources/ ...
     bare = tmp_path / "bare"
     subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(bare)], check=True)
-    one_line_error(run(controller, tmp_path / "c", "--python", bare / "bin" / "python"),
-                   "has no pythonfmu package, which the FMU's binary imports")
+    r = run(controller, tmp_path / "c", "--python", bare / "bin" / "python")
+    assert r.returncode == 0, r.stdout + r.stderr
+    # ... and without that copy it is not.
+    stripped = tmp_path / "Stripped.fmu"
+    with zipfile.ZipFile(controller) as zin, zipfile.ZipFile(stripped, "w") as zout:
+        for item in zin.infolist():
+            if not item.filename.startswith("resources/pythonfmu/"):
+                zout.writestr(item, zin.read(item.filename))
+    one_line_error(run(stripped, tmp_path / "d", "--python", bare / "bin" / "python"),
+                   "has no pythonfmu package, and the FMU brings none (no resources/pythonfmu/)")
 
 
 def test_check_sees_the_python_and_the_delay_risk(controller):
