@@ -5,7 +5,7 @@ to have libpython loaded; kitesim (fmi-master/src/python.rs) finds the
 Python given with --python (else python3 / python on PATH), loads its
 shared libpython with RTLD_GLOBAL and points the embedded interpreter at
 that Python's packages. The FMU is built here, at test time, from
-pythonfmu/PyController.py with the pinned pythonfmu of this virtual
+pythonfmu_models/PyController.py with the pinned pythonfmu of this virtual
 environment.
 """
 import csv
@@ -38,7 +38,7 @@ def kitesim(*args, env=None):
 def controller(tmp_path_factory) -> pathlib.Path:
     dest = tmp_path_factory.mktemp("pythonfmu")
     subprocess.run([sys.executable, "-m", "pythonfmu", "build",
-                    "-f", str(HERE / "pythonfmu" / "PyController.py"), "-d", str(dest)],
+                    "-f", str(HERE / "pythonfmu_models" / "PyController.py"), "-d", str(dest)],
                    check=True, capture_output=True)
     fmu = dest / "PyController.fmu"
     assert fmu.exists()
