@@ -9,9 +9,11 @@
 //!   Fig. 3, drawn with [`chart`]) and summary.json;
 //! - [`metrics`]: what a run is measured by, from the plant's outputs alone;
 //! - [`table2`]: the paper's eight cases against its Table 2 ([`paper`]);
-//! - [`compare`]: controllers side by side in scenarios.
+//! - [`compare`]: controllers side by side in scenarios;
+//! - [`check`]: whether an FMU can fill a role (`kitesim check`).
 
 pub mod chart;
+pub mod check;
 pub mod compare;
 pub mod figures;
 pub mod flowplane;

@@ -49,6 +49,9 @@ struct Common {
     /// Directory of the scenario files (default: $KITESIM_SCENARIOS, else the workspace's scenarios/).
     #[arg(long)]
     scenarios: Option<PathBuf>,
+    /// The Python 3 whose libpython a pythonfmu FMU is run with (default: python3, then python, on PATH).
+    #[arg(long, value_name = "PATH")]
+    python: Option<PathBuf>,
 }
 
 #[derive(Subcommand)]
@@ -105,6 +108,21 @@ enum Command {
         threads: Option<usize>,
         #[command(flatten)]
         common: Common,
+    },
+    /// Can each FMU fill its role in the standard system? One problem a
+    /// line; exit 0 when every one can (warnings allowed), 2 when not.
+    Check {
+        /// The FMU to check and its role (plant, flow, controller).
+        #[arg(value_name = "ROLE=PATH", required = true)]
+        targets: Vec<String>,
+        /// Directory of the standard FMUs that play the other roles
+        /// (default: as for `run`).
+        #[arg(long)]
+        fmu_dir: Option<PathBuf>,
+        /// The Python 3 whose libpython a pythonfmu FMU is run with
+        /// (default: python3, then python, on PATH).
+        #[arg(long, value_name = "PATH")]
+        python: Option<PathBuf>,
     },
     /// Write a scenario as an SSP 1.0 file (SystemStructure.ssd plus FMUs).
     Ssp {
@@ -281,6 +299,7 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
                 sets: &common.sets,
                 limits: limits(&common),
                 cancel: signal.clone(),
+                python: common.python.clone(),
             };
             let rows = table2::run_all(&req, threads.unwrap_or_else(cores));
             let md = table2::write(&out, &rows)?;
@@ -308,6 +327,18 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
             &common,
             signal,
         ),
+        Command::Check {
+            targets,
+            fmu_dir,
+            python,
+        } => {
+            let fmu_dir = fmu_dir.unwrap_or_else(kitesim::fmu_dir);
+            let report = kitesim::check::check(&targets, &fmu_dir, python.as_deref())?;
+            for l in &report.lines {
+                say!("{l}");
+            }
+            Ok(ExitCode::from(if report.fits { 0 } else { 2 }))
+        }
         Command::Ssp {
             scenario,
             out,
@@ -318,7 +349,7 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
             if let Some(d) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
                 std::fs::create_dir_all(d).map_err(|e| format!("{}: {e}", d.display()))?;
             }
-            let cache = FmuCache::default();
+            let cache = FmuCache::with_python(common.python.clone());
             let p = run::prepare(s, &cache, common.stop, common.step)?;
             ssp::write(&p, &out, TOOL)?;
             say!("wrote {}", out.display());
@@ -397,8 +428,11 @@ fn run_scenario(
     common: &Common,
     signal: &Arc<AtomicUsize>,
 ) -> Result<ExitCode, String> {
-    let cache = FmuCache::default();
+    let cache = FmuCache::with_python(common.python.clone());
     let p = run::prepare(s, &cache, common.stop, common.step)?;
+    for w in &p.schedule.warnings {
+        eprintln!("kitesim: warning: {w}");
+    }
     let opts = Options {
         plots,
         progress: true,
