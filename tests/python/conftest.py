@@ -1,15 +1,22 @@
 """Shared fixtures: the packaged FMUs of `cargo xtask fmu`.
 
 KITE_FMU_DIR (set by `cargo xtask test`) points at target/fmu; a missing
-FMU is a test failure, never a skip.
+FMU is a test failure, never a skip. The Python package `oceankite` is
+imported from python/ of the checkout (also by the processes the tests
+start, such as Dask's workers: PYTHONPATH).
 """
 import os
 import pathlib
+import sys
 
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU_DIR = pathlib.Path(os.environ.get("KITE_FMU_DIR", ROOT / "target" / "fmu"))
+PYTHON = ROOT / "python"
+sys.path.insert(0, str(PYTHON))
+os.environ["PYTHONPATH"] = os.pathsep.join(
+    [str(PYTHON)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p])
 
 
 def fmu_path(model_identifier: str) -> str:

@@ -1,6 +1,6 @@
 """kitesim against other masters on the same FMUs.
 
-- fmpy FMU2Slave loop with kitesim's stepping (fmpy_loop.py): bit for bit;
+- oceankite.System, fmpy's FMU2Slave with kitesim's stepping: bit for bit;
 - fmpy simulate_ssp on kitesim's SSP export: a different stepping (Jacobi
   with a one-step delay on every connection and zero inputs in the first
   step), so agreement within the coupling error;
@@ -23,7 +23,7 @@ import numpy as np
 import pytest
 
 from conftest import FMU_DIR, fmu_path
-from fmpy_loop import System
+from oceankite import System
 
 KITESIM = pathlib.Path(os.environ.get("KITESIM_BIN", FMU_DIR.parent / "release" / "kitesim"))
 
@@ -82,17 +82,26 @@ def pair(tmp_path_factory):
     return d, scenario, out
 
 
-def test_pair_bit_for_bit_with_the_fmpy_loop(pair):
-    d, _, out = pair
+def same_rows(h, rows, res):
+    """Every column of results.csv equal to the System's, value for value."""
+    assert h == res.columns
+    assert len(rows) == len(res)
+    for j, name in enumerate(h):
+        theirs = list(res[name])
+        try:
+            ours = [float(r[j]) for r in rows]
+        except ValueError:
+            ours = [r[j] for r in rows]
+        assert ours == theirs, f"{name} differs from oceankite.System"
+
+
+def test_pair_bit_for_bit_with_oceankite_system(pair):
+    d, scenario, out = pair
     h, rows = read_csv(out / "results.csv")
-    sysm = System([("a", str(d / "A.fmu")), ("b", str(d / "B.fmu"))], {"b": {"x0": -0.5}})
-    times, rec, _ = sysm.run(5.0, 0.001, ["x_A", "x_B", "a_A"])
-    assert len(rows) == len(times) == 5001
-    for name in ("x_A", "x_B", "a_A"):
-        col = h.index(name)
-        ours = [float(r[col]) for r in rows]
-        assert ours == rec[name], f"{name} differs"
-    assert [float(r[0]) for r in rows] == times
+    res = System(scenario).run()
+    assert len(rows) == 5001
+    assert {"x_A", "x_B", "a_A"} <= set(h)
+    same_rows(h, rows, res)
 
 
 def test_pair_simulate_ssp_agrees_within_the_coupling_error(pair):
@@ -140,24 +149,12 @@ def sampled_power(h, rows):
     return np.array([float(r[col]) for r in rows])
 
 
-def test_defaults_bit_for_bit_with_the_fmpy_loop(defaults):
+def test_defaults_bit_for_bit_with_oceankite_system(defaults):
     out, summary, h, rows, every = defaults
-    fmus = [(role, f["path"]) for role, f in summary["fmus"].items()]
-    # Every numeric output: kitesim reads the outputs no connection needs
-    # only at its results rows, after the feedthrough pass; the fmpy loop
-    # reads all of them at every point.
-    def numeric(name):
-        try:
-            float(rows[0][h.index(name)])
-            return True
-        except ValueError:
-            return False
-    names = [n for n in h[1:] if numeric(n)]
-    assert {"power", "kite.x", "tether.tension"} <= set(names)
-    times, rec, _ = System(fmus, summary["parameters"]).run(STOP, summary["step"], names)
-    for name in names:
-        ours = [float(r[h.index(name)]) for r in rows]
-        assert ours == [float(v) for v in rec[name][::every]], f"{name} differs from the fmpy loop"
+    assert {"power", "kite.x", "tether.tension"} <= set(h)
+    res = System("defaults", stop=STOP).run()
+    assert res.status == "completed"
+    same_rows(h, rows, res)
 
 
 def test_defaults_simulate_ssp_mean_power_within_half_a_percent(defaults):

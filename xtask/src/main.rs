@@ -9,13 +9,17 @@
 //!   declarations (a test fails while they differ);
 //! - `test`: everything: fmt and clippy checks, package, Rust tests,
 //!   Python tests in `.venv`;
-//! - `run`:  the main job: package, then run the standard scenario.
+//! - `run`:  the main job: package, then run the standard scenario;
+//! - `wheel`: package, build the shipped `kitesim`, and write the
+//!   pip-installable `target/wheels/oceankite-<version>-<tags>.whl`
+//!   (`wheel.rs`).
 //!
 //! What ships, the FMUs' libraries and the `kitesim` that `run` and the
 //! Python tests use, is built for glibc 2.17 (`zig.rs`); the Rust tests
 //! are host builds.
 
 mod discover;
+mod wheel;
 mod zig;
 
 use discover::{FmuCrate, Workspace};
@@ -89,8 +93,14 @@ fn write_md(ws: &Workspace, zig: &Zig, only: &[String]) -> Result<(), String> {
     Ok(())
 }
 
-fn package(ws: &Workspace, zig: &Zig, only: &[String]) -> Result<(), String> {
+/// The crate of the layer's test model, which the wheel does not ship.
+const TEST_MODEL_CRATE: &str = "fmu-testmodel";
+
+/// Package the FMU crates (those named in `only`, or all) into
+/// `target/fmu`; returns each crate's name and .fmu.
+fn package(ws: &Workspace, zig: &Zig, only: &[String]) -> Result<Vec<(String, PathBuf)>, String> {
     let built = build_all(ws, zig, only)?;
+    let mut written = Vec::new();
     let out_dir = ws.target.join("fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
     for (c, info) in built {
@@ -111,8 +121,9 @@ fn package(ws: &Workspace, zig: &Zig, only: &[String]) -> Result<(), String> {
         write_fmu(&ws.root, &fmu, &info, &ws.library(&c))
             .map_err(|e| format!("{}: {e}", c.name))?;
         println!("packaged {}", fmu.display());
+        written.push((c.name.clone(), fmu));
     }
-    Ok(())
+    Ok(written)
 }
 
 fn write_fmu(root: &Path, fmu: &Path, info: &PackageInfo, so: &Path) -> Result<(), String> {
@@ -218,8 +229,9 @@ fn test(ws: &Workspace, zig: &Zig) -> Result<(), String> {
         "warnings",
     ]);
     run(clippy)?;
-    package(ws, zig, &[])?;
+    let fmus = package(ws, zig, &[])?;
     let kitesim = kitesim(ws, zig)?;
+    let wheel = write_wheel(ws, &fmus, &kitesim)?;
     let mut rust = cargo(&ws.root);
     rust.args(["test", "--workspace", "--release"]);
     run(rust)?;
@@ -237,6 +249,7 @@ fn test(ws: &Workspace, zig: &Zig) -> Result<(), String> {
         .env("TMPDIR", &tmp)
         .env("KITE_FMU_DIR", ws.target.join("fmu"))
         .env("KITESIM_BIN", kitesim)
+        .env("OCEANKITE_WHEEL", wheel)
         .args(["-m", "pytest", "-q", "tests/python"])
         // pytest's own temporary folders under target/, emptied at each
         // run, so that the tests leave nothing in the system's /tmp.
@@ -244,6 +257,34 @@ fn test(ws: &Workspace, zig: &Zig) -> Result<(), String> {
     let result = run(pytest);
     let _ = std::fs::remove_dir_all(&tmp);
     result
+}
+
+/// The wheel of the packaged FMUs (but the test model) and `kitesim`,
+/// into `target/wheels`.
+fn write_wheel(
+    ws: &Workspace,
+    fmus: &[(String, PathBuf)],
+    kitesim: &Path,
+) -> Result<PathBuf, String> {
+    let inputs = wheel::Inputs {
+        root: &ws.root,
+        version: env!("CARGO_PKG_VERSION"),
+        kitesim,
+        fmus: fmus
+            .iter()
+            .filter(|(c, _)| c != TEST_MODEL_CRATE)
+            .map(|(_, f)| f.clone())
+            .collect(),
+    };
+    let path = wheel::write(&inputs, &ws.target.join("wheels"))?;
+    println!("wrote {}", path.display());
+    Ok(path)
+}
+
+fn wheel_task(ws: &Workspace, zig: &Zig) -> Result<(), String> {
+    let fmus = package(ws, zig, &[])?;
+    let kitesim = kitesim(ws, zig)?;
+    write_wheel(ws, &fmus, &kitesim).map(|_| ())
 }
 
 fn run_main(ws: &Workspace, zig: &Zig) -> Result<(), String> {
@@ -268,11 +309,14 @@ fn main() -> ExitCode {
     let result = Workspace::at(&root()).and_then(|ws| {
         let zig = || Zig::install(&ws.root, &ws.target);
         match task.as_str() {
-            "fmu" => package(&ws, &zig()?, &crates),
+            "fmu" => package(&ws, &zig()?, &crates).map(|_| ()),
             "md" => write_md(&ws, &zig()?, &crates),
             "test" => test(&ws, &zig()?),
             "run" => run_main(&ws, &zig()?),
-            _ => Err(format!("unknown task `{task}`; tasks: fmu, md, test, run")),
+            "wheel" => wheel_task(&ws, &zig()?),
+            _ => Err(format!(
+                "unknown task `{task}`; tasks: fmu, md, test, run, wheel"
+            )),
         }
     });
     match result {

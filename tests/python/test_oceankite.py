@@ -1,0 +1,85 @@
+"""oceankite.System and the package's paths, against `kitesim run`.
+
+System reads a scenario file as kitesim does and steps the FMUs in fmpy
+as kitesim does: every column of results.csv, value for value, for a
+scenario with the paper's layer and turbulence, with a replaced FMU and
+with set parameters; and the errors kitesim gives before a run.
+"""
+import shutil
+
+import pytest
+
+import oceankite
+from conftest import FMU_DIR, ROOT
+from oceankite.system import ScenarioError
+from test_kitesim import KITESIM, kitesim, read_csv, same_rows
+
+
+def test_fmu_path_is_the_fmu_kitesim_runs():
+    for m in ("KitePlant", "OceanFlow", "KiteController"):
+        assert oceankite.fmu_path(m) == str(FMU_DIR / f"{m}.fmu")
+    with pytest.raises(FileNotFoundError, match="KitePlant"):
+        oceankite.fmu_path("NoSuchModel")
+
+
+def test_kitesim_path_and_scenarios_of_a_checkout():
+    # Not from a wheel: $KITESIM_BIN, and the checkout's scenarios.
+    assert oceankite.kitesim_path() == str(KITESIM)
+    assert oceankite.scenario_path("msr-125") == ROOT / "scenarios" / "msr-125.toml"
+    with pytest.raises(FileNotFoundError, match="kitesim list"):
+        oceankite.scenario_path("no-such-scenario")
+
+
+def test_msr_125_with_the_papers_layer_bit_for_bit(tmp_path):
+    """msr-125: CNAPS flow, turbulence, the [paper.*] tables, 40 s."""
+    out = tmp_path / "out"
+    kitesim("run", "msr-125", "--stop", 40, "--out", out, "--no-plots")
+    h, rows = read_csv(out / "results.csv")
+    system = System("msr-125", stop=40)
+    plant = next(m for m in system.members if m.role == "plant")
+    assert ("tether.links", 1) in [(v.name, x) for v, _, x in plant.parameters]
+    res = system.run()
+    assert res.status == "completed" and res.end_time == 40.0
+    same_rows(h, rows, res)
+
+
+def test_a_replaced_fmu_and_set_parameters_bit_for_bit(tmp_path):
+    """--fmu controller=COPY and --set, against controller= and set=."""
+    copy = tmp_path / "Copy.fmu"
+    shutil.copy(FMU_DIR / "KiteController.fmu", copy)
+    out = tmp_path / "out"
+    kitesim("run", "defaults", "--stop", 30, "--out", out, "--no-plots", "--fmu", f"controller={copy}",
+            "--set", "controller.path.mean_elevation=0.25", "--set", "flow.profile.constant_speed=1.6",
+            "--interval", 0.5)
+    h, rows = read_csv(out / "results.csv")
+    res = System("defaults", controller=copy, stop=30, interval=0.5,
+                 set={"controller.path.mean_elevation": "0.25", "flow.profile.constant_speed": 1.6}).run()
+    same_rows(h, rows, res)
+    # The settings did something: not the defaults' rows.
+    base = System("defaults", stop=30, interval=0.5).run()
+    assert list(base["kite.x"]) != list(res["kite.x"])
+
+
+def test_errors_name_the_file_line_or_the_variable(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text('description = "x"\nstop_time = 10.0\n[parameters.controller]\n"path.nonexistent" = 1.0\n')
+    with pytest.raises(ScenarioError, match=r"bad.toml:4: controller.path.nonexistent: KiteController has no variable"):
+        System(bad)
+    bad.write_text('description = "x"\nstop_time = 10.0\n[parameters.flow]\nprofile = 3\n')
+    with pytest.raises(ScenarioError, match=r"bad.toml:4: flow.profile: expected a String value, found int"):
+        System(bad)
+    bad.write_text('description = "x"\nstop_time = 10.0\nstop_tme = 3\n')
+    with pytest.raises(ScenarioError, match=r"bad.toml:3: unknown field `stop_tme`"):
+        System(bad)
+    with pytest.raises(ScenarioError, match="no FMU has the role 'nobody'"):
+        System("defaults", set={"nobody.x": 1})
+    with pytest.raises(ScenarioError, match=r"--set: plant.tether.links: .*'many' is not an Integer"):
+        System("defaults", set={"plant.tether.links": "many"})
+    with pytest.raises(ScenarioError, match="not a multiple of the step"):
+        System("defaults", interval=0.015)
+    # kitesim refuses the same.
+    r = kitesim("run", bad, "--out", tmp_path / "o", "--no-plots", check=False)
+    assert r.returncode == 2 and "bad.toml:3" in r.stderr
+
+
+System = oceankite.System
