@@ -48,6 +48,9 @@ pub struct Variable {
     /// followed: the project's FMUs declare units on the variable.
     pub unit: String,
     pub start: Option<String>,
+    /// Declared bounds (`min`, `max` of the type element), as written.
+    pub min: Option<String>,
+    pub max: Option<String>,
     pub description: String,
     /// For outputs: indices (0-based, into `variables`) of the variables this
     /// output depends on directly; `None` = not declared, which FMI 2.0
@@ -259,6 +262,8 @@ fn element(e: &BytesStart, md: &mut ModelDescription, st: &mut ParseState) -> Re
                 };
                 v.unit = attr(e, "unit")?.unwrap_or_default();
                 v.start = attr(e, "start")?;
+                v.min = attr(e, "min")?;
+                v.max = attr(e, "max")?;
             }
         }
         b"Outputs" => st.in_outputs = true,
@@ -310,6 +315,8 @@ fn scalar_variable(e: &BytesStart) -> Result<Variable, String> {
         ty: VarType::Real,
         unit: String::new(),
         start: None,
+        min: None,
+        max: None,
         description: attr(e, "description")?.unwrap_or_default(),
         dependencies: None,
     })
@@ -324,7 +331,7 @@ mod tests {
   <CoSimulation modelIdentifier="M" canHandleVariableCommunicationStepSize="true"/>
   <DefaultExperiment startTime="0" stopTime="5" stepSize="0.1"/>
   <ModelVariables>
-    <ScalarVariable name="u" valueReference="0" causality="input"><Real unit="m" start="1"/></ScalarVariable>
+    <ScalarVariable name="u" valueReference="0" causality="input"><Real unit="m" start="1" min="0" max="1e3"/></ScalarVariable>
     <ScalarVariable name="y" valueReference="1" causality="output"><Real unit="m"/></ScalarVariable>
     <ScalarVariable name="n" valueReference="0" causality="output"><Integer/></ScalarVariable>
   </ModelVariables>
@@ -338,6 +345,9 @@ mod tests {
         assert_eq!(md.default_step, Some(0.1));
         assert_eq!(md.variables.len(), 3);
         assert_eq!(md.variables[0].unit, "m");
+        assert_eq!(md.variables[0].min.as_deref(), Some("0"));
+        assert_eq!(md.variables[0].max.as_deref(), Some("1e3"));
+        assert_eq!(md.variables[1].min, None);
         assert_eq!(md.variables[2].ty, VarType::Integer);
         assert_eq!(md.variables[2].unit, "");
         assert_eq!(md.variables[0].causality, Causality::Input);
@@ -381,6 +391,7 @@ mod tests {
         let u = &md.variables[0];
         assert_eq!((u.unit.as_str(), u.start.as_deref()), ("m", Some("1")));
         assert_eq!(u.variability, Variability::Discrete);
+        assert_eq!((u.min.as_deref(), u.max.as_deref()), (None, None));
         assert_eq!(md.variables[1].ty, VarType::String);
         assert_eq!(md.variables[1].start.as_deref(), Some("a"));
     }

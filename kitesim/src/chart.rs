@@ -149,6 +149,95 @@ pub fn chart(dir: &Path, stem: &str, c: &Chart) -> Result<(), String> {
     draw(SVGBackend::new(&svg, SIZE).into_drawing_area(), c)
 }
 
+/// A named series of means with their intervals: (x, mean, low, high).
+pub type Band = (String, Vec<(f64, f64, f64, f64)>);
+
+/// Means with interval bars, one colour per series.
+pub struct IntervalChart<'a> {
+    pub title: &'a str,
+    pub x_label: &'a str,
+    pub y_label: &'a str,
+    pub series: &'a [Band],
+    /// Join each series' means by a line (x values of a grid; not for
+    /// scattered random samples).
+    pub lines: bool,
+}
+
+fn draw_intervals<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    c: &IntervalChart,
+) -> Result<(), String> {
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("plot {:?}: {e:?}", c.title);
+    root.fill(&WHITE).map_err(e)?;
+    let pts = || c.series.iter().flat_map(|s| s.1.iter());
+    let xr = range(pts().map(|p| p.0));
+    let yr = range(pts().flat_map(|p| [p.2, p.3]));
+    let mut chart = ChartBuilder::on(&root)
+        .caption(c.title, ("sans-serif", 22))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+        .map_err(e)?;
+    chart
+        .configure_mesh()
+        .x_desc(c.x_label)
+        .y_desc(c.y_label)
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
+        .label_style(("sans-serif", 15))
+        .draw()
+        .map_err(e)?;
+    for (i, (name, pts)) in c.series.iter().enumerate() {
+        let col = COLORS[i % COLORS.len()];
+        let pts: Vec<_> = pts
+            .iter()
+            .copied()
+            .filter(|p| [p.0, p.1, p.2, p.3].iter().all(|v| v.is_finite()))
+            .collect();
+        chart
+            .draw_series(
+                pts.iter()
+                    .map(|p| ErrorBar::new_vertical(p.0, p.2, p.1, p.3, col.stroke_width(2), 10)),
+            )
+            .map_err(e)?;
+        let series = if c.lines {
+            chart
+                .draw_series(LineSeries::new(
+                    pts.iter().map(|p| (p.0, p.1)),
+                    col.stroke_width(1),
+                ))
+                .map_err(e)?
+        } else {
+            chart
+                .draw_series(pts.iter().map(|p| Circle::new((p.0, p.1), 3, col.filled())))
+                .map_err(e)?
+        };
+        series
+            .label(name.as_str())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(3)));
+    }
+    if c.series.len() > 1 {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 15))
+            .draw()
+            .map_err(e)?;
+    }
+    root.present().map_err(e)
+}
+
+/// Write `dir/stem.png` and `dir/stem.svg` of means with intervals.
+pub fn intervals(dir: &Path, stem: &str, c: &IntervalChart) -> Result<(), String> {
+    register_font();
+    let png = dir.join(format!("{stem}.png"));
+    let svg = dir.join(format!("{stem}.svg"));
+    draw_intervals(BitMapBackend::new(&png, SIZE).into_drawing_area(), c)?;
+    draw_intervals(SVGBackend::new(&svg, SIZE).into_drawing_area(), c)
+}
+
 /// A heat map of `values[iz][iy]` on the y-z plane (Fig. 3).
 pub fn heatmap(
     dir: &Path,

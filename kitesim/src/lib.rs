@@ -7,7 +7,8 @@
 //! - [`run`]: a run of a scenario: the master's results plus the lap
 //!   statistics ([`laps`]), the figures ([`figures`], [`flowplane`] for
 //!   Fig. 3, drawn with [`chart`]) and summary.json;
-//! - [`table2`]: the paper's eight cases against its Table 2 ([`paper`]).
+//! - [`table2`]: the paper's eight cases against its Table 2 ([`paper`]);
+//! - [`study`]: sweeps and Monte Carlo runs from a study file.
 
 pub mod chart;
 pub mod figures;
@@ -16,6 +17,7 @@ pub mod laps;
 pub mod paper;
 pub mod run;
 pub mod scenario;
+pub mod study;
 pub mod table2;
 
 use std::path::PathBuf;

@@ -85,6 +85,29 @@ enum Command {
         #[command(flatten)]
         common: Common,
     },
+    /// Run a study file's runs (sweeps, Monte Carlo) in parallel; resumable.
+    Study {
+        /// The study file (TOML).
+        file: PathBuf,
+        /// Output directory: study.json, runs.csv, runs/RUN_ID/summary.json, figures.
+        #[arg(long)]
+        out: PathBuf,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Keep each run's results.csv.
+        #[arg(long)]
+        keep_results: bool,
+        /// Check and expand the study, write DIR/study.json, run nothing.
+        #[arg(long)]
+        plan: bool,
+        /// Directory of the packaged FMUs (default: $KITE_FMU_DIR, else $CARGO_TARGET_DIR/fmu, else target/fmu).
+        #[arg(long)]
+        fmu_dir: Option<PathBuf>,
+        /// Directory of the scenario files (default: $KITESIM_SCENARIOS, else the workspace's scenarios/).
+        #[arg(long)]
+        scenarios: Option<PathBuf>,
+    },
     /// Write a scenario as an SSP 1.0 file (SystemStructure.ssd plus FMUs).
     Ssp {
         scenario: String,
@@ -261,12 +284,7 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
                 limits: limits(&common),
                 cancel: signal.clone(),
             };
-            let n = threads.unwrap_or_else(|| {
-                std::thread::available_parallelism()
-                    .map(|n| n.get())
-                    .unwrap_or(1)
-            });
-            let rows = table2::run_all(&req, n);
+            let rows = table2::run_all(&req, threads.unwrap_or_else(cores));
             let md = table2::write(&out, &rows)?;
             say!("{md}");
             say!("results in {}", out.display());
@@ -276,6 +294,24 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
                 ExitCode::from(1)
             })
         }
+        Command::Study {
+            file,
+            out,
+            threads,
+            keep_results,
+            plan,
+            fmu_dir,
+            scenarios,
+        } => kitesim::study::main(&kitesim::study::Request {
+            file,
+            out,
+            threads: threads.unwrap_or_else(cores),
+            keep_results,
+            plan,
+            fmu_dir: fmu_dir.unwrap_or_else(kitesim::fmu_dir),
+            scenarios: scenarios.unwrap_or_else(scenario_dir),
+            cancel: signal.clone(),
+        }),
         Command::Ssp {
             scenario,
             out,
@@ -293,6 +329,13 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
             Ok(ExitCode::SUCCESS)
         }
     }
+}
+
+/// Worker threads by default: all cores.
+fn cores() -> usize {
+    std::thread::available_parallelism()
+        .map(|n| n.get())
+        .unwrap_or(1)
 }
 
 /// `kitesim run`: the run into `out`, its SSP file, and its result on the

@@ -1,0 +1,118 @@
+//! `kitesim study FILE --out DIR`: sweeps and Monte Carlo runs from a study
+//! file, run in parallel threads of this process, resumable.
+//!
+//! - [`file`]: the study file (TOML), read and checked on its own;
+//! - [`check`]: every parameter against the FMUs' modelDescriptions,
+//!   before any run starts;
+//! - [`expand`]: the runs (scenarios x controllers x seeds x grid x
+//!   linked x random), each with a `run_id`, the hash of its complete
+//!   specification (the bytes of every file it reads included), and what
+//!   `kitesim run` command reproduces it (`argv`, `files`: study.json,
+//!   which a Dask client runs from);
+//! - [`exec`]: the runs that have no summary.json yet, in threads, a
+//!   constant-flow run after its turbulent partner;
+//! - [`output`]: runs.csv, ratios.csv and the figures, from the runs'
+//!   summary.json files.
+//!
+//! DIR holds study.json (the expanded study: what a Dask client runs
+//! from), runs/<run_id>/summary.json (and results.csv with
+//! `--keep-results`), study.log, runs.csv, ratios.csv,
+//! ratios_summary.csv and figures/.
+
+pub mod check;
+pub mod exec;
+pub mod expand;
+pub mod file;
+pub mod output;
+pub mod stats;
+
+use crate::run::FmuCache;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::sync::atomic::AtomicUsize;
+use std::sync::Arc;
+
+// The kite's part of a study: everything else here knows no kite.
+
+/// The parameter `seeds` sets: (role, name).
+pub const SEED: (&str, &str) = ("flow", "turbulence.seed");
+
+/// The role `controllers` replaces the FMU of.
+pub const CONTROLLER_ROLE: &str = "controller";
+
+/// A constant-flow scenario (`constant_flow_of` names its partner) flies
+/// at the mean flow its partner measured: this parameter is set to this
+/// entry of the partner's summary.json.
+pub const CONSTANT_FLOW: (&str, &str) = ("flow.profile.constant_speed", "mean_flow_mps");
+
+/// The metric columns of runs.csv, read from the runs' summary.json
+/// ([`output::metric`]: its `metrics` object, else its top level).
+pub const METRICS: &[&str] = &["mean_power_kw", "power_coefficient", "laps"];
+
+/// The metric of the turbulent/constant ratio (ratios.csv).
+pub const RATIO_METRIC: &str = "mean_power_kw";
+
+/// What `kitesim study` is asked.
+pub struct Request {
+    pub file: PathBuf,
+    pub out: PathBuf,
+    pub threads: usize,
+    pub keep_results: bool,
+    pub plan: bool,
+    pub fmu_dir: PathBuf,
+    pub scenarios: PathBuf,
+    /// Ends the runs once nonzero (the signal handler's).
+    pub cancel: Arc<AtomicUsize>,
+}
+
+/// `kitesim study`: check and expand the study, write study.json; unless
+/// `plan`, run what is missing and write runs.csv, ratios.csv and the
+/// figures. Exit 0 when every run completed, 1 when some did not.
+pub fn main(req: &Request) -> Result<ExitCode, String> {
+    // Canonical, so that study.json names each file one way.
+    let abs = |p: &Path| {
+        p.canonicalize()
+            .or_else(|_| std::path::absolute(p))
+            .map_err(|e| format!("{}: {e}", p.display()))
+    };
+    let (fmu_dir, scen_dir) = (abs(&req.fmu_dir)?, abs(&req.scenarios)?);
+    let study = file::load(&req.file, &scen_dir)?;
+    let cache = FmuCache::default();
+    let infos = check::check(&study, &fmu_dir, &cache)?;
+    let runs = expand::expand(&study, &infos, &fmu_dir)?;
+    std::fs::create_dir_all(req.out.join("runs"))
+        .map_err(|e| format!("{}: {e}", req.out.display()))?;
+    expand::write_plan(&req.out, &study, &runs)?;
+    let done = runs
+        .iter()
+        .filter(|r| exec::state(&req.out, &r.run_id) == exec::State::Done)
+        .count();
+    if req.plan {
+        println!(
+            "{} runs ({done} done); plan in {}",
+            runs.len(),
+            req.out.join("study.json").display()
+        );
+        return Ok(ExitCode::SUCCESS);
+    }
+    let ran = exec::run_all(
+        &runs,
+        &exec::Context {
+            out: &req.out,
+            fmu_dir: &fmu_dir,
+            threads: req.threads,
+            keep_results: req.keep_results,
+            cancel: req.cancel.clone(),
+            cache: &cache,
+        },
+    );
+    let table = output::write_all(&req.out, &study, &runs)?;
+    println!("{}", ran.line());
+    print!("{}", table.text);
+    println!("results in {}", req.out.display());
+    Ok(if table.all_completed {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}
