@@ -1,7 +1,7 @@
 """The wheel of `cargo xtask wheel`, installed in a fresh virtual
 environment and used from another folder, with none of the checkout's
 environment: `kitesim list`, `kitesim run defaults`, `oceankite.fmu_path`
-with fmpy, and `oceankite.System` work,
+with fmpy, `oceankite.System` and `python -m oceankite.study` all work,
 and what they run is the wheel's (binary, FMUs, scenarios).
 
 `cargo xtask test` builds the wheel and sets OCEANKITE_WHEEL; otherwise
@@ -107,6 +107,24 @@ def test_fmu_path_system_and_the_packaged_binary(installed):
     assert out["env"]["KITE_FMU_DIR"] == str(pkg / "fmu")
     assert out["env"]["KITESIM_SCENARIOS"] == str(pkg / "scenarios")
     assert out["status"] == "completed" and out["rows"] == 101
-    # The test model is not shipped.
-    assert sorted(p.name for p in (pkg / "fmu").iterdir()) == [
-        "KiteController.fmu", "KitePlant.fmu", "OceanFlow.fmu"]
+    # The standard three (and any other packaged controller), not the
+    # layer's test model.
+    shipped = {p.name for p in (pkg / "fmu").iterdir()}
+    assert {"KiteController.fmu", "KitePlant.fmu", "OceanFlow.fmu"} <= shipped
+    assert "MassSpringDamper.fmu" not in shipped
+
+
+def test_the_dask_study_runs_from_the_wheel(installed):
+    venv, env, cwd = installed
+    study = cwd / "tiny.toml"
+    study.write_text('scenario = "defaults"\nstop = 20\nseeds = [1, 2]\n')
+    dask_tmp = cwd / "dask"
+    env = {**env, "DASK_TEMPORARY_DIRECTORY": str(dask_tmp)}
+    r = run([str(venv / "bin" / "python"), "-m", "oceankite.study", str(study), "--out", "st",
+             "--scheduler", "local:1"], venv, env, cwd, timeout=600)
+    with open(cwd / "st" / "runs.csv") as f:
+        rows = f.read().splitlines()
+    assert len(rows) == 3, (rows, r.stdout[-2000:])
+    # The wheel's kitesim study, locally: the same runs.csv.
+    run(["kitesim", "study", str(study), "--out", "st-local"], venv, env, cwd)
+    assert (cwd / "st-local" / "runs.csv").read_text() == (cwd / "st" / "runs.csv").read_text()
