@@ -278,6 +278,10 @@ class Client:
         return sim
 
 
+def _interrupt(*_):
+    raise KeyboardInterrupt
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(
         prog="python -m oceankite.study",
@@ -305,14 +309,18 @@ def main(argv=None):
     todo = c.todo()
     total = len(c.runs)
     print(f"{total} runs: {total - len(todo)} done before, {len(todo)} to run on {a.scheduler}", flush=True)
-    t0 = time.perf_counter()
-    sim = 0.0
+    sim, wall = 0.0, 0.0
     if todo:
         # SIGTERM ends the study like Ctrl-C: what came back is written.
-        signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt))
+        signal.signal(signal.SIGTERM, _interrupt)
+        t0 = time.perf_counter()
         client, cluster = connect(a.scheduler)
+        print(f"cluster of {len(client.scheduler_info()['workers'])} workers ready in "
+              f"{time.perf_counter() - t0:.1f} s", flush=True)
+        t0 = time.perf_counter()
         try:
             sim = c.submit_all(client, todo)
+            wall = time.perf_counter() - t0
         except KeyboardInterrupt:
             print(f"INTERRUPTED: {len(c.written)} runs written; run the same command again to run the rest",
                   file=sys.stderr)
@@ -321,7 +329,6 @@ def main(argv=None):
             client.close()
             if cluster is not None:
                 cluster.close()
-    wall = time.perf_counter() - t0
     print(f"{len(c.written)} runs ran on the cluster in {wall:.1f} s, "
           f"{sim / wall if wall > 0 else 0:.0f} simulated s per wall s", flush=True)
     missing = c.todo()

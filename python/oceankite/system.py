@@ -100,14 +100,33 @@ class Scenario:
             self.fmus = {role: fmu_dir() / file for role, file in STANDARD_ROLES}
         self._text = text
         self._doc = doc
-        # (section, role, name) -> setting, in the order kitesim applies them.
+        # The settings in the order kitesim applies them: [parameters],
+        # then each layer, by role and name; the tunings apart, until the
+        # members' models are known.
         self.settings = []
+        self.tunings = []
+        sections = [(TUNING, doc.get(TUNING, {}))]
         for section in ("parameters", *LAYERS):
-            for role, table in sorted(doc.get(section, {}).items()):
+            tables = dict(doc.get(section, {}))
+            layer_tunings = tables.pop(TUNING, None)
+            if layer_tunings is not None:
+                if section == "parameters":
+                    raise ScenarioError(f"{where}: [parameters.{TUNING}]: the tunings of a model go in [{TUNING}.MODEL]")
+                sections.append((f"{section}.{TUNING}", layer_tunings))
+            for role, table in sorted(tables.items()):
                 if role not in self.fmus:
                     raise ScenarioError(f"{where}: [{section}.{role}]: no FMU has the role {role!r}")
                 for name, value in sorted(table.items()):
                     self._add(section, role, name, value)
+        for section, tables in sections:
+            for model, table in sorted(tables.items()):
+                for name, value in sorted(table.items()):
+                    origin = self._origin(section, model, name)
+                    for o in self.tunings:
+                        if o[0] == model and o[1] == name:
+                            raise ScenarioError(f"{origin}: {model}.{name} is set in both {o[3]} "
+                                                f"and [{section}.{model}]")
+                    self.tunings.append((model, name, value, origin))
 
     def _origin(self, section, head, name):
         """file:line of NAME in the table [SECTION.HEAD]."""
@@ -130,17 +149,24 @@ class Scenario:
                                     f"{o.origin} and [{section}.{role}]")
         self.settings.append(_Setting(role, name, value, self._origin(section, role, name)))
 
-    def apply_tuning(self, model_identifiers):
-        """Add the ``[tuning.MODELID]`` tables of the FMUs the roles run
-        (``{role: modelIdentifier}``): a tuning applies to a role only
-        while that role runs that model."""
-        tuning = self._doc.get(TUNING, {})
-        for model, table in sorted(tuning.items()):
+    def apply_tunings(self, model_identifiers):
+        """Add the ``[tuning.MODEL]`` (and ``[LAYER.tuning.MODEL]``)
+        settings to the roles whose FMU is that model
+        (``{role: modelIdentifier}``, in member order), as kitesim does
+        once it has loaded the FMUs: a ``--set`` of the name wins, a table
+        of the role setting it too is an error."""
+        for model, name, value, origin in self.tunings:
             for role, mid in model_identifiers.items():
                 if mid != model:
                     continue
-                for name, value in sorted(table.items()):
-                    self._add(TUNING, role, name, value)
+                o = next((x for x in self.settings if x.role == role and x.name == name), None)
+                if o is not None and o.origin == "--set":
+                    continue
+                if o is not None:
+                    raise ScenarioError(f"{origin}: {role}.{name} is set in both {o.origin} and "
+                                        f"[{TUNING}.{model}] ({role} is {model})")
+                self.settings.append(_Setting(role, name, value, origin))
+        self.tunings = []
 
     def replace_fmu(self, role, path):
         """``kitesim run --fmu ROLE=PATH``."""
@@ -362,9 +388,9 @@ class System:
         self._cleanup = weakref.finalize(self, shutil.rmtree, self._tmp, ignore_errors=True)
         try:
             self.members = [_Member(role, path, self._tmp) for role, path in s.fmus.items()]
-            s.apply_tuning({m.role: m.model for m in self.members})
             for key, value in self._set.items():
                 s.add_set(key, value)
+            s.apply_tunings({m.role: m.model for m in self.members})
             by_role = {m.role: m for m in self.members}
             for st in s.settings:
                 m = by_role[st.role]

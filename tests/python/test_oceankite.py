@@ -83,3 +83,30 @@ def test_errors_name_the_file_line_or_the_variable(tmp_path):
 
 
 System = oceankite.System
+
+
+def test_tunings_apply_to_the_roles_of_their_model_only(tmp_path):
+    """[tuning.MODEL] and [LAYER.tuning.MODEL] set a parameter of the role
+    whose FMU is MODEL and of no other: the same rows as `kitesim run`
+    with those names given by --set (a tuning is applied after the
+    tables, as a --set is)."""
+    text = (ROOT / "scenarios" / "defaults.toml").read_text()
+    tuned = tmp_path / "tuned.toml"
+    tuned.write_text(text + '\n[tuning.KiteController]\n"path.mean_elevation" = 0.25\n'
+                     '[tuning.SomeOtherController]\n"no.such.parameter" = 1.0\n'
+                     '[paper.tuning.KiteController]\n"path.mean_azimuth" = 0.05\n')
+    out = tmp_path / "out"
+    kitesim("run", "defaults", "--stop", 20, "--out", out, "--no-plots",
+            "--set", "controller.path.mean_elevation=0.25", "--set", "controller.path.mean_azimuth=0.05")
+    h, rows = read_csv(out / "results.csv")
+    same_rows(h, rows, System(tuned, stop=20).run())
+    # A --set of a tuned name wins over the tuning.
+    system = System(tuned, stop=20, set={"controller.path.mean_elevation": 0.2})
+    ctrl = next(m for m in system.members if m.role == "controller")
+    assert ("path.mean_elevation", 0.2) in [(v.name, x) for v, _, x in ctrl.parameters]
+    # A tuning of a name a table of the role sets is an error naming both.
+    clash = tmp_path / "clash.toml"
+    clash.write_text(text + '\n[parameters.controller]\n"path.mean_elevation" = 0.3\n'
+                     '[tuning.KiteController]\n"path.mean_elevation" = 0.25\n')
+    with pytest.raises(ScenarioError, match=r"clash.toml:\d+: controller.path.mean_elevation is set in both .*clash.toml:\d+"):
+        System(clash)
