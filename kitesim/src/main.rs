@@ -71,6 +71,10 @@ enum Command {
         /// Skip the figures.
         #[arg(long)]
         no_plots: bool,
+        /// Write no results.csv (and so no figures): summary.json,
+        /// log.txt and system.ssp only, as a study's run needs.
+        #[arg(long)]
+        no_results: bool,
         #[command(flatten)]
         common: Common,
     },
@@ -247,6 +251,7 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
             out,
             interval,
             no_plots,
+            no_results,
             common,
         } => {
             let mut run_out = out.clone();
@@ -256,7 +261,8 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
                 }
                 let out = out.unwrap_or_else(|| PathBuf::from("out").join(&s.name));
                 run_out = Some(out.clone());
-                run_scenario(s, &out, !no_plots, &common, signal)
+                let outputs = (!no_plots && !no_results, !no_results);
+                run_scenario(s, &out, outputs, &common, signal)
             });
             // Whatever the command fails at, the output directory is left
             // holding its status, not an earlier run's results.
@@ -340,10 +346,11 @@ fn cores() -> usize {
 
 /// `kitesim run`: the run into `out`, its SSP file, and its result on the
 /// terminal (a run that did not complete also on stderr).
+/// `outputs`: (the figures, results.csv).
 fn run_scenario(
     s: Scenario,
     out: &Path,
-    plots: bool,
+    (plots, csv): (bool, bool),
     common: &Common,
     signal: &Arc<AtomicUsize>,
 ) -> Result<ExitCode, String> {
@@ -351,6 +358,7 @@ fn run_scenario(
     let p = run::prepare(s, &cache, common.stop, common.step)?;
     let opts = Options {
         plots,
+        csv,
         progress: true,
         limits: limits(common),
         cancel: Some(signal.clone()),

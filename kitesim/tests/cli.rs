@@ -158,6 +158,48 @@ fn run_writes_results_summary_plots_and_ssp() {
     assert!(leftovers.is_empty());
 }
 
+/// `--no-results`: the same summary (but timing) with no results.csv and
+/// no figures; a results.csv of an earlier run into the directory goes.
+#[test]
+fn no_results_writes_the_summary_only() {
+    let (d, a, b) = coupled_pair();
+    let sc = pair_scenario(d.path(), &a, &b, "[parameters.b]\nx0 = -0.5\n");
+    let sc = sc.to_str().unwrap();
+    let summary = |dir: &str| {
+        let text = std::fs::read_to_string(d.path().join(dir).join("summary.json")).unwrap();
+        let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        v.as_object_mut().unwrap().remove("timing");
+        v
+    };
+    let (code, _, err) = kitesim(&["run", sc, "--out", "full", "--stop", "1"], d.path());
+    assert_eq!(code, 0, "{err}");
+    let (code, _, err) = kitesim(
+        &["run", sc, "--out", "full", "--stop", "1", "--no-results"],
+        d.path(),
+    );
+    assert_eq!(code, 0, "{err}");
+    let (code, _, err) = kitesim(
+        &["run", sc, "--out", "bare", "--stop", "1", "--no-results"],
+        d.path(),
+    );
+    assert_eq!(code, 0, "{err}");
+    for dir in ["full", "bare"] {
+        let mut names: Vec<String> = std::fs::read_dir(d.path().join(dir))
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        assert_eq!(names, ["log.txt", "summary.json", "system.ssp"], "{dir}");
+    }
+    let (code, _, err) = kitesim(
+        &["run", sc, "--out", "with", "--stop", "1", "--no-plots"],
+        d.path(),
+    );
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(summary("bare"), summary("with"));
+    assert_eq!(summary("bare")["status"], "completed");
+}
+
 #[test]
 fn fmu_replaces_a_role() {
     let (d, a, b) = coupled_pair();

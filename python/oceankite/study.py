@@ -10,8 +10,9 @@ study-protocol.md of the project):
 2. each run whose DIR/runs/<run_id>/summary.json is missing, unreadable
    or "interrupted" is submitted to the cluster: a worker writes the
    run's files (which travel with the tasks: no shared file system) into
-   a fresh temporary directory, runs ``kitesim run`` there and returns
-   its summary.json (and log.txt; results.csv with ``--keep-results``);
+   a fresh temporary directory, runs ``kitesim run`` there (with
+   ``--no-results`` unless ``--keep-results``) and returns its
+   summary.json and log.txt (and results.csv with ``--keep-results``);
    a constant-flow run waits for its turbulent partner and flies at the
    mean flow it measured;
 3. the client writes each run's files into DIR/runs/<run_id>/ as results
@@ -142,7 +143,10 @@ def run_on_worker(run_id, argv, files, needs, partner, label, keep_results):
         # killed with its worker leaves them in the worker's directory,
         # which Dask removes.
         env = {**kitesim_env(), "TMPDIR": str(root)}
-        r = subprocess.run([exe, *argv, "--out", "out"], cwd=root, env=env,
+        # results.csv, unless kept, is not written at all (a fifth of a
+        # run's time at the standard output interval).
+        tail = ["--out", "out"] + ([] if keep_results else ["--no-results"])
+        r = subprocess.run([exe, *argv, *tail], cwd=root, env=env,
                            stdin=subprocess.DEVNULL, capture_output=True, text=True,
                            preexec_fn=_die_with_parent)
         try:
