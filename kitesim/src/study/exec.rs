@@ -142,35 +142,37 @@ pub fn run_all(runs: &[Run], ctx: &Context) -> Ran {
             let _ = f.write_all(format!("{line}\n").as_bytes());
         }
     };
+    let work = |i: usize| {
+        let r = &runs[i];
+        note(format!("start {}", r.run_id));
+        let (outcome, line, simulated) = run_one(runs, i, ctx);
+        note(format!("end {} {outcome}", r.run_id));
+        let shown = format!("{} {}: {line}", r.run_id, label(r));
+        bar.suspend(|| eprintln!("{shown}"));
+        let mut t = tally.lock().unwrap();
+        if outcome != "skipped" {
+            t.ran += 1;
+            t.simulated_s += simulated;
+        }
+        if !["completed", "skipped", "interrupted"].contains(&outcome.as_str()) {
+            t.failed += 1;
+        }
+        bar.set_message(format!("{} failed", t.failed));
+        bar.inc(1);
+    };
     std::thread::scope(|sc| {
         for _ in 0..ctx.threads.max(1) {
-            sc.spawn(|| loop {
-                let Some(i) = next(&queue, ctx) else { break };
-                let r = &runs[i];
-                note(format!("start {}", r.run_id));
-                let (outcome, line, simulated) = run_one(runs, i, ctx);
-                note(format!("end {} {outcome}", r.run_id));
-                let shown = format!("{} {}: {line}", r.run_id, label(r));
-                bar.suspend(|| eprintln!("{shown}"));
-                {
-                    let mut t = tally.lock().unwrap();
-                    if outcome != "skipped" {
-                        t.ran += 1;
-                        t.simulated_s += simulated;
+            sc.spawn(|| {
+                while let Some(i) = next(&queue, ctx) {
+                    work(i);
+                    let (lock, cv) = &queue;
+                    let mut q = lock.lock().unwrap();
+                    q.running -= 1;
+                    if let Some(deps) = q.waiting.remove(&i) {
+                        q.ready.extend(deps);
                     }
-                    if outcome != "completed" && outcome != "skipped" && outcome != "interrupted" {
-                        t.failed += 1;
-                    }
-                    bar.set_message(format!("{} failed", t.failed));
+                    cv.notify_all();
                 }
-                bar.inc(1);
-                let (lock, cv) = &queue;
-                let mut q = lock.lock().unwrap();
-                q.running -= 1;
-                if let Some(deps) = q.waiting.remove(&i) {
-                    q.ready.extend(deps);
-                }
-                cv.notify_all();
             });
         }
     });

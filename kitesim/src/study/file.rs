@@ -146,7 +146,9 @@ impl Src<'_> {
 
 /// Read a study file; `scenario_dir` resolves scenario names.
 pub fn load(path: &Path, scenario_dir: &Path) -> Result<StudyFile, String> {
-    let path = std::path::absolute(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let path = path
+        .canonicalize()
+        .map_err(|e| format!("{}: {e}", path.display()))?;
     let text = fmi_export::files::read_text(&path, MAX_FILE)?;
     let raw: Raw = toml::from_str(&text).map_err(|e| {
         let line = e
