@@ -458,6 +458,11 @@ fn the_plans_commands_reproduce_the_runs() {
     };
     for r in plan["runs"].as_array().unwrap() {
         let mine = summary(r["run_id"].as_str().unwrap());
+        let dir = out.join("runs").join(r["run_id"].as_str().unwrap());
+        assert!(
+            !dir.join("results.csv").exists(),
+            "results.csv only with --keep-results"
+        );
         let extra = match r["needs"].as_object() {
             None => vec![],
             Some(n) => {
@@ -489,4 +494,49 @@ fn the_plans_commands_reproduce_the_runs() {
     assert!(out
         .join("figures/mean_power_kw-vs-controller.path.a.png")
         .is_file());
+}
+
+#[test]
+fn a_constant_flow_run_whose_partner_failed_fails_naming_it() {
+    let (d, p) = study("scenarios = [\"msr-125\", \"const-msr-125\"]\nstop = 20\nseeds = [1]\n");
+    let out = d.path().join("out");
+    let args = [
+        "study",
+        p.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--keep-results",
+    ];
+    let (code, _, err) = kitesim(&args, d.path());
+    assert_eq!(code, 0, "{err}");
+    let runs = plan(&out)["runs"].as_array().unwrap().clone();
+    let constant = runs.iter().find(|r| !r["needs"].is_null()).unwrap();
+    let partner = constant["needs"]["run_id"].as_str().unwrap();
+    let dir = |id: &str| out.join("runs").join(id);
+    assert!(
+        dir(partner).join("results.csv").is_file(),
+        "--keep-results keeps results.csv"
+    );
+    // The partner as a run that an FMU stopped; the constant run not yet run.
+    std::fs::write(
+        dir(partner).join("summary.json"),
+        r#"{"status": "error", "message": "x"}"#,
+    )
+    .unwrap();
+    std::fs::remove_dir_all(dir(constant["run_id"].as_str().unwrap())).unwrap();
+    let (code, _, _) = kitesim(&args, d.path());
+    assert_eq!(code, 1);
+    let s: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir(constant["run_id"].as_str().unwrap()).join("summary.json"))
+            .unwrap(),
+    )
+    .unwrap();
+    assert_eq!(s["status"], "failed");
+    let m = s["message"].as_str().unwrap();
+    assert!(
+        m.contains(partner) && m.contains("msr-125 stock seed 1") && m.contains("\"error\""),
+        "{m}"
+    );
+    let csv = std::fs::read_to_string(out.join("runs.csv")).unwrap();
+    assert!(csv.contains(",error,") && csv.contains(",failed,"), "{csv}");
 }

@@ -52,6 +52,14 @@ pub const METRICS: &[&str] = &["mean_power_kw", "power_coefficient", "laps"];
 /// The metric of the turbulent/constant ratio (ratios.csv).
 pub const RATIO_METRIC: &str = "mean_power_kw";
 
+/// `println!` that ignores a closed stdout (e.g. piped into `head`).
+macro_rules! say {
+    ($($t:tt)*) => {{
+        use std::io::Write;
+        let _ = writeln!(std::io::stdout(), $($t)*);
+    }};
+}
+
 /// What `kitesim study` is asked.
 pub struct Request {
     pub file: PathBuf,
@@ -88,7 +96,7 @@ pub fn main(req: &Request) -> Result<ExitCode, String> {
         .filter(|r| exec::state(&req.out, &r.run_id) == exec::State::Done)
         .count();
     if req.plan {
-        println!(
+        say!(
             "{} runs ({done} done); plan in {}",
             runs.len(),
             req.out.join("study.json").display()
@@ -107,9 +115,9 @@ pub fn main(req: &Request) -> Result<ExitCode, String> {
         },
     );
     let table = output::write_all(&req.out, &study, &runs)?;
-    println!("{}", ran.line());
-    print!("{}", table.text);
-    println!("results in {}", req.out.display());
+    say!("{}", ran.line());
+    say!("{}", table.text.trim_end());
+    say!("results in {}", req.out.display());
     Ok(if table.all_completed {
         ExitCode::SUCCESS
     } else {
