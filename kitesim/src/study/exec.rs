@@ -107,6 +107,7 @@ pub fn run_all(runs: &[Run], ctx: &Context) -> Ran {
     let todo: Vec<usize> = (0..runs.len())
         .filter(|&i| state(ctx.out, &runs[i].run_id) == State::Missing)
         .collect();
+    let pending: std::collections::HashSet<usize> = todo.iter().copied().collect();
     let mut q = Queue {
         ready: VecDeque::new(),
         waiting: HashMap::new(),
@@ -114,15 +115,16 @@ pub fn run_all(runs: &[Run], ctx: &Context) -> Ran {
     };
     for &i in &todo {
         match &runs[i].needs {
-            Some(n) if todo.contains(&n.index) => q.waiting.entry(n.index).or_default().push(i),
+            Some(n) if pending.contains(&n.index) => q.waiting.entry(n.index).or_default().push(i),
             _ => q.ready.push_back(i),
         }
     }
     // Partners first, so that their constant-flow runs can start early.
-    let waited: Vec<usize> = q.waiting.keys().copied().collect();
+    let waited = std::mem::take(&mut q.waiting);
     q.ready
         .make_contiguous()
-        .sort_by_key(|i| !waited.contains(i));
+        .sort_by_key(|i| !waited.contains_key(i));
+    q.waiting = waited;
     let bar = progress(todo.len());
     let queue = (Mutex::new(q), Condvar::new());
     let tally = Mutex::new(Ran {
@@ -211,6 +213,8 @@ fn progress(n: usize) -> ProgressBar {
         bar.set_style(style);
     }
     bar.set_message("0 failed");
+    // The clock and ETA move between the runs' ends too.
+    bar.enable_steady_tick(std::time::Duration::from_millis(500));
     bar
 }
 
