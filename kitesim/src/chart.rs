@@ -149,6 +149,18 @@ pub fn chart(dir: &Path, stem: &str, c: &Chart) -> Result<(), String> {
     draw(SVGBackend::new(&svg, SIZE).into_drawing_area(), c)
 }
 
+/// The i-th series' colour: the four of [`COLORS`], then plotters'
+/// 99-colour palette.
+fn colour(i: usize) -> RGBColor {
+    match COLORS.get(i) {
+        Some(c) => *c,
+        None => {
+            let (r, g, b) = Palette99::pick(i - COLORS.len()).rgb();
+            RGBColor(r, g, b)
+        }
+    }
+}
+
 /// A named series of means with their intervals: (x, mean, low, high).
 pub type Band = (String, Vec<(f64, f64, f64, f64)>);
 
@@ -189,7 +201,7 @@ fn draw_intervals<DB: DrawingBackend>(
         .draw()
         .map_err(e)?;
     for (i, (name, pts)) in c.series.iter().enumerate() {
-        let col = COLORS[i % COLORS.len()];
+        let col = colour(i);
         let pts: Vec<_> = pts
             .iter()
             .copied()
@@ -247,64 +259,102 @@ pub fn heatmap(
     zs: &[f64],
     values: &[Vec<f64>],
 ) -> Result<(), String> {
+    let labels = ["y (m)", "z (m)", "u (m/s)"];
+    heat_map(dir, stem, title, labels, ys, zs, values)
+}
+
+/// A heat map of `values[iz][iy]` over equally spaced `ys` and `zs`,
+/// with the labels of y, z and the colour bar; a NaN cell is left white.
+pub fn heat_map(
+    dir: &Path,
+    stem: &str,
+    title: &str,
+    labels: [&str; 3],
+    ys: &[f64],
+    zs: &[f64],
+    values: &[Vec<f64>],
+) -> Result<(), String> {
     register_font();
     let png = dir.join(format!("{stem}.png"));
     let svg = dir.join(format!("{stem}.svg"));
-    draw_heat(
-        BitMapBackend::new(&png, SIZE).into_drawing_area(),
+    let h = Heat {
         title,
+        labels,
         ys,
         zs,
-        values,
-    )?;
-    draw_heat(
-        SVGBackend::new(&svg, SIZE).into_drawing_area(),
-        title,
-        ys,
-        zs,
-        values,
-    )
+        v: values,
+    };
+    draw_heat(BitMapBackend::new(&png, SIZE).into_drawing_area(), &h)?;
+    draw_heat(SVGBackend::new(&svg, SIZE).into_drawing_area(), &h)
 }
 
-fn draw_heat<DB: DrawingBackend>(
-    root: DrawingArea<DB, Shift>,
-    title: &str,
-    ys: &[f64],
-    zs: &[f64],
-    v: &[Vec<f64>],
-) -> Result<(), String> {
+/// The cells of sorted centres: each from the midpoint with its left
+/// neighbour to that with its right one (the outer ones as wide as their
+/// neighbour's half); a lone centre gets a width of 1.
+fn cells(c: &[f64]) -> Vec<(f64, f64)> {
+    let n = c.len();
+    if n < 2 {
+        return c.iter().map(|&x| (x - 0.5, x + 0.5)).collect();
+    }
+    let mid = |i: usize| 0.5 * (c[i] + c[i + 1]);
+    (0..n)
+        .map(|i| {
+            let lo = if i == 0 {
+                c[0] - (mid(0) - c[0])
+            } else {
+                mid(i - 1)
+            };
+            let hi = if i + 1 == n {
+                c[n - 1] + (c[n - 1] - mid(n - 2))
+            } else {
+                mid(i)
+            };
+            (lo, hi)
+        })
+        .collect()
+}
+
+struct Heat<'a> {
+    title: &'a str,
+    labels: [&'a str; 3],
+    ys: &'a [f64],
+    zs: &'a [f64],
+    v: &'a [Vec<f64>],
+}
+
+fn draw_heat<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, h: &Heat) -> Result<(), String> {
+    let (title, ys, zs, v) = (h.title, h.ys, h.zs, h.v);
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("plot {title:?}: {e:?}");
     root.fill(&WHITE).map_err(e)?;
     let (main, bar) = root.split_horizontally(SIZE.0 - 130);
     let (lo, hi) = colour_range(v.iter().flatten().copied());
-    let dy = if ys.len() > 1 { ys[1] - ys[0] } else { 1.0 };
-    let dz = if zs.len() > 1 { zs[1] - zs[0] } else { 1.0 };
+    let (ey, ez) = (cells(ys), cells(zs));
     let mut chart = ChartBuilder::on(&main)
         .caption(title, ("sans-serif", 22))
         .margin(12)
         .x_label_area_size(45)
         .y_label_area_size(70)
-        .build_cartesian_2d(
-            ys[0] - dy / 2.0..ys[ys.len() - 1] + dy / 2.0,
-            zs[0] - dz / 2.0..zs[zs.len() - 1] + dz / 2.0,
-        )
+        .build_cartesian_2d(ey[0].0..ey[ey.len() - 1].1, ez[0].0..ez[ez.len() - 1].1)
         .map_err(e)?;
     chart
         .configure_mesh()
         .disable_mesh()
-        .x_desc("y (m)")
-        .y_desc("z (m)")
+        .x_desc(h.labels[0])
+        .y_desc(h.labels[1])
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .label_style(("sans-serif", 15))
         .draw()
         .map_err(e)?;
     let color = |x: f64| ViridisRGB::get_color_normalized(x, lo, hi);
     chart
-        .draw_series(zs.iter().enumerate().flat_map(|(iz, &z)| {
-            ys.iter().enumerate().map(move |(iy, &y)| {
-                Rectangle::new(
-                    [(y - dy / 2.0, z - dz / 2.0), (y + dy / 2.0, z + dz / 2.0)],
-                    color(v[iz][iy]).filled(),
-                )
+        .draw_series(ez.iter().enumerate().flat_map(|(iz, &(z0, z1))| {
+            ey.iter().enumerate().map(move |(iy, &(y0, y1))| {
+                let c = match v[iz][iy] {
+                    x if x.is_finite() => color(x),
+                    _ => WHITE,
+                };
+                Rectangle::new([(y0, z0), (y1, z1)], c.filled())
             })
         }))
         .map_err(e)?;
@@ -318,7 +368,7 @@ fn draw_heat<DB: DrawingBackend>(
     cb.configure_mesh()
         .disable_mesh()
         .disable_x_axis()
-        .y_desc("u (m/s)")
+        .y_desc(h.labels[2])
         .label_style(("sans-serif", 13))
         .draw()
         .map_err(e)?;

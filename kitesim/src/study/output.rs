@@ -220,71 +220,185 @@ fn axis_value(v: &toml::Value) -> Option<f64> {
     }
 }
 
+/// Which axis of the expansion each varied parameter is on: a grid
+/// parameter its own, a `[[linked]]` group one for all of it, `[random]`
+/// None (scattered values).
+fn axes(f: &StudyFile) -> Vec<Option<usize>> {
+    let grid = (0..f.grid.len()).map(Some);
+    let linked = f
+        .linked
+        .iter()
+        .enumerate()
+        .flat_map(|(j, g)| g.iter().map(move |_| Some(f.grid.len() + j)));
+    let random = f.random.iter().flat_map(|r| r.ranges.iter().map(|_| None));
+    grid.chain(linked).chain(random).collect()
+}
+
+/// The most series of one figure before the other parameters' values are
+/// pooled into one series per scenario and controller.
+const MAX_SERIES: usize = 8;
+
+/// The completed runs' values of a metric, with their run.
+fn completed<'a>(runs: &'a [Run], summaries: &Summaries, m: &str) -> Vec<(&'a Run, f64)> {
+    runs.iter()
+        .zip(summaries)
+        .filter_map(|(r, s)| {
+            let s = s.as_ref().filter(|s| exec::status(s) == "completed")?;
+            Some((r, number(s, m)?))
+        })
+        .collect()
+}
+
 /// DIR/figures/METRIC-vs-PARAMETER.{png,svg} for each metric and each
-/// numeric varied parameter: one series per scenario and controller, at
-/// each value of the parameter the mean and 95 % t-interval of the
-/// completed runs there (over the seeds and the other varied
-/// parameters' values).
+/// numeric varied parameter: at each value of the parameter the mean and
+/// 95 % t-interval of the completed runs there, over the seeds; one
+/// series per scenario, controller and values of the other grid and
+/// linked parameters (pooled when that would be more than
+/// [`MAX_SERIES`] series, and always over `[random]` ones).
+/// DIR/figures/METRIC-map-P-Q.{png,svg}: for each two numeric parameters
+/// on different grid or linked axes, the mean over the seeds (and the
+/// other parameters) on a map, one per scenario and controller.
 fn figures(out: &Path, f: &StudyFile, runs: &[Run], summaries: &Summaries) -> Result<(), String> {
     let dir = out.join("figures");
-    let random: Vec<&str> = f
-        .random
-        .iter()
-        .flat_map(|r| r.ranges.iter().map(|x| x.0.name.as_str()))
+    let varied = f.varied();
+    let axes = axes(f);
+    let numeric: Vec<usize> = (0..varied.len())
+        .filter(|&k| runs.iter().all(|r| axis_value(&r.values[k].1).is_some()))
         .collect();
-    for (k, p) in f.varied().iter().enumerate() {
-        if !runs.iter().all(|r| axis_value(&r.values[k].1).is_some()) {
+    for m in super::METRICS {
+        let done = completed(runs, summaries, m);
+        if done.is_empty() {
             continue;
         }
-        for m in super::METRICS {
-            let mut by: BTreeMap<String, BTreeMap<u64, (f64, Vec<f64>)>> = BTreeMap::new();
-            for (r, s) in runs.iter().zip(summaries) {
-                let Some(y) = s
-                    .as_ref()
-                    .filter(|s| exec::status(s) == "completed")
-                    .and_then(|s| number(s, m))
-                else {
-                    continue;
-                };
-                let x = axis_value(&r.values[k].1).unwrap_or(f64::NAN);
-                let series = format!("{} {}", r.scenario, r.controller);
-                let at = by
-                    .entry(series)
-                    .or_default()
-                    .entry(x.to_bits())
-                    .or_insert((x, Vec::new()));
-                at.1.push(y);
-            }
-            if by.is_empty() {
-                continue;
-            }
-            let series: Vec<Band> = by
-                .into_iter()
-                .map(|(name, pts)| {
-                    let mut v: Vec<(f64, f64, f64, f64)> = pts
-                        .into_values()
-                        .filter_map(|(x, ys)| {
-                            stats::interval(&ys).map(|i| (x, i.mean, i.low, i.high))
-                        })
-                        .collect();
-                    v.sort_by(|a, b| a.0.total_cmp(&b.0));
-                    (name, v)
-                })
-                .collect();
-            std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-            let title = format!("{m} against {}", p.name);
-            chart::intervals(
-                &dir,
-                &format!("{m}-vs-{}", p.name),
-                &IntervalChart {
-                    title: &title,
-                    x_label: &p.name,
-                    y_label: &format!("{m} (mean, 95 % t-interval)"),
-                    series: &series,
-                    lines: !random.contains(&p.name.as_str()),
-                },
-            )?;
+        std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        for &k in &numeric {
+            against(&dir, m, k, &varied, &axes, &done)?;
         }
+        for (i, &k) in numeric.iter().enumerate() {
+            for &l in &numeric[i + 1..] {
+                if axes[k].is_some() && axes[l].is_some() && axes[k] != axes[l] {
+                    map(&dir, m, (k, l), &varied, &done)?;
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// A run's scenario and controller, as a series name.
+fn who(r: &Run) -> String {
+    format!("{} {}", r.scenario, r.controller)
+}
+
+/// Metric `m` against varied parameter `k`.
+fn against(
+    dir: &Path,
+    m: &str,
+    k: usize,
+    varied: &[&super::file::Param],
+    axes: &[Option<usize>],
+    done: &[(&Run, f64)],
+) -> Result<(), String> {
+    let others: Vec<usize> = (0..varied.len())
+        .filter(|&j| j != k && axes[j].is_some() && axes[j] != axes[k])
+        .collect();
+    let name = |r: &Run, split: bool| {
+        let mut s = who(r);
+        for &j in others.iter().filter(|_| split) {
+            s += &format!(" {}={}", varied[j].name, super::check::text(&r.values[j].1));
+        }
+        s
+    };
+    let distinct = |split: bool| {
+        let mut names: Vec<String> = done.iter().map(|(r, _)| name(r, split)).collect();
+        names.sort();
+        names.dedup();
+        names.len()
+    };
+    let split = distinct(true) <= MAX_SERIES;
+    let mut by: BTreeMap<String, BTreeMap<u64, (f64, Vec<f64>)>> = BTreeMap::new();
+    for (r, y) in done {
+        let x = axis_value(&r.values[k].1).unwrap_or(f64::NAN);
+        let at = by
+            .entry(name(r, split))
+            .or_default()
+            .entry(x.to_bits())
+            .or_insert((x, Vec::new()));
+        at.1.push(*y);
+    }
+    let series: Vec<Band> = by
+        .into_iter()
+        .map(|(name, pts)| {
+            let mut v: Vec<(f64, f64, f64, f64)> = pts
+                .into_values()
+                .filter_map(|(x, ys)| stats::interval(&ys).map(|i| (x, i.mean, i.low, i.high)))
+                .collect();
+            v.sort_by(|a, b| a.0.total_cmp(&b.0));
+            (name, v)
+        })
+        .collect();
+    let p = &varied[k].name;
+    let pooled = if split || others.is_empty() {
+        "over seeds"
+    } else {
+        "over seeds and the other parameters"
+    };
+    let title = format!("{m} against {p}");
+    chart::intervals(
+        dir,
+        &format!("{m}-vs-{p}"),
+        &IntervalChart {
+            title: &title,
+            x_label: p,
+            y_label: &format!("{m}: mean, 95 % t-interval {pooled}"),
+            series: &series,
+            lines: axes[k].is_some(),
+        },
+    )
+}
+
+/// The mean of metric `m` over parameters `k` (x) and `l` (y), a map per
+/// scenario and controller.
+fn map(
+    dir: &Path,
+    m: &str,
+    (k, l): (usize, usize),
+    varied: &[&super::file::Param],
+    done: &[(&Run, f64)],
+) -> Result<(), String> {
+    let mut groups: BTreeMap<String, Vec<(f64, f64, f64)>> = BTreeMap::new();
+    for (r, y) in done {
+        let x = |j: usize| axis_value(&r.values[j].1).unwrap_or(f64::NAN);
+        groups.entry(who(r)).or_default().push((x(k), x(l), *y));
+    }
+    let one = groups.len() == 1;
+    for (g, pts) in groups {
+        let sorted = |i: usize| {
+            let mut v: Vec<f64> = pts.iter().map(|p| if i == 0 { p.0 } else { p.1 }).collect();
+            v.sort_by(f64::total_cmp);
+            v.dedup();
+            v
+        };
+        let (xs, ys) = (sorted(0), sorted(1));
+        let cell = |x: f64, y: f64| {
+            let v: Vec<f64> = pts
+                .iter()
+                .filter(|p| p.0 == x && p.1 == y)
+                .map(|p| p.2)
+                .collect();
+            stats::interval(&v).map_or(f64::NAN, |i| i.mean)
+        };
+        let values: Vec<Vec<f64>> = ys
+            .iter()
+            .map(|&y| xs.iter().map(|&x| cell(x, y)).collect())
+            .collect();
+        let (p, q) = (&varied[k].name, &varied[l].name);
+        let mut stem = format!("{m}-map-{p}-{q}");
+        if !one {
+            stem += &format!("-{}", g.replace(' ', "-"));
+        }
+        let title = format!("{m} ({g}), mean over seeds");
+        chart::heat_map(dir, &stem, &title, [p, q, m], &xs, &ys, &values)?;
     }
     Ok(())
 }
