@@ -356,6 +356,18 @@ fn a_killed_study_resumes_with_no_run_lost_or_run_twice() {
         std::fs::read_to_string(clean.join("runs.csv")).unwrap(),
         csv
     );
+    for fig in [
+        "mean_power_kw-vs-plant.tether.initial_length",
+        "power_coefficient-vs-controller.path.mean_elevation",
+        "laps-map-controller.path.mean_elevation-plant.tether.initial_length",
+    ] {
+        for ext in ["png", "svg"] {
+            assert!(
+                out.join(format!("figures/{fig}.{ext}")).is_file(),
+                "{fig}.{ext}"
+            );
+        }
+    }
 }
 
 #[cfg(unix)]
