@@ -107,6 +107,7 @@ pub fn run_all(runs: &[Run], ctx: &Context) -> Ran {
     let todo: Vec<usize> = (0..runs.len())
         .filter(|&i| state(ctx.out, &runs[i].run_id) == State::Missing)
         .collect();
+    let pending: std::collections::HashSet<usize> = todo.iter().copied().collect();
     let mut q = Queue {
         ready: VecDeque::new(),
         waiting: HashMap::new(),
@@ -114,15 +115,16 @@ pub fn run_all(runs: &[Run], ctx: &Context) -> Ran {
     };
     for &i in &todo {
         match &runs[i].needs {
-            Some(n) if todo.contains(&n.index) => q.waiting.entry(n.index).or_default().push(i),
+            Some(n) if pending.contains(&n.index) => q.waiting.entry(n.index).or_default().push(i),
             _ => q.ready.push_back(i),
         }
     }
     // Partners first, so that their constant-flow runs can start early.
-    let waited: Vec<usize> = q.waiting.keys().copied().collect();
+    let waited = std::mem::take(&mut q.waiting);
     q.ready
         .make_contiguous()
-        .sort_by_key(|i| !waited.contains(i));
+        .sort_by_key(|i| !waited.contains_key(i));
+    q.waiting = waited;
     let bar = progress(todo.len());
     let queue = (Mutex::new(q), Condvar::new());
     let tally = Mutex::new(Ran {
@@ -142,35 +144,37 @@ pub fn run_all(runs: &[Run], ctx: &Context) -> Ran {
             let _ = f.write_all(format!("{line}\n").as_bytes());
         }
     };
+    let work = |i: usize| {
+        let r = &runs[i];
+        note(format!("start {}", r.run_id));
+        let (outcome, line, simulated) = run_one(runs, i, ctx);
+        note(format!("end {} {outcome}", r.run_id));
+        let shown = format!("{} {}: {line}", r.run_id, label(r));
+        bar.suspend(|| eprintln!("{shown}"));
+        let mut t = tally.lock().unwrap();
+        if outcome != "skipped" {
+            t.ran += 1;
+            t.simulated_s += simulated;
+        }
+        if !["completed", "skipped", "interrupted"].contains(&outcome.as_str()) {
+            t.failed += 1;
+        }
+        bar.set_message(format!("{} failed", t.failed));
+        bar.inc(1);
+    };
     std::thread::scope(|sc| {
         for _ in 0..ctx.threads.max(1) {
-            sc.spawn(|| loop {
-                let Some(i) = next(&queue, ctx) else { break };
-                let r = &runs[i];
-                note(format!("start {}", r.run_id));
-                let (outcome, line, simulated) = run_one(runs, i, ctx);
-                note(format!("end {} {outcome}", r.run_id));
-                let shown = format!("{} {}: {line}", r.run_id, label(r));
-                bar.suspend(|| eprintln!("{shown}"));
-                {
-                    let mut t = tally.lock().unwrap();
-                    if outcome != "skipped" {
-                        t.ran += 1;
-                        t.simulated_s += simulated;
+            sc.spawn(|| {
+                while let Some(i) = next(&queue, ctx) {
+                    work(i);
+                    let (lock, cv) = &queue;
+                    let mut q = lock.lock().unwrap();
+                    q.running -= 1;
+                    if let Some(deps) = q.waiting.remove(&i) {
+                        q.ready.extend(deps);
                     }
-                    if outcome != "completed" && outcome != "skipped" && outcome != "interrupted" {
-                        t.failed += 1;
-                    }
-                    bar.set_message(format!("{} failed", t.failed));
+                    cv.notify_all();
                 }
-                bar.inc(1);
-                let (lock, cv) = &queue;
-                let mut q = lock.lock().unwrap();
-                q.running -= 1;
-                if let Some(deps) = q.waiting.remove(&i) {
-                    q.ready.extend(deps);
-                }
-                cv.notify_all();
             });
         }
     });
@@ -209,6 +213,8 @@ fn progress(n: usize) -> ProgressBar {
         bar.set_style(style);
     }
     bar.set_message("0 failed");
+    // The clock and ETA move between the runs' ends too.
+    bar.enable_steady_tick(std::time::Duration::from_millis(500));
     bar
 }
 
