@@ -176,24 +176,29 @@ def label(run):
     return s
 
 
+def scheduler_arg(text):
+    """``local:N`` as ("local", N), an address as ("address", text)."""
+    if text.startswith("local:"):
+        n = text[len("local:"):]
+        if not n.isdigit() or int(n) < 1:
+            raise argparse.ArgumentTypeError(f"{text}: expected local:N with N >= 1 workers")
+        return "local", int(n)
+    if "://" not in text:
+        raise argparse.ArgumentTypeError(f"{text}: expected local:N or tcp://HOST:PORT")
+    return "address", text
+
+
 def connect(scheduler):
-    """A dask.distributed Client for ``local:N`` (a LocalCluster of N
+    """A dask.distributed Client for ("local", N) (a LocalCluster of N
     single-threaded worker processes, its scratch space in Dask's
-    temporary-directory) or a scheduler address."""
+    temporary-directory) or ("address", a scheduler's address)."""
     from distributed import Client, LocalCluster
-    if scheduler.startswith("local:"):
-        try:
-            n = int(scheduler[len("local:"):])
-            if n < 1:
-                raise ValueError
-        except ValueError:
-            raise SystemExit(f"--scheduler {scheduler}: expected local:N with N >= 1 workers") from None
-        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+    kind, arg = scheduler
+    if kind == "local":
+        cluster = LocalCluster(n_workers=arg, threads_per_worker=1, processes=True,
                                dashboard_address=":0")
         return Client(cluster), cluster
-    if "://" not in scheduler:
-        raise SystemExit(f"--scheduler {scheduler}: expected local:N or tcp://HOST:PORT")
-    return Client(scheduler), None
+    return Client(arg), None
 
 
 class Client:
@@ -293,14 +298,19 @@ def main(argv=None):
                     "(runs.csv value for value) as `kitesim study FILE --out DIR`.")
     ap.add_argument("file", help="the study file (TOML)")
     ap.add_argument("--out", required=True, help="output directory (resumable)")
-    ap.add_argument("--scheduler", required=True, help="local:N (N worker processes here) or tcp://HOST:PORT")
+    ap.add_argument("--scheduler", required=True, type=scheduler_arg,
+                    help="local:N (N worker processes here) or tcp://HOST:PORT")
     ap.add_argument("--keep-results", action="store_true", help="keep each run's results.csv")
     ap.add_argument("--retries", type=int, default=3, help="retries of a run whose kitesim did not finish")
     ap.add_argument("--fmu-dir", help="FMU directory of kitesim (default: the packaged FMUs or $KITE_FMU_DIR)")
     ap.add_argument("--scenarios", help="scenario directory of kitesim (default: the packaged ones or $KITESIM_SCENARIOS)")
     a = ap.parse_args(argv)
     out = pathlib.Path(a.out)
-    exe = kitesim_path()
+    try:
+        exe = kitesim_path()
+    except FileNotFoundError as e:
+        print(f"oceankite.study: {e}", file=sys.stderr)
+        return 2
     env = kitesim_env()
     common = [x for k, v in (("--fmu-dir", a.fmu_dir), ("--scenarios", a.scenarios)) if v for x in (k, v)]
     plan = subprocess.run([exe, "study", a.file, "--out", str(out), "--plan", *common], env=env,
@@ -312,7 +322,8 @@ def main(argv=None):
     c = Client(out, study, a.keep_results, a.retries, log=lambda s: print(s, file=sys.stderr, flush=True))
     todo = c.todo()
     total = len(c.runs)
-    print(f"{total} runs: {total - len(todo)} done before, {len(todo)} to run on {a.scheduler}", flush=True)
+    where = f"local:{a.scheduler[1]}" if a.scheduler[0] == "local" else a.scheduler[1]
+    print(f"{total} runs: {total - len(todo)} done before, {len(todo)} to run on {where}", flush=True)
     sim, wall = 0.0, 0.0
     if todo:
         # SIGTERM ends the study like Ctrl-C: what came back is written.

@@ -181,3 +181,7 @@ def test_plan_errors_pass_through(tmp_path):
     assert r.returncode == 2 and "bad.toml" in r.stderr, r.stderr
     assert not (tmp_path / "dask").exists(), "a cluster was started for a study that has errors"
     assert KITESIM.exists()
+    for bad_scheduler in ("local:0", "local:x", "somehost:8786"):
+        r = dask_study(bad, tmp_path / "o2", tmp_path, scheduler=bad_scheduler, check=False)
+        assert r.returncode == 2 and "expected local:N" in r.stderr, r.stderr
+    assert not (tmp_path / "o2").exists()
