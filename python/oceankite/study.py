@@ -360,4 +360,7 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # The tasks' functions by their module's name, not pickled by value
+    # from __main__: the workers import them from their own oceankite.
+    from oceankite.study import main as _main
+    sys.exit(_main())
