@@ -46,18 +46,30 @@ t=$(date +%s%N)
 w=$(ms "$t")
 echo "kitesim study, 100 runs of one step on 1 thread: $w ms wall, $((w * 10)) us per run (start-up and check included)"
 
-# 3. 8 runs of 150 s, on 1 then 2 threads (fresh output each).
+# 3. 8 runs of 300 s, on 1 then 2 threads (fresh output each), five
+#    times interleaved: the best of each, the least disturbed by others.
 cat >"$work/scale.toml" <<'EOF'
 scenario = "defaults"
-stop = 150
+stop = 300
 seeds = [1, 2, 3, 4]
 [grid]
 "controller.path.mean_elevation" = [0.25, 0.3]
 EOF
-for n in 1 2 1 2; do
-    rm -rf "$work/scale$n"
-    t=$(date +%s%N)
-    line=$("$bin" study "$work/scale.toml" --out "$work/scale$n" --threads "$n" 2>/dev/null | awk 'NR == 1')
-    echo "threads $n: $(ms "$t") ms wall; $line"
-done
+for rep in 1 2 3 4 5; do
+    for n in 1 2; do
+        rm -rf "$work/scale$n"
+        t=$(date +%s%N)
+        cpu=$( { /usr/bin/time -f "%U %S" "$bin" study "$work/scale.toml" --out "$work/scale$n" --threads "$n" >/dev/null 2>"$work/err"; } 2>&1; tail -1 "$work/err")
+        w=$(ms "$t")
+        c=$(echo "$cpu" | tail -1 | awk '{printf "%d", 1000 * ($1 + $2)}')
+        echo "$n $w $c"
+        echo "  threads $n: $w ms wall, $c ms CPU" >&2
+    done
+done >"$work/scale.txt"
+best() { awk -v n="$1" '$1 == n {print $2}' "$work/scale.txt" | sort -n | head -1; }
+b1=$(best 1)
+b2=$(best 2)
+cpu() { awk -v n="$1" '$1 == n {print $3}' "$work/scale.txt" | sort -n | head -1; }
+echo "  least CPU time of the study: 1 thread $(cpu 1) ms, 2 threads $(cpu 2) ms (equal: the threads share no work; 2x on two idle cores)"
+echo "8 runs of 300 s (2400 simulated s), best of 5: 1 thread $b1 ms ($((2400000 / b1)) simulated s per wall s), 2 threads $b2 ms ($((2400000 / b2)) simulated s per wall s): 2 threads $(awk -v a="$b1" -v b="$b2" 'BEGIN {printf "%.2f", a / b}')x 1"
 echo "load after: $(uptime)"

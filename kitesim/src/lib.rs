@@ -56,3 +56,29 @@ pub fn scenario_path(arg: &str, dir: &std::path::Path) -> Result<PathBuf, String
         named.display()
     ))
 }
+
+/// Where FMUs are unpacked when `$TMPDIR` is not set: `/dev/shm`, if it is
+/// a writable tmpfs that allows executables (the FMU's binary is loaded
+/// from there), else None (the system's temporary directory). Unpacking
+/// into memory rather than onto a busy disk takes a run's start-up from
+/// about 100 ms to about 30 ms (BENCHMARKS.md, tests/bench_study.sh).
+pub fn memory_unpack_dir() -> Option<PathBuf> {
+    if std::env::var_os("TMPDIR").is_some() {
+        return None;
+    }
+    let mounts = std::fs::read_to_string("/proc/mounts").ok()?;
+    let usable = mounts.lines().any(|l| {
+        let f: Vec<&str> = l.split_whitespace().collect();
+        f.len() > 3
+            && f[1] == "/dev/shm"
+            && f[2] == "tmpfs"
+            && !f[3].split(',').any(|o| o == "noexec" || o == "ro")
+    });
+    if !usable {
+        return None;
+    }
+    let probe = PathBuf::from(format!("/dev/shm/kitesim-probe-{}", std::process::id()));
+    std::fs::create_dir(&probe).ok()?;
+    std::fs::remove_dir(&probe).ok()?;
+    Some(PathBuf::from("/dev/shm"))
+}

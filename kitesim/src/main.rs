@@ -147,6 +147,10 @@ fn count(s: &str) -> Result<u64, String> {
 }
 
 fn main() -> ExitCode {
+    // Before any thread: FMUs unpack into memory where that is possible.
+    if let Some(d) = kitesim::memory_unpack_dir() {
+        std::env::set_var("TMPDIR", d);
+    }
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => return usage_error(e),

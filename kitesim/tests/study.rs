@@ -294,6 +294,9 @@ fn a_killed_study_resumes_with_no_run_lost_or_run_twice() {
     let (d, p) = study(RESUME);
     let n = 4 * 3 * 2;
     let out = d.path().join("out");
+    // The killed process leaves its unpacked FMUs: here, not in /tmp.
+    let tmp = d.path().join("tmp");
+    std::fs::create_dir(&tmp).unwrap();
     let mut child = Command::new(env!("CARGO_BIN_EXE_kitesim"))
         .args([
             "study",
@@ -304,6 +307,7 @@ fn a_killed_study_resumes_with_no_run_lost_or_run_twice() {
             "1",
         ])
         .env("KITE_FMU_DIR", fmu_dir())
+        .env("TMPDIR", &tmp)
         .stdin(Stdio::null())
         .stdout(Stdio::null())
         .stderr(Stdio::null())
