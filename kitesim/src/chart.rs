@@ -149,6 +149,107 @@ pub fn chart(dir: &Path, stem: &str, c: &Chart) -> Result<(), String> {
     draw(SVGBackend::new(&svg, SIZE).into_drawing_area(), c)
 }
 
+/// The i-th series' colour: the four of [`COLORS`], then plotters'
+/// 99-colour palette.
+fn colour(i: usize) -> RGBColor {
+    match COLORS.get(i) {
+        Some(c) => *c,
+        None => {
+            let (r, g, b) = Palette99::pick(i - COLORS.len()).rgb();
+            RGBColor(r, g, b)
+        }
+    }
+}
+
+/// A named series of means with their intervals: (x, mean, low, high).
+pub type Band = (String, Vec<(f64, f64, f64, f64)>);
+
+/// Means with interval bars, one colour per series.
+pub struct IntervalChart<'a> {
+    pub title: &'a str,
+    pub x_label: &'a str,
+    pub y_label: &'a str,
+    pub series: &'a [Band],
+    /// Join each series' means by a line (x values of a grid; not for
+    /// scattered random samples).
+    pub lines: bool,
+}
+
+fn draw_intervals<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    c: &IntervalChart,
+) -> Result<(), String> {
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("plot {:?}: {e:?}", c.title);
+    root.fill(&WHITE).map_err(e)?;
+    let pts = || c.series.iter().flat_map(|s| s.1.iter());
+    let xr = range(pts().map(|p| p.0));
+    let yr = range(pts().flat_map(|p| [p.2, p.3]));
+    let mut chart = ChartBuilder::on(&root)
+        .caption(c.title, ("sans-serif", 22))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+        .map_err(e)?;
+    chart
+        .configure_mesh()
+        .x_desc(c.x_label)
+        .y_desc(c.y_label)
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
+        .label_style(("sans-serif", 15))
+        .draw()
+        .map_err(e)?;
+    for (i, (name, pts)) in c.series.iter().enumerate() {
+        let col = colour(i);
+        let pts: Vec<_> = pts
+            .iter()
+            .copied()
+            .filter(|p| [p.0, p.1, p.2, p.3].iter().all(|v| v.is_finite()))
+            .collect();
+        chart
+            .draw_series(
+                pts.iter()
+                    .map(|p| ErrorBar::new_vertical(p.0, p.2, p.1, p.3, col.stroke_width(2), 10)),
+            )
+            .map_err(e)?;
+        let series = if c.lines {
+            chart
+                .draw_series(LineSeries::new(
+                    pts.iter().map(|p| (p.0, p.1)),
+                    col.stroke_width(1),
+                ))
+                .map_err(e)?
+        } else {
+            chart
+                .draw_series(pts.iter().map(|p| Circle::new((p.0, p.1), 3, col.filled())))
+                .map_err(e)?
+        };
+        series
+            .label(name.as_str())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(3)));
+    }
+    if c.series.len() > 1 {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 15))
+            .draw()
+            .map_err(e)?;
+    }
+    root.present().map_err(e)
+}
+
+/// Write `dir/stem.png` and `dir/stem.svg` of means with intervals.
+pub fn intervals(dir: &Path, stem: &str, c: &IntervalChart) -> Result<(), String> {
+    register_font();
+    let png = dir.join(format!("{stem}.png"));
+    let svg = dir.join(format!("{stem}.svg"));
+    draw_intervals(BitMapBackend::new(&png, SIZE).into_drawing_area(), c)?;
+    draw_intervals(SVGBackend::new(&svg, SIZE).into_drawing_area(), c)
+}
+
 /// A heat map of `values[iz][iy]` on the y-z plane (Fig. 3).
 pub fn heatmap(
     dir: &Path,
@@ -158,64 +259,102 @@ pub fn heatmap(
     zs: &[f64],
     values: &[Vec<f64>],
 ) -> Result<(), String> {
+    let labels = ["y (m)", "z (m)", "u (m/s)"];
+    heat_map(dir, stem, title, labels, ys, zs, values)
+}
+
+/// A heat map of `values[iz][iy]` over equally spaced `ys` and `zs`,
+/// with the labels of y, z and the colour bar; a NaN cell is left white.
+pub fn heat_map(
+    dir: &Path,
+    stem: &str,
+    title: &str,
+    labels: [&str; 3],
+    ys: &[f64],
+    zs: &[f64],
+    values: &[Vec<f64>],
+) -> Result<(), String> {
     register_font();
     let png = dir.join(format!("{stem}.png"));
     let svg = dir.join(format!("{stem}.svg"));
-    draw_heat(
-        BitMapBackend::new(&png, SIZE).into_drawing_area(),
+    let h = Heat {
         title,
+        labels,
         ys,
         zs,
-        values,
-    )?;
-    draw_heat(
-        SVGBackend::new(&svg, SIZE).into_drawing_area(),
-        title,
-        ys,
-        zs,
-        values,
-    )
+        v: values,
+    };
+    draw_heat(BitMapBackend::new(&png, SIZE).into_drawing_area(), &h)?;
+    draw_heat(SVGBackend::new(&svg, SIZE).into_drawing_area(), &h)
 }
 
-fn draw_heat<DB: DrawingBackend>(
-    root: DrawingArea<DB, Shift>,
-    title: &str,
-    ys: &[f64],
-    zs: &[f64],
-    v: &[Vec<f64>],
-) -> Result<(), String> {
+/// The cells of sorted centres: each from the midpoint with its left
+/// neighbour to that with its right one (the outer ones as wide as their
+/// neighbour's half); a lone centre gets a width of 1.
+fn cells(c: &[f64]) -> Vec<(f64, f64)> {
+    let n = c.len();
+    if n < 2 {
+        return c.iter().map(|&x| (x - 0.5, x + 0.5)).collect();
+    }
+    let mid = |i: usize| 0.5 * (c[i] + c[i + 1]);
+    (0..n)
+        .map(|i| {
+            let lo = if i == 0 {
+                c[0] - (mid(0) - c[0])
+            } else {
+                mid(i - 1)
+            };
+            let hi = if i + 1 == n {
+                c[n - 1] + (c[n - 1] - mid(n - 2))
+            } else {
+                mid(i)
+            };
+            (lo, hi)
+        })
+        .collect()
+}
+
+struct Heat<'a> {
+    title: &'a str,
+    labels: [&'a str; 3],
+    ys: &'a [f64],
+    zs: &'a [f64],
+    v: &'a [Vec<f64>],
+}
+
+fn draw_heat<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, h: &Heat) -> Result<(), String> {
+    let (title, ys, zs, v) = (h.title, h.ys, h.zs, h.v);
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("plot {title:?}: {e:?}");
     root.fill(&WHITE).map_err(e)?;
     let (main, bar) = root.split_horizontally(SIZE.0 - 130);
     let (lo, hi) = colour_range(v.iter().flatten().copied());
-    let dy = if ys.len() > 1 { ys[1] - ys[0] } else { 1.0 };
-    let dz = if zs.len() > 1 { zs[1] - zs[0] } else { 1.0 };
+    let (ey, ez) = (cells(ys), cells(zs));
     let mut chart = ChartBuilder::on(&main)
         .caption(title, ("sans-serif", 22))
         .margin(12)
         .x_label_area_size(45)
         .y_label_area_size(70)
-        .build_cartesian_2d(
-            ys[0] - dy / 2.0..ys[ys.len() - 1] + dy / 2.0,
-            zs[0] - dz / 2.0..zs[zs.len() - 1] + dz / 2.0,
-        )
+        .build_cartesian_2d(ey[0].0..ey[ey.len() - 1].1, ez[0].0..ez[ez.len() - 1].1)
         .map_err(e)?;
     chart
         .configure_mesh()
         .disable_mesh()
-        .x_desc("y (m)")
-        .y_desc("z (m)")
+        .x_desc(h.labels[0])
+        .y_desc(h.labels[1])
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .label_style(("sans-serif", 15))
         .draw()
         .map_err(e)?;
     let color = |x: f64| ViridisRGB::get_color_normalized(x, lo, hi);
     chart
-        .draw_series(zs.iter().enumerate().flat_map(|(iz, &z)| {
-            ys.iter().enumerate().map(move |(iy, &y)| {
-                Rectangle::new(
-                    [(y - dy / 2.0, z - dz / 2.0), (y + dy / 2.0, z + dz / 2.0)],
-                    color(v[iz][iy]).filled(),
-                )
+        .draw_series(ez.iter().enumerate().flat_map(|(iz, &(z0, z1))| {
+            ey.iter().enumerate().map(move |(iy, &(y0, y1))| {
+                let c = match v[iz][iy] {
+                    x if x.is_finite() => color(x),
+                    _ => WHITE,
+                };
+                Rectangle::new([(y0, z0), (y1, z1)], c.filled())
             })
         }))
         .map_err(e)?;
@@ -229,7 +368,7 @@ fn draw_heat<DB: DrawingBackend>(
     cb.configure_mesh()
         .disable_mesh()
         .disable_x_axis()
-        .y_desc("u (m/s)")
+        .y_desc(h.labels[2])
         .label_style(("sans-serif", 13))
         .draw()
         .map_err(e)?;

@@ -10,7 +10,8 @@
 //! - [`metrics`]: what a run is measured by, from the plant's outputs alone;
 //! - [`table2`]: the paper's eight cases against its Table 2 ([`paper`]);
 //! - [`compare`]: controllers side by side in scenarios;
-//! - [`check`]: whether an FMU can fill a role (`kitesim check`).
+//! - [`check`]: whether an FMU can fill a role (`kitesim check`);
+//! - [`study`]: sweeps and Monte Carlo runs from a study file.
 
 pub mod chart;
 pub mod check;
@@ -22,6 +23,7 @@ pub mod metrics;
 pub mod paper;
 pub mod run;
 pub mod scenario;
+pub mod study;
 pub mod table2;
 
 use std::path::PathBuf;
@@ -59,4 +61,30 @@ pub fn scenario_path(arg: &str, dir: &std::path::Path) -> Result<PathBuf, String
         "scenario {arg:?}: no such file, and no {} (see `kitesim list`)",
         named.display()
     ))
+}
+
+/// Where FMUs are unpacked when `$TMPDIR` is not set: `/dev/shm`, if it is
+/// a writable tmpfs that allows executables (the FMU's binary is loaded
+/// from there), else None (the system's temporary directory). Unpacking
+/// into memory rather than onto a busy disk takes a run's start-up from
+/// about 100 ms to about 30 ms (BENCHMARKS.md, tests/bench_study.sh).
+pub fn memory_unpack_dir() -> Option<PathBuf> {
+    if std::env::var_os("TMPDIR").is_some() {
+        return None;
+    }
+    let mounts = std::fs::read_to_string("/proc/mounts").ok()?;
+    let usable = mounts.lines().any(|l| {
+        let f: Vec<&str> = l.split_whitespace().collect();
+        f.len() > 3
+            && f[1] == "/dev/shm"
+            && f[2] == "tmpfs"
+            && !f[3].split(',').any(|o| o == "noexec" || o == "ro")
+    });
+    if !usable {
+        return None;
+    }
+    let probe = PathBuf::from(format!("/dev/shm/kitesim-probe-{}", std::process::id()));
+    std::fs::create_dir(&probe).ok()?;
+    std::fs::remove_dir(&probe).ok()?;
+    Some(PathBuf::from("/dev/shm"))
 }

@@ -74,6 +74,10 @@ enum Command {
         /// Skip the figures.
         #[arg(long)]
         no_plots: bool,
+        /// Write no results.csv (and so no figures): summary.json,
+        /// log.txt and system.ssp only, as a study's run needs.
+        #[arg(long)]
+        no_results: bool,
         #[command(flatten)]
         common: Common,
     },
@@ -124,6 +128,29 @@ enum Command {
         #[arg(long, value_name = "PATH")]
         python: Option<PathBuf>,
     },
+    /// Run a study file's runs (sweeps, Monte Carlo) in parallel; resumable.
+    Study {
+        /// The study file (TOML).
+        file: PathBuf,
+        /// Output directory: study.json, runs.csv, runs/RUN_ID/summary.json, figures.
+        #[arg(long)]
+        out: PathBuf,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Keep each run's results.csv.
+        #[arg(long)]
+        keep_results: bool,
+        /// Check and expand the study, write DIR/study.json, run nothing.
+        #[arg(long)]
+        plan: bool,
+        /// Directory of the packaged FMUs (default: $KITE_FMU_DIR, else $CARGO_TARGET_DIR/fmu, else target/fmu).
+        #[arg(long)]
+        fmu_dir: Option<PathBuf>,
+        /// Directory of the scenario files (default: $KITESIM_SCENARIOS, else the workspace's scenarios/).
+        #[arg(long)]
+        scenarios: Option<PathBuf>,
+    },
     /// Write a scenario as an SSP 1.0 file (SystemStructure.ssd plus FMUs).
     Ssp {
         scenario: String,
@@ -163,6 +190,10 @@ fn count(s: &str) -> Result<u64, String> {
 }
 
 fn main() -> ExitCode {
+    // Before any thread: FMUs unpack into memory where that is possible.
+    if let Some(d) = kitesim::memory_unpack_dir() {
+        std::env::set_var("TMPDIR", d);
+    }
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => return usage_error(e),
@@ -263,6 +294,7 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
             out,
             interval,
             no_plots,
+            no_results,
             common,
         } => {
             let mut run_out = out.clone();
@@ -272,7 +304,8 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
                 }
                 let out = out.unwrap_or_else(|| PathBuf::from("out").join(&s.name));
                 run_out = Some(out.clone());
-                run_scenario(s, &out, !no_plots, &common, signal)
+                let outputs = (!no_plots && !no_results, !no_results);
+                run_scenario(s, &out, outputs, &common, signal)
             });
             // Whatever the command fails at, the output directory is left
             // holding its status, not an earlier run's results.
@@ -339,6 +372,24 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
             }
             Ok(ExitCode::from(if report.fits { 0 } else { 2 }))
         }
+        Command::Study {
+            file,
+            out,
+            threads,
+            keep_results,
+            plan,
+            fmu_dir,
+            scenarios,
+        } => kitesim::study::main(&kitesim::study::Request {
+            file,
+            out,
+            threads: threads.unwrap_or_else(cores),
+            keep_results,
+            plan,
+            fmu_dir: fmu_dir.unwrap_or_else(kitesim::fmu_dir),
+            scenarios: scenarios.unwrap_or_else(scenario_dir),
+            cancel: signal.clone(),
+        }),
         Command::Ssp {
             scenario,
             out,
@@ -421,10 +472,11 @@ fn run_compare(
 
 /// `kitesim run`: the run into `out`, its SSP file, and its result on the
 /// terminal (a run that did not complete also on stderr).
+/// `outputs`: (the figures, results.csv).
 fn run_scenario(
     s: Scenario,
     out: &Path,
-    plots: bool,
+    (plots, csv): (bool, bool),
     common: &Common,
     signal: &Arc<AtomicUsize>,
 ) -> Result<ExitCode, String> {
@@ -435,6 +487,7 @@ fn run_scenario(
     }
     let opts = Options {
         plots,
+        csv,
         progress: true,
         limits: limits(common),
         cancel: Some(signal.clone()),
