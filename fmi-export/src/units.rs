@@ -4,7 +4,8 @@
 /// Unit names known to the layer.
 pub const KNOWN: &[&str] = &[
     "1", "m", "s", "m/s", "m/s2", "rad", "rad/s", "rad/s2", "N", "N.m", "N/m", "N.s/m", "W", "kg",
-    "kg.m2", "kg/m3", "Pa", "Hz", "m2", "m3",
+    "kg.m2", "kg/m3", "Pa", "Hz", "m2", "m3", // curvature
+    "1/m",
 ];
 
 /// Exponents of (kg, m, s, A, K, mol, cd, rad) of a known unit.
@@ -30,6 +31,7 @@ pub fn base_units(unit: &str) -> Option<[i32; 8]> {
         "Hz" => [0, 0, -1, 0, 0, 0, 0, 0],
         "m2" => [0, 2, 0, 0, 0, 0, 0, 0],
         "m3" => [0, 3, 0, 0, 0, 0, 0, 0],
+        "1/m" => [0, -1, 0, 0, 0, 0, 0, 0],
         _ => return None,
     })
 }

@@ -43,13 +43,20 @@ pub struct System {
 
 impl System {
     pub fn new(setup: &Setup, h: f64) -> Result<System, String> {
+        System::with_controller::<KiteController>(setup, h)
+    }
+
+    /// The system with the controller `C` (any fmi-export model that fills
+    /// the controller's role, e.g. `fmu_course::CourseController`) in place
+    /// of the stock one; `setup.ctrl` names its parameters.
+    pub fn with_controller<C: fmi_export::Model>(setup: &Setup, h: f64) -> Result<System, String> {
         let root = Path::new(env!("CARGO_MANIFEST_DIR"))
             .parent()
             .ok_or("no workspace root")?;
         let fmus = [
             InProcess::new::<KitePlant>(root)?,
             InProcess::new::<OceanFlow>(root)?,
-            InProcess::new::<KiteController>(root)?,
+            InProcess::new::<C>(root)?,
         ];
         let mut parameters: [Vec<(usize, Value)>; 3] = Default::default();
         for (u, set) in [&setup.plant, &setup.flow, &setup.ctrl]
