@@ -229,11 +229,17 @@ pub fn check_committed_model_description<M: Model>(workspace_root: &Path) -> Res
 ///
 /// The functions always exist as Rust functions in `__fmi2_exports` (tests
 /// and in-process masters call them through the real C ABI signatures), but
-/// get their unmangled C names only when the FMU crate's own `export`
-/// feature is on. `cargo xtask fmu` builds each FMU as a cdylib with that
-/// feature; everywhere else several FMU crates can be linked into one binary
-/// without duplicate `fmi2*` symbols. Every FMU crate therefore declares
-/// `[features] export = []`.
+/// get their unmangled C names only when the FMU crate is compiled with
+/// `--cfg fmi_export`. `cargo xtask fmu` builds each FMU as a cdylib with
+/// that flag (on the FMU crate alone); everywhere else several FMU crates
+/// can be linked into one binary without duplicate `fmi2*` symbols. The cfg
+/// is checked in the crate that expands the macro, so every FMU crate
+/// declares it in its Cargo.toml:
+///
+/// ```toml
+/// [lints.rust]
+/// unexpected_cfgs = { level = "warn", check-cfg = ["cfg(fmi_export)"] }
+/// ```
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
@@ -247,22 +253,22 @@ macro_rules! export_fmu {
             /// Not an FMI function: the package (modelDescription,
             /// documentation, resources) for `cargo xtask fmu`; see
             /// `fmi_export::package`.
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi_export_package_info(
                 buf: *mut c_char,
                 size: usize,
             ) -> usize {
                 $crate::package::write_package_info::<M>(buf, size)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
                 a::types_platform()
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub extern "C" fn fmi2GetVersion() -> *const c_char {
                 a::version()
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2SetDebugLogging(
                 c: *mut c_void,
                 on: c_int,
@@ -271,7 +277,7 @@ macro_rules! export_fmu {
             ) -> c_int {
                 a::set_debug_logging::<M>(c, on, n, cats)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2Instantiate(
                 name: *const c_char,
                 kind: c_int,
@@ -283,11 +289,11 @@ macro_rules! export_fmu {
             ) -> *mut c_void {
                 a::instantiate::<M>(name, kind, guid, res, cb, visible, logging_on)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2FreeInstance(c: *mut c_void) {
                 a::free_instance::<M>(c)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2SetupExperiment(
                 c: *mut c_void,
                 tol_defined: c_int,
@@ -298,23 +304,23 @@ macro_rules! export_fmu {
             ) -> c_int {
                 a::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: *mut c_void) -> c_int {
                 a::enter_initialization_mode::<M>(c)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2ExitInitializationMode(c: *mut c_void) -> c_int {
                 a::exit_initialization_mode::<M>(c)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2Terminate(c: *mut c_void) -> c_int {
                 a::terminate::<M>(c)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2Reset(c: *mut c_void) -> c_int {
                 a::reset::<M>(c)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2GetReal(
                 c: *mut c_void,
                 vr: *const c_uint,
@@ -323,7 +329,7 @@ macro_rules! export_fmu {
             ) -> c_int {
                 a::get_real::<M>(c, vr, n, v)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2GetInteger(
                 c: *mut c_void,
                 vr: *const c_uint,
@@ -332,7 +338,7 @@ macro_rules! export_fmu {
             ) -> c_int {
                 a::get_integer::<M>(c, vr, n, v)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2GetBoolean(
                 c: *mut c_void,
                 vr: *const c_uint,
@@ -341,7 +347,7 @@ macro_rules! export_fmu {
             ) -> c_int {
                 a::get_boolean::<M>(c, vr, n, v)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2GetString(
                 c: *mut c_void,
                 vr: *const c_uint,
@@ -350,7 +356,7 @@ macro_rules! export_fmu {
             ) -> c_int {
                 a::get_string::<M>(c, vr, n, v)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2SetReal(
                 c: *mut c_void,
                 vr: *const c_uint,
@@ -359,7 +365,7 @@ macro_rules! export_fmu {
             ) -> c_int {
                 a::set_real::<M>(c, vr, n, v)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2SetInteger(
                 c: *mut c_void,
                 vr: *const c_uint,
@@ -368,7 +374,7 @@ macro_rules! export_fmu {
             ) -> c_int {
                 a::set_integer::<M>(c, vr, n, v)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2SetBoolean(
                 c: *mut c_void,
                 vr: *const c_uint,
@@ -377,7 +383,7 @@ macro_rules! export_fmu {
             ) -> c_int {
                 a::set_boolean::<M>(c, vr, n, v)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2SetString(
                 c: *mut c_void,
                 vr: *const c_uint,
@@ -386,22 +392,22 @@ macro_rules! export_fmu {
             ) -> c_int {
                 a::set_string::<M>(c, vr, n, v)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2GetFMUstate(c: *mut c_void, s: *mut *mut c_void) -> c_int {
                 a::get_fmu_state::<M>(c, s)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2SetFMUstate(c: *mut c_void, s: *mut c_void) -> c_int {
                 a::set_fmu_state::<M>(c, s)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2FreeFMUstate(
                 c: *mut c_void,
                 s: *mut *mut c_void,
             ) -> c_int {
                 a::free_fmu_state::<M>(c, s)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
                 c: *mut c_void,
                 s: *mut c_void,
@@ -409,7 +415,7 @@ macro_rules! export_fmu {
             ) -> c_int {
                 a::serialized_fmu_state_size::<M>(c, s, size)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2SerializeFMUstate(
                 c: *mut c_void,
                 s: *mut c_void,
@@ -418,7 +424,7 @@ macro_rules! export_fmu {
             ) -> c_int {
                 a::serialize_fmu_state::<M>(c, s, buf, size)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 c: *mut c_void,
                 buf: *const c_char,
@@ -427,7 +433,7 @@ macro_rules! export_fmu {
             ) -> c_int {
                 a::deserialize_fmu_state::<M>(c, buf, size, s)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
                 c: *mut c_void,
                 _u: *const c_uint,
@@ -443,7 +449,7 @@ macro_rules! export_fmu {
                     "providesDirectionalDerivative is false",
                 )
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
                 c: *mut c_void,
                 _vr: *const c_uint,
@@ -457,7 +463,7 @@ macro_rules! export_fmu {
                     "canInterpolateInputs is false",
                 )
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
                 c: *mut c_void,
                 _vr: *const c_uint,
@@ -471,7 +477,7 @@ macro_rules! export_fmu {
                     "maxOutputDerivativeOrder is 0",
                 )
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2DoStep(
                 c: *mut c_void,
                 t: f64,
@@ -480,7 +486,7 @@ macro_rules! export_fmu {
             ) -> c_int {
                 a::do_step::<M>(c, t, h, no_prior)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2CancelStep(c: *mut c_void) -> c_int {
                 a::unsupported::<M>(
                     c,
@@ -488,7 +494,7 @@ macro_rules! export_fmu {
                     "canRunAsynchronuously is false: no step is ever pending",
                 )
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2GetStatus(
                 c: *mut c_void,
                 kind: c_int,
@@ -496,7 +502,7 @@ macro_rules! export_fmu {
             ) -> c_int {
                 a::get_status::<M>(c, kind, v)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2GetRealStatus(
                 c: *mut c_void,
                 kind: c_int,
@@ -504,7 +510,7 @@ macro_rules! export_fmu {
             ) -> c_int {
                 a::get_real_status::<M>(c, kind, v)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2GetIntegerStatus(
                 c: *mut c_void,
                 kind: c_int,
@@ -512,7 +518,7 @@ macro_rules! export_fmu {
             ) -> c_int {
                 a::get_integer_status::<M>(c, kind, v)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2GetBooleanStatus(
                 c: *mut c_void,
                 kind: c_int,
@@ -520,7 +526,7 @@ macro_rules! export_fmu {
             ) -> c_int {
                 a::get_boolean_status::<M>(c, kind, v)
             }
-            #[cfg_attr(feature = "export", no_mangle)]
+            #[cfg_attr(fmi_export, no_mangle)]
             pub unsafe extern "C" fn fmi2GetStringStatus(
                 c: *mut c_void,
                 kind: c_int,

@@ -8,12 +8,16 @@
 //! - [`attitude`]: the z-y-x Euler convention of `kite.roll/pitch/yaw`;
 //! - [`vehicle`]: the `vehicle.*` parameter block and the rule that finds
 //!   `vehicle.surface_file`;
+//! - [`controller`]: the controller role's inputs, commands and contract
+//!   parameters as `#[derive(Variables)]` structs, for controllers built
+//!   on `fmi-export`;
 //! - [`contract`]: the roles (plant, flow, controller) and the variables
 //!   each must have, with their types, causalities, units and which role
 //!   feeds each input; `docs/contract.json` is its JSON form.
 
 pub mod attitude;
 pub mod contract;
+pub mod controller;
 pub mod query;
 pub mod vehicle;
 

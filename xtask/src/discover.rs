@@ -2,7 +2,7 @@
 //!
 //! An FMU crate is a workspace member whose Cargo.toml has
 //! `[package.metadata.fmu]` (read from `cargo metadata`). Each is built as a
-//! cdylib with its `export` feature, and its library's
+//! cdylib with `--cfg fmi_export` (no feature to declare), and its library's
 //! `fmi_export_package_info` (emitted by `fmi_export::export_fmu!`) gives
 //! the modelDescription, documentation and resource list, so nothing here
 //! names an FMU crate. A marked crate that does not build, or whose library
@@ -99,12 +99,14 @@ impl Workspace {
     /// Build `c` as the cdylib that goes into its .fmu and ask it for its
     /// package.
     pub fn build(&self, zig: &Zig, c: &FmuCrate) -> Result<PackageInfo, String> {
-        // A cdylib with the `export` feature: the only build in which the
+        // A cdylib with `--cfg fmi_export`: the only build in which the
         // fmi2* functions get their C names (see fmi_export::export_fmu!).
+        // Passed after `--`, the flag reaches this crate alone: its
+        // dependencies are those of every other build.
         // The library loads here too: zig links for the host's own target.
         let mut build = zig.cargo(&self.root, "rustc");
-        build.args(["--quiet", "--crate-type", "cdylib"]);
-        build.args(["--features", "export", "-p", &c.name]);
+        build.args(["--quiet", "--crate-type", "cdylib", "-p", &c.name]);
+        build.args(["--", "--cfg", "fmi_export"]);
         run(build).map_err(|e| format!("FMU crate `{}` does not build: {e}", c.name))?;
         let so = self.library(c);
         ask(&so).map_err(|e| format!("FMU crate `{}`: {}: {e}", c.name, so.display()))
@@ -157,7 +159,7 @@ mod tests {
             };
             write(
                 &format!("{name}/Cargo.toml"),
-                &format!("[package]\nname = \"{name}\"\nversion = \"0.1.0\"\nedition = \"2021\"\n\n{meta}\n[features]\nexport = []\n"),
+                &format!("[package]\nname = \"{name}\"\nversion = \"0.1.0\"\nedition = \"2021\"\n\n{meta}"),
             );
             write(&format!("{name}/src/lib.rs"), body);
         };
