@@ -9,13 +9,17 @@
 //!   declarations (a test fails while they differ);
 //! - `test`: everything: fmt and clippy checks, package, Rust tests,
 //!   Python tests in `.venv`;
-//! - `run`:  the main job: package, then run the standard scenario.
+//! - `run`:  the main job: package, then run the standard scenario;
+//! - `new-controller NAME`: a new controller crate (modelIdentifier NAME)
+//!   copied from `controller-template/`, with its model description
+//!   (`new_controller.rs`).
 //!
 //! What ships, the FMUs' libraries and the `kitesim` that `run` and the
 //! Python tests use, is built for glibc 2.17 (`zig.rs`); the Rust tests
 //! are host builds.
 
 mod discover;
+mod new_controller;
 mod zig;
 
 use discover::{FmuCrate, Workspace};
@@ -262,9 +266,50 @@ fn run_main(ws: &Workspace, zig: &Zig) -> Result<(), String> {
     Ok(())
 }
 
+/// `new-controller NAME`: create the crate, then generate its model
+/// description as `md` does (which builds it).
+fn new_controller(root: &Path, args: &[String]) -> Result<(), String> {
+    let [name] = args else {
+        return Err(
+            "usage: cargo xtask new-controller NAME (the modelIdentifier, e.g. CourseController)"
+                .into(),
+        );
+    };
+    let names = new_controller::Names::of(name)?;
+    let dir = new_controller::create(root, &names)?;
+    println!("created {}", dir.display());
+    // The workspace read again: it has one crate more.
+    let made = Workspace::at(root).and_then(|ws| {
+        let zig = Zig::install(&ws.root, &ws.target)?;
+        write_md(&ws, &zig, std::slice::from_ref(&names.krate))
+    });
+    if let Err(e) = made {
+        return Err(format!(
+            "{e}\n{} is left as made: fix it and run `cargo xtask md {}`",
+            dir.display(),
+            names.krate
+        ));
+    }
+    println!(
+        "next: edit {}/src/law.rs, then `cargo xtask fmu {}` and \
+         `kitesim run defaults --fmu controller=target/fmu/{}.fmu`",
+        names.krate, names.krate, names.model_identifier
+    );
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let task = std::env::args().nth(1).unwrap_or_default();
     let crates: Vec<String> = std::env::args().skip(2).collect();
+    if task == "new-controller" {
+        return match new_controller(&root(), &crates) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("xtask {task}: {e}");
+                ExitCode::FAILURE
+            }
+        };
+    }
     let result = Workspace::at(&root()).and_then(|ws| {
         let zig = || Zig::install(&ws.root, &ws.target);
         match task.as_str() {
@@ -272,7 +317,9 @@ fn main() -> ExitCode {
             "md" => write_md(&ws, &zig()?, &crates),
             "test" => test(&ws, &zig()?),
             "run" => run_main(&ws, &zig()?),
-            _ => Err(format!("unknown task `{task}`; tasks: fmu, md, test, run")),
+            _ => Err(format!(
+                "unknown task `{task}`; tasks: fmu, md, test, run, new-controller"
+            )),
         }
     });
     match result {
