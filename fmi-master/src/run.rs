@@ -21,9 +21,20 @@ use std::sync::{Arc, Mutex};
 #[derive(Default)]
 pub struct FmuCache {
     loaded: Mutex<HashMap<PathBuf, Arc<Fmu>>>,
+    /// The Python 3 for FMUs that embed one ([`Fmu::load_with`]).
+    python: Option<PathBuf>,
 }
 
 impl FmuCache {
+    /// A cache whose FMUs that embed Python use `python` (`None`: the one
+    /// on PATH).
+    pub fn with_python(python: Option<PathBuf>) -> FmuCache {
+        FmuCache {
+            python,
+            ..FmuCache::default()
+        }
+    }
+
     pub fn get(&self, path: &Path) -> Result<Arc<Fmu>, String> {
         let key = path
             .canonicalize()
@@ -31,7 +42,7 @@ impl FmuCache {
         if let Some(f) = self.loaded.lock().unwrap().get(&key) {
             return Ok(f.clone());
         }
-        let f = Arc::new(Fmu::load(path)?);
+        let f = Arc::new(Fmu::load_with(path, self.python.as_deref())?);
         self.loaded.lock().unwrap().insert(key, f.clone());
         Ok(f)
     }
@@ -337,17 +348,26 @@ pub fn execute(p: &Prepared, opts: &Options, study: &mut dyn Observer) -> Result
     if opts.csv {
         std::fs::rename(&csv_tmp, &csv_path).map_err(|e| format!("{}: {e}", csv_path.display()))?;
     }
-    let log: String = report
-        .log
+    // The wiring's warnings first: they hold before the first step.
+    let wiring = p
+        .schedule
+        .warnings
         .iter()
-        .map(|(r, s, m)| format!("{r} [{}] {m}\n", fmi2_types::Status::name_of(*s)))
+        .map(|w| format!("master [warning] {w}\n"));
+    let log: String = wiring
+        .chain(
+            report
+                .log
+                .iter()
+                .map(|(r, s, m)| format!("{r} [{}] {m}\n", fmi2_types::Status::name_of(*s))),
+        )
         .collect();
     record::write_atomic(&opts.out.join("log.txt"), log.as_bytes())?;
     Ok(Executed { report })
 }
 
 /// The run's entries of summary.json: the scenario, how it ended, the
-/// settings, parameters, FMUs and timing.
+/// settings, the wiring's warnings, parameters, FMUs and timing.
 pub fn summary_json(
     p: &Prepared,
     r: &master::Report,
@@ -396,6 +416,7 @@ pub fn summary_json(
         "end_time": r.end_time,
         "step": p.settings.step,
         "ordering": "jacobi, outputs resolved in feedthrough order at each communication point",
+        "warnings": p.schedule.warnings,
         "parameters": p.parameters_json(),
         "fmus": p.fmus.iter().map(|(role, f)| (role.clone(), json!({
             "path": f.path.display().to_string(),
