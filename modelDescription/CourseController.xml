@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CourseController" guid="{09a3f894-279e-51b6-1fca-14e637baeb20}" description="Course-angle tracking flight controller of the ocean kite (line-of-sight guidance, curvature-demand turn law, roll and yaw loops scheduled on dynamic pressure, linearised allocation) with the paper&apos;s intra-cycle spooling" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CourseController" guid="{c6b5deb5-cb7b-00f2-7d5d-1d8d7620c6c9}" description="Course-angle tracking flight controller of the ocean kite (line-of-sight guidance, curvature-demand turn law, roll and yaw loops scheduled on dynamic pressure, linearised allocation) with the paper&apos;s intra-cycle spooling" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CourseController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -45,72 +45,72 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 5 -->
-    <ScalarVariable name="path.search_window" valueReference="4" description="width in s of the local search for s* around the previous s*" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.5"/>
+    <ScalarVariable name="spool.mean_length" valueReference="4" description="l_T,0: mean tether length set-point" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="125.0"/>
     </ScalarVariable>
     <!-- 6 -->
-    <ScalarVariable name="path.relocate_angle" valueReference="5" description="angle from the path above which a global search relocates s*" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad" start="0.17453292519943295"/>
+    <ScalarVariable name="path.search_window" valueReference="5" description="width in s of the local search for s* around the previous s*" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.5"/>
     </ScalarVariable>
     <!-- 7 -->
-    <ScalarVariable name="path.max_jump" valueReference="6" description="largest change of s* between two samples counted as flight along the path (larger: the lap&apos;s statistics are not used by the spooling)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.05"/>
+    <ScalarVariable name="path.relocate_angle" valueReference="6" description="angle from the path above which a global search relocates s*" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" start="0.17453292519943295"/>
     </ScalarVariable>
     <!-- 8 -->
-    <ScalarVariable name="guidance.lookahead" valueReference="7" description="Delta of the line-of-sight law: cross-track distance at which the course reference is 45 deg off the path&apos;s" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="8.0"/>
+    <ScalarVariable name="path.max_jump" valueReference="7" description="largest change of s* between two samples counted as flight along the path (larger: the lap&apos;s statistics are not used by the spooling)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.05"/>
     </ScalarVariable>
     <!-- 9 -->
-    <ScalarVariable name="guidance.turn_length" valueReference="8" description="l_chi: distance of flight over which a course error is turned out" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="10.0"/>
+    <ScalarVariable name="guidance.lookahead" valueReference="8" description="Delta of the line-of-sight law: cross-track distance at which the course reference is 45 deg off the path&apos;s" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="8.0"/>
     </ScalarVariable>
     <!-- 10 -->
-    <ScalarVariable name="guidance.xi_max" valueReference="9" description="largest |xi_des|, the tangent roll of the tightest turn asked for" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad" start="0.3490658503988659"/>
+    <ScalarVariable name="guidance.turn_length" valueReference="9" description="l_chi: distance of flight over which a course error is turned out" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="10.0"/>
     </ScalarVariable>
     <!-- 11 -->
-    <ScalarVariable name="schedule.reference_speed" valueReference="10" description="apparent speed at the kite at which the gains have their nominal values" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m/s" start="5.0"/>
+    <ScalarVariable name="guidance.xi_max" valueReference="10" description="largest |xi_des|, the tangent roll of the tightest turn asked for" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" start="0.3490658503988659"/>
     </ScalarVariable>
     <!-- 12 -->
-    <ScalarVariable name="schedule.min_speed" valueReference="11" description="lowest apparent speed the gains are scheduled for (below: held)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m/s" start="2.0"/>
+    <ScalarVariable name="schedule.reference_speed" valueReference="11" description="apparent speed at the kite at which the gains have their nominal values" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="5.0"/>
     </ScalarVariable>
     <!-- 13 -->
-    <ScalarVariable name="schedule.max_speed" valueReference="12" description="highest apparent speed the gains are scheduled for (above: held)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m/s" start="15.0"/>
+    <ScalarVariable name="schedule.min_speed" valueReference="12" description="lowest apparent speed the gains are scheduled for (below: held)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="2.0"/>
     </ScalarVariable>
     <!-- 14 -->
-    <ScalarVariable name="roll.kp" valueReference="13" description="kp_xi: roll moment per rad of tangent-roll error at the reference speed (times q/q_ref)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m" start="1000000.0"/>
+    <ScalarVariable name="schedule.max_speed" valueReference="13" description="highest apparent speed the gains are scheduled for (above: held)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="15.0"/>
     </ScalarVariable>
     <!-- 15 -->
-    <ScalarVariable name="roll.kd" valueReference="14" description="kd_xi: roll moment per rad/s of tangent-roll error rate at the reference speed, N m s (times v/v_ref)" causality="parameter" variability="tunable" initial="exact">
-      <Real start="300000.0"/>
+    <ScalarVariable name="roll.kp" valueReference="14" description="kp_xi: roll moment per rad of tangent-roll error at the reference speed (times q/q_ref)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m" start="1000000.0"/>
     </ScalarVariable>
     <!-- 16 -->
-    <ScalarVariable name="roll.tau" valueReference="15" description="time constant of the filter on the roll derivative" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" start="0.05"/>
+    <ScalarVariable name="roll.kd" valueReference="15" description="kd_xi: roll moment per rad/s of tangent-roll error rate at the reference speed, N m s (times v/v_ref)" causality="parameter" variability="tunable" initial="exact">
+      <Real start="300000.0"/>
     </ScalarVariable>
     <!-- 17 -->
-    <ScalarVariable name="roll.command_rate_tau" valueReference="16" description="time constant of the filter on d xi_des/dt" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" start="0.2"/>
+    <ScalarVariable name="roll.tau" valueReference="16" description="time constant of the filter on the roll derivative" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0.05"/>
     </ScalarVariable>
     <!-- 18 -->
-    <ScalarVariable name="yaw.kp" valueReference="17" description="kp_beta: yaw moment per rad of side-slip at the reference speed (times q/q_ref)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m" start="100000.0"/>
+    <ScalarVariable name="roll.command_rate_tau" valueReference="17" description="time constant of the filter on d xi_des/dt" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0.2"/>
     </ScalarVariable>
     <!-- 19 -->
-    <ScalarVariable name="yaw.kd" valueReference="18" description="kd_r: yaw moment per rad/s of turn-rate error at the reference speed, N m s (times v/v_ref)" causality="parameter" variability="tunable" initial="exact">
-      <Real start="50000.0"/>
+    <ScalarVariable name="yaw.kp" valueReference="18" description="kp_beta: yaw moment per rad of side-slip at the reference speed (times q/q_ref)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m" start="100000.0"/>
     </ScalarVariable>
     <!-- 20 -->
-    <ScalarVariable name="spool.enabled" valueReference="19" description="intra-cycle spooling on (off: winch speed 0, reel-out elevator)" causality="parameter" variability="tunable" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="yaw.kd" valueReference="19" description="kd_r: yaw moment per rad/s of turn-rate error at the reference speed, N m s (times v/v_ref)" causality="parameter" variability="tunable" initial="exact">
+      <Real start="400000.0"/>
     </ScalarVariable>
     <!-- 21 -->
-    <ScalarVariable name="spool.mean_length" valueReference="20" description="l_T0 of eq. 31: mean tether length set-point" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="125.0"/>
+    <ScalarVariable name="spool.enabled" valueReference="20" description="intra-cycle spooling on (off: winch speed 0, reel-out elevator)" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- 22 -->
     <ScalarVariable name="spool.centre" valueReference="21" description="sc: centre of the first reel-in window in s (the second is at 0.5 + sc); 0 &lt; sc &lt; 0.5" causality="parameter" variability="fixed" initial="exact">
@@ -129,7 +129,7 @@
       <Real unit="1" start="0.25"/>
     </ScalarVariable>
     <!-- 26 -->
-    <ScalarVariable name="spool.speed_fraction" valueReference="25" description="u_spool / lap-mean flow speed at the kite (eq. 24: one third)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="spool.speed_fraction" valueReference="25" description="u_spool / lap-mean flow speed at the kite (paper eq. 24: one third)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.3333333333333333"/>
     </ScalarVariable>
     <!-- 27 -->
@@ -305,15 +305,15 @@
       <String start="crossflow"/>
     </ScalarVariable>
     <!-- 70 -->
-    <ScalarVariable name="kite.x" valueReference="69" description="kite centre of mass, ground frame" causality="input" variability="continuous">
+    <ScalarVariable name="kite.x" valueReference="69" description="kite centre of mass, ground frame (origin at the winch, x downstream, z up)" causality="input" variability="continuous">
       <Real unit="m" start="119.41706114070075"/>
     </ScalarVariable>
     <!-- 71 -->
-    <ScalarVariable name="kite.y" valueReference="70" description="kite centre of mass, ground frame" causality="input" variability="continuous">
+    <ScalarVariable name="kite.y" valueReference="70" description="kite centre of mass, ground frame (origin at the winch, x downstream, z up)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 72 -->
-    <ScalarVariable name="kite.z" valueReference="71" description="kite centre of mass, ground frame" causality="input" variability="continuous">
+    <ScalarVariable name="kite.z" valueReference="71" description="kite centre of mass, ground frame (origin at the winch, x downstream, z up)" causality="input" variability="continuous">
       <Real unit="m" start="36.940025832667445"/>
     </ScalarVariable>
     <!-- 73 -->
@@ -341,15 +341,15 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 79 -->
-    <ScalarVariable name="kite.p" valueReference="78" description="body angular rate about body x, y, z" causality="input" variability="continuous">
+    <ScalarVariable name="kite.p" valueReference="78" description="body angular rate about body x (aft), y (starboard), z (up)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- 80 -->
-    <ScalarVariable name="kite.q" valueReference="79" description="body angular rate about body x, y, z" causality="input" variability="continuous">
+    <ScalarVariable name="kite.q" valueReference="79" description="body angular rate about body x (aft), y (starboard), z (up)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- 81 -->
-    <ScalarVariable name="kite.r" valueReference="80" description="body angular rate about body x, y, z" causality="input" variability="continuous">
+    <ScalarVariable name="kite.r" valueReference="80" description="body angular rate about body x (aft), y (starboard), z (up)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- 82 -->
@@ -357,20 +357,20 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 83 -->
-    <ScalarVariable name="kite.flow_u" valueReference="82" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="tether.length" valueReference="82" description="unspooled tether length" causality="input" variability="continuous">
+      <Real unit="m" start="125.0"/>
     </ScalarVariable>
     <!-- 84 -->
-    <ScalarVariable name="kite.flow_v" valueReference="83" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
+    <ScalarVariable name="kite.flow_u" valueReference="83" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 85 -->
-    <ScalarVariable name="kite.flow_w" valueReference="84" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
+    <ScalarVariable name="kite.flow_v" valueReference="84" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 86 -->
-    <ScalarVariable name="tether.length" valueReference="85" description="unspooled tether length" causality="input" variability="continuous">
-      <Real unit="m" start="125.0"/>
+    <ScalarVariable name="kite.flow_w" valueReference="85" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 87 -->
     <ScalarVariable name="ctrl.aileron" valueReference="86" description="aileron deflection; &gt; 0: starboard half-wing +delta, port -delta (rolls the starboard wing up)" causality="output" variability="continuous" initial="calculated">

@@ -38,16 +38,16 @@ pub struct AttitudeParams {
     #[var(name = "roll.kd", default = 3.0e5, tunable)]
     pub roll_kd: f64,
     /// time constant of the filter on the roll derivative
-    #[var(name = "roll.tau", unit = "s", default = 0.05, tunable, check = crate::vars::non_negative)]
+    #[var(name = "roll.tau", unit = "s", default = 0.05, tunable, check = crate::law::non_negative)]
     pub roll_tau: f64,
     /// time constant of the filter on d xi_des/dt
-    #[var(name = "roll.command_rate_tau", unit = "s", default = 0.2, tunable, check = crate::vars::non_negative)]
+    #[var(name = "roll.command_rate_tau", unit = "s", default = 0.2, tunable, check = crate::law::non_negative)]
     pub command_rate_tau: f64,
     /// kp_beta: yaw moment per rad of side-slip at the reference speed (times q/q_ref)
     #[var(name = "yaw.kp", unit = "N.m", default = 1.0e5, tunable)]
     pub yaw_kp: f64,
     /// kd_r: yaw moment per rad/s of turn-rate error at the reference speed, N m s (times v/v_ref)
-    #[var(name = "yaw.kd", default = 5.0e4, tunable)]
+    #[var(name = "yaw.kd", default = 4.0e5, tunable)]
     pub yaw_kd: f64,
 }
 

@@ -96,7 +96,7 @@ mod tests {
                 mean_elevation: phi0,
                 mean_azimuth: 0.0,
             },
-            alpha0: crate::controller::BRANCH_TOLERANCE,
+            alpha0: crate::law::BRANCH_TOLERANCE,
             search_window: 0.5,
             relocate_angle: 10f64.to_radians(),
         }

@@ -8,7 +8,8 @@
 //! a_des     = v_t^2 kappa_des                                        (m/s^2, > 0 left)
 //! ```
 //!
-//! (`v_t`, the kite's speed in the tangent plane). Written as a curvature
+//! (`v_t`, the kite's speed in the tangent plane), with `kappa_des`
+//! limited to `1 / r_min`, the tightest turn the kite flies. Written as a curvature
 //! the law is the same at every speed: the kite flies the same track in
 //! space whatever the flow, which is what the schedule on dynamic pressure
 //! keeps for the inner loops ([`crate::schedule`]).
@@ -38,13 +39,16 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Variables)]
 pub struct TurnParams {
     /// Delta of the line-of-sight law: cross-track distance at which the course reference is 45 deg off the path's
-    #[var(name = "lookahead", unit = "m", default = 8.0, tunable, check = crate::vars::positive)]
+    #[var(name = "lookahead", unit = "m", default = 8.0, tunable, check = crate::law::positive)]
     pub lookahead: f64,
     /// l_chi: distance of flight over which a course error is turned out
-    #[var(name = "turn_length", unit = "m", default = 10.0, tunable, check = crate::vars::positive)]
+    #[var(name = "turn_length", unit = "m", default = 10.0, tunable, check = crate::law::positive)]
     pub turn_length: f64,
+    /// r_min: radius of the tightest turn asked for (the curvature demand is limited to 1/r_min)
+    #[var(name = "min_turn_radius", unit = "m", default = 6.5, tunable, check = crate::law::positive)]
+    pub min_turn_radius: f64,
     /// largest |xi_des|, the tangent roll of the tightest turn asked for
-    #[var(name = "xi_max", unit = "rad", default = 20f64.to_radians(), tunable, check = crate::vars::positive)]
+    #[var(name = "xi_max", unit = "rad", default = 20f64.to_radians(), tunable, check = crate::law::positive)]
     pub xi_max: f64,
 }
 
@@ -71,7 +75,8 @@ pub fn turn(
     lift: f64,
     mass: f64,
 ) -> Turn {
-    let kappa = curvature + wrap_pi(gamma_ref - gamma) / p.turn_length;
+    let limit = 1.0 / p.min_turn_radius;
+    let kappa = (curvature + wrap_pi(gamma_ref - gamma) / p.turn_length).clamp(-limit, limit);
     let accel = v_t * v_t * kappa;
     let limit = p.xi_max.min(std::f64::consts::FRAC_PI_2).sin();
     let xi_des = if lift > 0.0 && lift.is_finite() {
@@ -94,12 +99,16 @@ mod tests {
         TurnParams {
             lookahead: 8.0,
             turn_length: 10.0,
+            min_turn_radius: 6.5,
             xi_max: 20f64.to_radians(),
         }
     }
 
     #[test]
     fn on_course_the_path_curvature_is_flown_with_the_lift_tilted() {
+        // A turn tighter than r_min is flown at r_min.
+        let tight = turn(&p(), 0.3, 0.3, 1.0 / 2.7, 5.5, 60e3, 945.35);
+        assert!((tight.accel - 5.5 * 5.5 / 6.5).abs() < 1e-12);
         // The 6.8 m lobe end at 5.5 m/s with 60 kN of lift: 4.0 deg.
         let t = turn(&p(), 0.3, 0.3, 1.0 / 6.8, 5.5, 60e3, 945.35);
         assert!((t.accel - 5.5 * 5.5 / 6.8).abs() < 1e-12);
