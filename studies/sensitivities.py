@@ -23,7 +23,7 @@ ROOT = Path(__file__).resolve().parent.parent
 KITESIM = os.environ.get("KITESIM", str(ROOT / "target" / "release" / "kitesim"))
 SCENARIOS = ["defaults", "const-msr-125"]
 
-# const-msr-125's [paper.plant] / [paper.controller] settings at the FMU
+# const-msr-125's [paper.plant] / [paper.tuning.KiteController] settings at the FMU
 # defaults: the converged model (kitesim table2 does the same by dropping them).
 CONVERGED = [
     "plant.tether.links=5",

@@ -113,6 +113,12 @@ pub fn prepare(
             cache.get(path).map_err(|e| format!("{role}: {e}"))?,
         ));
     }
+    let mut scenario = scenario;
+    let models: Vec<(&str, &str)> = fmus
+        .iter()
+        .map(|(r, f)| (r.as_str(), f.md.model_identifier.as_str()))
+        .collect();
+    scenario.apply_tunings(&models)?;
     let mut parameters = vec![Vec::new(); fmus.len()];
     for s in &scenario.settings {
         let m = fmus

@@ -21,6 +21,22 @@
 //! applied like them but marked, so that a run can drop a layer
 //! ([`Scenario::drop_layer`]) and keep the FMUs' defaults for those names.
 //! A name may not be set in two tables of a role.
+//!
+//! *Tunings* are parameters of one model rather than of a role:
+//! `[tuning.MODEL]` (and, in a layer, `[LAYER.tuning.MODEL]`) applies to
+//! whichever role's FMU has the modelIdentifier `MODEL`, and to none when no
+//! member has it (no error: a scenario may carry the tunings of several
+//! models of a role, and any other FMU flies it). `[parameters.ROLE]` then
+//! holds only what every FMU of the role understands.
+//!
+//! ```toml
+//! [parameters.b]
+//! x0 = -0.5                   # every oscillator has x0
+//! [tuning.Oscillator]
+//! damping = 0.1               # only this model has damping
+//! ```
+//! A `--set` of the same name wins over a tuning; a tuning of a name that a
+//! table of the role also sets is an error naming both lines.
 
 use crate::md::{Causality, ModelDescription, VarType};
 use serde::de::{self, DeserializeSeed, MapAccess, Visitor};
@@ -44,8 +60,44 @@ pub struct Format {
 /// list them: these four, a format's own keys, then the tables.
 const KEYS: [&str; 4] = ["description", "stop_time", "step", "output_interval"];
 
-/// role -> parameter name -> value (with where it was written).
+/// role (or modelIdentifier) -> parameter name -> value (with where it
+/// was written).
 type Tables = BTreeMap<String, BTreeMap<String, toml::Spanned<toml::Value>>>;
+
+/// The table of tunings, in `[tuning.MODEL]` and `[LAYER.tuning.MODEL]`.
+pub const TUNING: &str = "tuning";
+
+/// A parameter table (`[parameters]` or a layer): the roles' tables and
+/// the `tuning` table of models.
+#[derive(Default)]
+struct Section {
+    roles: Tables,
+    tunings: Tables,
+}
+
+impl<'de> Deserialize<'de> for Section {
+    fn deserialize<D: de::Deserializer<'de>>(d: D) -> Result<Section, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = Section;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("tables of parameters by role")
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Section, A::Error> {
+                let mut s = Section::default();
+                while let Some(key) = map.next_key::<String>()? {
+                    if key == TUNING {
+                        s.tunings = map.next_value()?;
+                    } else {
+                        s.roles.insert(key, map.next_value()?);
+                    }
+                }
+                Ok(s)
+            }
+        }
+        d.deserialize_map(V)
+    }
+}
 
 /// A scenario file as read.
 #[derive(Default)]
@@ -56,7 +108,9 @@ struct File {
     output_interval: Option<f64>,
     fmus: BTreeMap<String, String>,
     /// `parameters`, then each layer: (table name, tables).
-    tables: Vec<(String, Tables)>,
+    tables: Vec<(String, Section)>,
+    /// `[tuning.MODEL]`.
+    tunings: Tables,
     extra: Vec<(String, toml::Spanned<toml::Value>)>,
 }
 
@@ -71,7 +125,7 @@ impl<'de> DeserializeSeed<'de> for Key<'_> {
         let known = KEYS
             .iter()
             .chain(self.0.keys)
-            .chain(&["fmus", "parameters"])
+            .chain(&["fmus", "parameters", TUNING])
             .chain(self.0.layers);
         if known.clone().any(|k| *k == key) {
             return Ok(key);
@@ -106,7 +160,7 @@ impl<'de> Visitor<'de> for Reader<'_> {
         let mut f = File {
             tables: std::iter::once("parameters")
                 .chain(self.0.layers.iter().copied())
-                .map(|n| (n.to_string(), Tables::new()))
+                .map(|n| (n.to_string(), Section::default()))
                 .collect(),
             ..File::default()
         };
@@ -117,6 +171,7 @@ impl<'de> Visitor<'de> for Reader<'_> {
                 "step" => f.step = Some(map.next_value()?),
                 "output_interval" => f.output_interval = Some(map.next_value()?),
                 "fmus" => f.fmus = map.next_value()?,
+                TUNING => f.tunings = map.next_value()?,
                 k => match f.tables.iter_mut().find(|(n, _)| n == k) {
                     Some((_, t)) => *t = map.next_value()?,
                     None => f.extra.push((key, map.next_value()?)),
@@ -151,6 +206,19 @@ pub struct Setting {
     pub layer: Option<String>,
 }
 
+/// A parameter of one model, as written: applied to every role whose FMU
+/// has the modelIdentifier ([`Scenario::apply_tunings`]).
+#[derive(Clone, Debug)]
+pub struct Tuning {
+    pub model_identifier: String,
+    pub name: String,
+    pub value: toml::Value,
+    /// "file:line".
+    pub origin: String,
+    /// The layer table it comes from (None: `[tuning.MODEL]`).
+    pub layer: Option<String>,
+}
+
 /// A study's own top-level value, as written.
 #[derive(Clone, Debug)]
 pub struct Extra {
@@ -169,6 +237,8 @@ pub struct Scenario {
     /// role -> FMU path (resolved).
     pub fmus: Vec<(String, PathBuf)>,
     pub settings: Vec<Setting>,
+    /// The tunings, not yet applied to a role.
+    pub tunings: Vec<Tuning>,
     /// The format's own keys that the file sets.
     pub extra: BTreeMap<String, Extra>,
 }
@@ -230,9 +300,17 @@ impl Scenario {
                 .collect()
         };
         let mut settings: Vec<Setting> = Vec::new();
+        let mut tunings: Vec<Tuning> = Vec::new();
+        let mut sections = vec![(TUNING.to_string(), None, f.tunings)];
         for (section, tables) in f.tables {
             let layer = (section != "parameters").then(|| section.clone());
-            for (role, table) in tables {
+            if !tables.tunings.is_empty() && layer.is_none() {
+                return Err(format!(
+                    "{}: [parameters.{TUNING}]: the tunings of a model go in [{TUNING}.MODEL]",
+                    path.display()
+                ));
+            }
+            for (role, table) in tables.roles {
                 if !fmus.iter().any(|(r, _)| *r == role) {
                     return Err(format!(
                         "{}: [{section}.{role}]: no FMU has the role {role:?}",
@@ -254,6 +332,31 @@ impl Scenario {
                         name,
                         value: v.into_inner(),
                         origin: at(line),
+                        layer: layer.clone(),
+                    });
+                }
+            }
+            sections.push((format!("{section}.{TUNING}"), layer, tables.tunings));
+        }
+        for (section, layer, tables) in sections {
+            for (model, table) in tables {
+                for (name, v) in table {
+                    let origin = at(line_of(&text, v.span().start));
+                    if let Some(o) = tunings
+                        .iter()
+                        .find(|o| o.model_identifier == model && o.name == name)
+                    {
+                        return Err(format!(
+                            "{origin}: {model}.{name} is set in both [{}.{model}] ({}) and [{section}.{model}]",
+                            o.layer.as_ref().map_or(TUNING.to_string(), |l| format!("{l}.{TUNING}")),
+                            o.origin
+                        ));
+                    }
+                    tunings.push(Tuning {
+                        model_identifier: model.clone(),
+                        name,
+                        value: v.into_inner(),
+                        origin,
                         layer: layer.clone(),
                     });
                 }
@@ -284,6 +387,7 @@ impl Scenario {
             output_interval,
             fmus,
             settings,
+            tunings,
             extra,
         })
     }
@@ -292,6 +396,42 @@ impl Scenario {
     /// defaults.
     pub fn drop_layer(&mut self, layer: &str) {
         self.settings.retain(|s| s.layer.as_deref() != Some(layer));
+        self.tunings.retain(|s| s.layer.as_deref() != Some(layer));
+    }
+
+    /// Turn the tunings into settings of the roles whose FMU has their
+    /// modelIdentifier (`members`: role, modelIdentifier), once the FMUs
+    /// are known. A tuning no member's model has is dropped; one of a name
+    /// that a `--set` gives is overridden by it; one of a name that a table
+    /// of the role also sets is an error naming both lines.
+    pub fn apply_tunings(&mut self, members: &[(&str, &str)]) -> Result<(), String> {
+        for t in std::mem::take(&mut self.tunings) {
+            for (role, _) in members.iter().filter(|(_, m)| *m == t.model_identifier) {
+                match self.settings.iter().find(|s| s.role == *role && s.name == t.name) {
+                    Some(s) if s.origin == "--set" => continue,
+                    Some(s) => {
+                        return Err(format!(
+                            "{}: {}.{} is set in both [{}.{role}] ({}) and [{TUNING}.{}] ({role} is {})",
+                            t.origin,
+                            role,
+                            t.name,
+                            s.layer.as_deref().unwrap_or("parameters"),
+                            s.origin,
+                            t.model_identifier,
+                            t.model_identifier
+                        ))
+                    }
+                    None => self.settings.push(Setting {
+                        role: role.to_string(),
+                        name: t.name.clone(),
+                        value: t.value.clone(),
+                        origin: t.origin.clone(),
+                        layer: t.layer.clone(),
+                    }),
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Apply `--fmu ROLE=PATH`.
@@ -486,10 +626,90 @@ mod tests {
         let e = load("description = \"x\"\nstop_time = 1.0\nnotes = 3\n").unwrap_err();
         assert!(e.contains("s.toml:3: unknown field `notes`"), "{e}");
         assert!(
-            e.contains("`output_interval`, `note`, `fmus`, `parameters`, `variant`"),
+            e.contains("`output_interval`, `note`, `fmus`, `parameters`, `tuning`, `variant`"),
             "{e}"
         );
         let e = load("description = \"x\"\n").unwrap_err();
         assert!(e.contains("missing field `stop_time`"), "{e}");
+    }
+
+    const PAIR: Format = Format {
+        default_fmus: &[("a", "A.fmu"), ("b", "B.fmu")],
+        layers: &["variant"],
+        keys: &[],
+    };
+
+    fn load_pair(text: &str) -> Result<Scenario, String> {
+        let d = tempfile::tempdir().unwrap();
+        let p = d.path().join("s.toml");
+        std::fs::write(&p, text).unwrap();
+        Scenario::load(&p, Path::new("/fmu"), &PAIR)
+    }
+
+    fn set_of(s: &Scenario) -> Vec<(String, String, Option<String>, String)> {
+        s.settings
+            .iter()
+            .map(|x| {
+                let line = x.origin.rsplit(':').next().unwrap().to_string();
+                (x.role.clone(), x.name.clone(), x.layer.clone(), line)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn tunings_apply_to_the_roles_of_their_model_only() {
+        let text = "description = \"x\"\nstop_time = 1.0\n[parameters.a]\nk = 1\n\
+                    [tuning.Osc]\ngain = 2\n[tuning.Other]\nq = 3\n\
+                    [variant.tuning.Osc]\nmode = 4\n";
+        let mut s = load_pair(text).unwrap();
+        assert_eq!(s.tunings.len(), 3);
+        // Both roles play Osc; no member is Other: its tuning is dropped.
+        s.apply_tunings(&[("a", "Osc"), ("b", "Osc")]).unwrap();
+        let v = Some("variant".to_string());
+        assert_eq!(
+            set_of(&s),
+            [
+                ("a".into(), "k".into(), None, "4".into()),
+                ("a".into(), "gain".into(), None, "6".into()),
+                ("b".into(), "gain".into(), None, "6".into()),
+                ("a".into(), "mode".into(), v.clone(), "10".into()),
+                ("b".into(), "mode".into(), v, "10".into()),
+            ]
+        );
+        assert!(s.tunings.is_empty());
+        // Dropping the layer drops its tunings.
+        let mut s = load_pair(text).unwrap();
+        s.drop_layer("variant");
+        s.apply_tunings(&[("a", "Osc"), ("b", "Lin")]).unwrap();
+        assert_eq!(set_of(&s).len(), 2);
+    }
+
+    #[test]
+    fn a_set_overrides_a_tuning_and_a_table_conflicts_with_it() {
+        let text = "description = \"x\"\nstop_time = 1.0\n[tuning.Osc]\ngain = 2\n";
+        let mut s = load_pair(text).unwrap();
+        s.add_set("a.gain=5").unwrap();
+        s.apply_tunings(&[("a", "Osc"), ("b", "Lin")]).unwrap();
+        assert_eq!(s.settings.len(), 1);
+        assert_eq!(s.settings[0].origin, "--set");
+        let text = "description = \"x\"\nstop_time = 1.0\n[parameters.a]\ngain = 1\n[tuning.Osc]\ngain = 2\n";
+        let mut s = load_pair(text).unwrap();
+        let e = s.apply_tunings(&[("a", "Osc")]).unwrap_err();
+        assert!(
+            e.contains("s.toml:6: a.gain is set in both [parameters.a] (")
+                && e.contains("s.toml:4)"),
+            "{e}"
+        );
+        let e = load_pair("description = \"x\"\nstop_time = 1.0\n[tuning.Osc]\ngain = 2\n[variant.tuning.Osc]\ngain = 3\n").unwrap_err();
+        assert!(
+            e.contains("s.toml:6: Osc.gain is set in both [tuning.Osc]"),
+            "{e}"
+        );
+        let e =
+            load_pair("description = \"x\"\nstop_time = 1.0\n[parameters.tuning.Osc]\ngain = 2\n")
+                .unwrap_err();
+        assert!(e.contains("go in [tuning.MODEL]"), "{e}");
+        let e = load_pair("description = \"x\"\nstop_time = 1.0\n[tuning]\nOsc = 2\n").unwrap_err();
+        assert!(e.contains("s.toml:4"), "{e}");
     }
 }

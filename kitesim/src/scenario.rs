@@ -19,9 +19,14 @@
 //! profile = "cnaps"
 //! "turbulence.enabled" = true
 //!
+//! [tuning.KiteController]     # settings of one model: applied to the role
+//! "path.alpha0" = 0.26         # whose FMU has this modelIdentifier, if any
+//!
 //! [paper.plant]                # settings of the paper authors' model: applied
 //! "tether.links" = 1           # like [parameters], but dropped for the
 //!                              # converged model (converged)
+//! [paper.tuning.KiteController]
+//! "vehicle.dynamic_pressure" = "total"
 //! ```
 //! Unknown keys and wrong types are errors naming the file and line.
 //!
@@ -214,10 +219,10 @@ mod tests {
         assert!(e.contains("[paper.nobody]: no FMU has the role"), "{e}");
     }
 
-    /// Every setting of every standard scenario names a parameter of the
-    /// committed modelDescription of its FMU, with a value of its type.
-    #[test]
-    fn standard_scenarios_set_existing_parameters() {
+    /// The standard scenarios with the tunings applied to the roles whose
+    /// model is `model(role)`, each setting typed against the committed
+    /// modelDescription of that model; the number of settings typed.
+    fn type_standard_scenarios(model: impl Fn(&str) -> String) -> usize {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
         let mut n = 0;
         for e in std::fs::read_dir(root.join("scenarios")).unwrap() {
@@ -225,16 +230,51 @@ mod tests {
             if path.extension().is_none_or(|x| x != "toml") {
                 continue;
             }
-            let s = load(&path, Path::new("/fmu")).unwrap();
+            let mut s = load(&path, Path::new("/fmu")).unwrap();
+            let models: Vec<(String, String)> =
+                s.fmus.iter().map(|(r, _)| (r.clone(), model(r))).collect();
+            let members: Vec<(&str, &str)> = models
+                .iter()
+                .map(|(r, m)| (r.as_str(), m.as_str()))
+                .collect();
+            s.apply_tunings(&members).unwrap();
             for set in &s.settings {
-                let (_, fmu) = s.fmus.iter().find(|(r, _)| *r == set.role).unwrap();
-                let stem = fmu.file_stem().unwrap().to_string_lossy();
-                let xml = root.join("modelDescription").join(format!("{stem}.xml"));
+                let xml = root
+                    .join("modelDescription")
+                    .join(format!("{}.xml", model(&set.role)));
                 let md = fmi_master::md::parse(&std::fs::read_to_string(&xml).unwrap()).unwrap();
                 typed(set, &md).unwrap_or_else(|e| panic!("{e}"));
                 n += 1;
             }
         }
+        n
+    }
+
+    fn stock(role: &str) -> String {
+        let (_, file) = STANDARD_ROLES.iter().find(|(r, _)| *r == role).unwrap();
+        file.trim_end_matches(".fmu").to_string()
+    }
+
+    /// Every setting of every standard scenario names a parameter of the
+    /// committed modelDescription of its FMU, with a value of its type; the
+    /// stock controller's tunings are among them.
+    #[test]
+    fn standard_scenarios_set_existing_parameters() {
+        let n = type_standard_scenarios(stock);
         assert!(n > 50, "only {n} settings checked");
+    }
+
+    /// A controller with only the contract's variables (the template) flies
+    /// every standard scenario: its tables set nothing else, and the stock
+    /// controller's tunings are not applied to it.
+    #[test]
+    fn standard_scenarios_set_only_the_contract_on_another_controller() {
+        let n = type_standard_scenarios(|role| match role {
+            "controller" => "TemplateController".to_string(),
+            r => stock(r),
+        });
+        assert!(n > 50, "only {n} settings checked");
+        // The stock controller's tunings were dropped for it.
+        assert!(type_standard_scenarios(stock) > n);
     }
 }
