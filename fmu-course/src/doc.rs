@@ -11,7 +11,7 @@ airborne-wind-energy literature, with the intra-cycle spooling controller of Ree
 geodesic curvature <code>kappa</code>; line of sight <code>gamma_ref = gamma_p + atan(d /
 guidance.lookahead)</code>.</li>
 <li><b>Turn law.</b> <code>kappa_des = kappa + wrap(gamma_ref - gamma) / guidance.turn_length</code>,
-<code>a_des = v_t^2 kappa_des</code>, <code>xi_des = asin(m a_des / L)</code> (L: the lift from the
+limited to <code>1/guidance.min_turn_radius</code>, <code>a_des = v_t^2 kappa_des</code>, <code>xi_des = asin(m a_des / L)</code> (L: the lift from the
 surface model at the current apparent flow), limited to <code>guidance.xi_max</code>.</li>
 <li><b>Roll and yaw</b>, gains at <code>schedule.reference_speed</code> scaled by
 <code>q/q_ref</code> (angles) and <code>v/v_ref</code> (rates):

@@ -12,6 +12,7 @@ use crate::attitude::{AttitudeInputs, AttitudeParams, AttitudeState};
 use crate::guidance::guide;
 use crate::schedule::ScheduleParams;
 use crate::turn::{turn, TurnParams};
+use fmi_export::params::Scope;
 use fmi_export::Variables;
 use fmu_controller::allocation::{allocate, SurfaceModel};
 use fmu_controller::controller::Safe;
@@ -19,12 +20,13 @@ use fmu_controller::geometry::{SphereFrame, V3};
 use fmu_controller::lap::LapTracker;
 use fmu_controller::path::{Lemniscate, PathParams};
 use fmu_controller::roll::{tangent_roll, tangent_roll_rate};
-use fmi_export::params::Scope;
 use fmu_controller::spool::{SpoolParams, SpoolState};
 use kite_interface::attitude::body_to_ground;
 use kite_interface::controller::{Commands, ContractParams};
 use kite_interface::{ControlParams, SurfaceParams, VehicleParams};
-use kite_vehicle::{hydro_loads, SurfaceId, SurfaceTable, Vehicle, AILERON, CONTROL_NAMES, ELEVATOR, RUDDER};
+use kite_vehicle::{
+    hydro_loads, SurfaceId, SurfaceTable, Vehicle, AILERON, CONTROL_NAMES, ELEVATOR, RUDDER,
+};
 use serde::{Deserialize, Serialize};
 
 /// Where the two branches of the figure-8 are this close (angle from the
@@ -263,7 +265,6 @@ impl ModelVehicle {
         Ok(v)
     }
 }
-
 
 /// What the law reads: the contract's inputs and the flow at the kite,
 /// which the allocation and the turn law need as a vector (the plant's
@@ -584,7 +585,10 @@ impl Law {
         let r = body_to_ground(i.euler);
         let v_app = i.flow - i.velocity;
         let v_app_body = r.transpose() * v_app;
-        let scale = p.tuning.schedule.at(v_app.norm(), kite.vehicle.fluid_density);
+        let scale = p
+            .tuning
+            .schedule
+            .at(v_app.norm(), kite.vehicle.fluid_density);
         let lift = kite.lift(&v_app_body, sc.elevator);
         let v_t = frame.tangential(&i.velocity).norm();
         let gamma = frame.velocity_angle(&i.velocity);

@@ -140,7 +140,8 @@ impl Model for CourseController {
         ModelInfo {
             model_name: "CourseController",
             model_identifier: "CourseController",
-            description: "Course-angle tracking flight controller of the ocean kite (line-of-sight \
+            description:
+                "Course-angle tracking flight controller of the ocean kite (line-of-sight \
                           guidance, curvature-demand turn law, roll and yaw loops scheduled on \
                           dynamic pressure, linearised allocation) with the paper's intra-cycle \
                           spooling",

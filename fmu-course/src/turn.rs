@@ -45,7 +45,7 @@ pub struct TurnParams {
     #[var(name = "turn_length", unit = "m", default = 10.0, tunable, check = crate::law::positive)]
     pub turn_length: f64,
     /// r_min: radius of the tightest turn asked for (the curvature demand is limited to 1/r_min)
-    #[var(name = "min_turn_radius", unit = "m", default = 6.5, tunable, check = crate::law::positive)]
+    #[var(name = "min_turn_radius", unit = "m", default = 4.0, tunable, check = crate::law::positive)]
     pub min_turn_radius: f64,
     /// largest |xi_des|, the tangent roll of the tightest turn asked for
     #[var(name = "xi_max", unit = "rad", default = 20f64.to_radians(), tunable, check = crate::law::positive)]

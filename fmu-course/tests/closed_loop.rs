@@ -34,7 +34,12 @@ fn defaults_fly_twenty_laps_closer_to_the_path_than_the_stock_controller() {
     assert_eq!(connected_inputs(&sys, CTRL), 17);
     let s = fly(&sys, 4000.0, 3, 20);
     report("course, defaults", &s);
-    let stock = fly(&System::new(&Setup::default(), STEP).unwrap(), 4000.0, 3, 20);
+    let stock = fly(
+        &System::new(&Setup::default(), STEP).unwrap(),
+        4000.0,
+        3,
+        20,
+    );
     report("stock, defaults", &stock);
     assert!(s.lost.is_none(), "{:?}", s.lost);
     assert!(s.laps >= 20, "{} laps", s.laps);
