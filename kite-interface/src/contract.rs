@@ -249,9 +249,6 @@ fn controller_inputs() -> Vec<Var> {
         "kite.q",
         "kite.r",
         "kite.beta",
-        "kite.flow_u",
-        "kite.flow_v",
-        "kite.flow_w",
         "tether.length",
     ];
     plant_state()

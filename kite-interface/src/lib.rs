@@ -12,6 +12,9 @@
 //!   parameters), its path variable `s`, the nearest point `s*` and laps;
 //! - [`vehicle`]: the `vehicle.*` parameter block and the rule that finds
 //!   `vehicle.surface_file`;
+//! - [`controller`]: the controller role's inputs, commands and contract
+//!   parameters as `#[derive(Variables)]` structs, for controllers built
+//!   on `fmi-export`;
 //! - [`contract`]: the roles (plant, flow, controller) and the variables
 //!   each must have, with their types, causalities, units and which role
 //!   feeds each input; `docs/contract.json` is its JSON form;
@@ -20,6 +23,7 @@
 
 pub mod attitude;
 pub mod contract;
+pub mod controller;
 pub mod fit;
 pub mod path;
 pub mod query;
