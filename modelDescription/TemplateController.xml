@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TemplateController" guid="{7e4ec0d0-9698-bc63-d26b-ddee7b45d12d}" description="Template controller of the ocean kite: path following, tangent-roll and side-slip control, switched reel-out / reel-in spooling" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TemplateController" guid="{8adccb5f-a692-cec2-f7d0-63e52085866d}" description="Template controller of the ocean kite: path following, tangent-roll and side-slip control, switched reel-out / reel-in spooling" author="ocean-kite FMU developers" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TemplateController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -149,71 +149,80 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 33 -->
-    <ScalarVariable name="tether.length" valueReference="32" description="unspooled tether length" causality="input" variability="continuous">
-      <Real unit="m" start="125.0"/>
+    <ScalarVariable name="kite.flow_u" valueReference="32" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 34 -->
-    <ScalarVariable name="kite.flow_speed" valueReference="33" description="flow speed at the centre of mass" causality="input" variability="continuous">
-      <Real unit="m/s" start="1.43"/>
+    <ScalarVariable name="kite.flow_v" valueReference="33" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 35 -->
-    <ScalarVariable name="ctrl.aileron" valueReference="34" description="aileron deflection; &gt; 0: starboard half-wing +delta, port -delta (rolls the starboard wing up)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="kite.flow_w" valueReference="34" description="flow velocity at the centre of mass, ground frame" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 36 -->
-    <ScalarVariable name="ctrl.elevator" valueReference="35" description="elevator deflection; &gt; 0: more tail lift, nose down" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="tether.length" valueReference="35" description="unspooled tether length" causality="input" variability="continuous">
+      <Real unit="m" start="125.0"/>
     </ScalarVariable>
     <!-- 37 -->
-    <ScalarVariable name="ctrl.rudder" valueReference="36" description="rudder deflection; &gt; 0: fin lift to starboard, nose to port" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="kite.flow_speed" valueReference="36" description="flow speed at the centre of mass" causality="input" variability="continuous">
+      <Real unit="m/s" start="1.43"/>
     </ScalarVariable>
     <!-- 38 -->
-    <ScalarVariable name="ctrl.winch_speed" valueReference="37" description="commanded winch speed, positive = spool out" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="ctrl.aileron" valueReference="37" description="aileron deflection; &gt; 0: starboard half-wing +delta, port -delta (rolls the starboard wing up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 39 -->
-    <ScalarVariable name="path.s" valueReference="38" description="path variable s* of the closest path point, in [0, 1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="ctrl.elevator" valueReference="38" description="elevator deflection; &gt; 0: more tail lift, nose down" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 40 -->
-    <ScalarVariable name="path.lap" valueReference="39" description="laps completed (forward crossings of s = 0)" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="ctrl.rudder" valueReference="39" description="rudder deflection; &gt; 0: fin lift to starboard, nose to port" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 41 -->
-    <ScalarVariable name="path.angle_error" valueReference="40" description="angle between the kite and the closest path point, seen from the winch" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="ctrl.winch_speed" valueReference="40" description="commanded winch speed, positive = spool out" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 42 -->
-    <ScalarVariable name="roll.xi" valueReference="41" description="tangent roll angle, &gt; 0: starboard wing away from the winch" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="path.s" valueReference="41" description="path variable s* of the closest path point, in [0, 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- 43 -->
-    <ScalarVariable name="roll.xi_des" valueReference="42" description="tangent roll set-point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="path.lap" valueReference="42" description="laps completed (forward crossings of s = 0)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- 44 -->
-    <ScalarVariable name="spool.mode" valueReference="43" description="+1 reeling out, -1 reeling in, 0 holding (no path to follow)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="path.angle_error" valueReference="43" description="angle between the kite and the closest path point, seen from the winch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="roll.xi" valueReference="44" description="tangent roll angle, &gt; 0: starboard wing away from the winch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="roll.xi_des" valueReference="45" description="tangent roll set-point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="spool.mode" valueReference="46" description="+1 reeling out, -1 reeling in, 0 holding (no path to follow)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="35" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
-      <Unknown index="36" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
-      <Unknown index="37" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
-      <Unknown index="38" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
-      <Unknown index="39" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
-      <Unknown index="40" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
-      <Unknown index="41" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
-      <Unknown index="42" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
-      <Unknown index="43" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
-      <Unknown index="44" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="38" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="39" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="40" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="41" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="42" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="43" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="44" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="45" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="46" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="47" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
       <Unknown index="38"/>
       <Unknown index="39"/>
       <Unknown index="40"/>
@@ -221,6 +230,9 @@
       <Unknown index="42"/>
       <Unknown index="43"/>
       <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -41,6 +41,9 @@ pub struct Inputs {
     /// side-slip at the centre of mass, asin(v_app,y / |v_app|), positive for flow from port
     #[var(name = "kite.beta", unit = "rad")]
     pub beta: f64,
+    /// flow velocity at the centre of mass, ground frame
+    #[var(names = ["kite.flow_u", "kite.flow_v", "kite.flow_w"], unit = "m/s")]
+    pub flow: [f64; 3],
     /// unspooled tether length
     #[var(name = "tether.length", unit = "m", default = 125.0)]
     pub tether_length: f64,
