@@ -9,7 +9,7 @@
 //!   specification (the bytes of every file it reads included), and what
 //!   `kitesim run` command reproduces it (`argv`, `files`: study.json,
 //!   which a Dask client runs from);
-//! - [`exec`]: the runs that have no summary.json yet, in threads, a
+//! - [`run`]: the runs that have no summary.json yet, in threads, a
 //!   constant-flow run after its turbulent partner;
 //! - [`output`]: runs.csv, ratios.csv and the figures, from the runs'
 //!   summary.json files.
@@ -20,10 +20,10 @@
 //! ratios_summary.csv and figures/.
 
 pub mod check;
-pub mod exec;
 pub mod expand;
 pub mod file;
 pub mod output;
+pub mod run;
 pub mod stats;
 
 use crate::run::FmuCache;
@@ -93,7 +93,7 @@ pub fn main(req: &Request) -> Result<ExitCode, String> {
     expand::write_plan(&req.out, &study, &runs)?;
     let done = runs
         .iter()
-        .filter(|r| exec::state(&req.out, &r.run_id) == exec::State::Done)
+        .filter(|r| run::state(&req.out, &r.run_id) == run::State::Done)
         .count();
     if req.plan {
         say!(
@@ -103,9 +103,9 @@ pub fn main(req: &Request) -> Result<ExitCode, String> {
         );
         return Ok(ExitCode::SUCCESS);
     }
-    let ran = exec::run_all(
+    let ran = run::run_all(
         &runs,
-        &exec::Context {
+        &run::Context {
             out: &req.out,
             fmu_dir: &fmu_dir,
             threads: req.threads,

@@ -2,9 +2,9 @@
 //! them: this process or a Dask worker): runs.csv, ratios.csv and
 //! ratios_summary.csv (constant-flow pairs), and the figures.
 
-use super::exec;
 use super::expand::Run;
 use super::file::StudyFile;
+use super::run;
 use super::stats::{self, Interval};
 use crate::chart::{self, Band, IntervalChart};
 use fmi_master::record;
@@ -56,7 +56,7 @@ fn csv_bytes(rows: &[Vec<String>]) -> Result<Vec<u8>, String> {
 
 /// runs.csv, ratios.csv, ratios_summary.csv and the figures.
 pub fn write_all(out: &Path, f: &StudyFile, runs: &[Run]) -> Result<Written, String> {
-    let summaries: Summaries = runs.iter().map(|r| exec::summary(out, &r.run_id)).collect();
+    let summaries: Summaries = runs.iter().map(|r| run::summary(out, &r.run_id)).collect();
     let mut order: Vec<usize> = (0..runs.len()).collect();
     order.sort_by(|&a, &b| runs[a].run_id.cmp(&runs[b].run_id));
     let mut rows = vec![super::expand::columns(f)];
@@ -64,7 +64,7 @@ pub fn write_all(out: &Path, f: &StudyFile, runs: &[Run]) -> Result<Written, Str
     for &i in &order {
         let (r, s) = (&runs[i], &summaries[i]);
         let status = match s {
-            Some(s) => exec::status(s).to_string(),
+            Some(s) => run::status(s).to_string(),
             None => "missing".to_string(),
         };
         *counts.entry(status.clone()).or_default() += 1;
@@ -141,7 +141,7 @@ fn ratios(
         let get = |k: usize| {
             summaries[k]
                 .as_ref()
-                .filter(|s| exec::status(s) == "completed")
+                .filter(|s| run::status(s) == "completed")
                 .and_then(|s| number(s, m))
         };
         let (pt, pc) = (get(n.index), get(i));
@@ -243,7 +243,7 @@ fn completed<'a>(runs: &'a [Run], summaries: &Summaries, m: &str) -> Vec<(&'a Ru
     runs.iter()
         .zip(summaries)
         .filter_map(|(r, s)| {
-            let s = s.as_ref().filter(|s| exec::status(s) == "completed")?;
+            let s = s.as_ref().filter(|s| run::status(s) == "completed")?;
             Some((r, number(s, m)?))
         })
         .collect()

@@ -300,7 +300,7 @@ fn execute(
             ..Options::new(dir.to_path_buf())
         },
     )?;
-    let status = super::exec::status(&f.summary).to_string();
+    let status = status(&f.summary).to_string();
     let sim = f.summary["end_time"].as_f64().unwrap_or(0.0);
     Ok((status, run::describe(&f), sim))
 }
