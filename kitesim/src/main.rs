@@ -6,7 +6,7 @@ use fmi_master::master::Outcome;
 use fmi_master::scenario::Scenario;
 use fmi_master::ssp;
 use kitesim::run::{self, FmuCache, Limits, Options};
-use kitesim::{scenario_dir, scenario_path, table2};
+use kitesim::{compare, scenario_dir, scenario_path, table2};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -49,6 +49,9 @@ struct Common {
     /// Directory of the scenario files (default: $KITESIM_SCENARIOS, else the workspace's scenarios/).
     #[arg(long)]
     scenarios: Option<PathBuf>,
+    /// The Python 3 whose libpython a pythonfmu FMU is run with (default: python3, then python, on PATH).
+    #[arg(long, value_name = "PATH")]
+    python: Option<PathBuf>,
 }
 
 #[derive(Subcommand)]
@@ -107,6 +110,42 @@ enum Command {
         /// Directory of the scenario files (default: $KITESIM_SCENARIOS, else the workspace's scenarios/).
         #[arg(long)]
         scenarios: Option<PathBuf>,
+    },
+    /// Fly controllers in scenarios side by side (the stock one as `stock`)
+    /// and compare them by the plant-side metrics.
+    Compare {
+        /// Scenario names (see `kitesim list`) or files.
+        scenarios: Vec<String>,
+        /// A controller FMU to compare: NAME=PATH (NAME names its column
+        /// value and run directory).
+        #[arg(long = "controller", value_name = "NAME=PATH")]
+        controllers: Vec<String>,
+        /// Leave the stock controller out.
+        #[arg(long)]
+        no_stock: bool,
+        /// Output directory (default: out/compare).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+        #[command(flatten)]
+        common: Common,
+    },
+    /// Can each FMU fill its role in the standard system? One problem a
+    /// line; exit 0 when every one can (warnings allowed), 2 when not.
+    Check {
+        /// The FMU to check and its role (plant, flow, controller).
+        #[arg(value_name = "ROLE=PATH", required = true)]
+        targets: Vec<String>,
+        /// Directory of the standard FMUs that play the other roles
+        /// (default: as for `run`).
+        #[arg(long)]
+        fmu_dir: Option<PathBuf>,
+        /// The Python 3 whose libpython a pythonfmu FMU is run with
+        /// (default: python3, then python, on PATH).
+        #[arg(long, value_name = "PATH")]
+        python: Option<PathBuf>,
     },
     /// Write a scenario as an SSP 1.0 file (SystemStructure.ssd plus FMUs).
     Ssp {
@@ -287,6 +326,7 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
                 sets: &common.sets,
                 limits: limits(&common),
                 cancel: signal.clone(),
+                python: common.python.clone(),
             };
             let rows = table2::run_all(&req, threads.unwrap_or_else(cores));
             let md = table2::write(&out, &rows)?;
@@ -316,6 +356,34 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
             scenarios: scenarios.unwrap_or_else(scenario_dir),
             cancel: signal.clone(),
         }),
+        Command::Compare {
+            scenarios,
+            controllers,
+            no_stock,
+            out,
+            threads,
+            common,
+        } => run_compare(
+            &scenarios,
+            &controllers,
+            no_stock,
+            out,
+            threads,
+            &common,
+            signal,
+        ),
+        Command::Check {
+            targets,
+            fmu_dir,
+            python,
+        } => {
+            let fmu_dir = fmu_dir.unwrap_or_else(kitesim::fmu_dir);
+            let report = kitesim::check::check(&targets, &fmu_dir, python.as_deref())?;
+            for l in &report.lines {
+                say!("{l}");
+            }
+            Ok(ExitCode::from(if report.fits { 0 } else { 2 }))
+        }
         Command::Ssp {
             scenario,
             out,
@@ -326,7 +394,7 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
             if let Some(d) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
                 std::fs::create_dir_all(d).map_err(|e| format!("{}: {e}", d.display()))?;
             }
-            let cache = FmuCache::default();
+            let cache = FmuCache::with_python(common.python.clone());
             let p = run::prepare(s, &cache, common.stop, common.step)?;
             ssp::write(&p, &out, TOOL)?;
             say!("wrote {}", out.display());
@@ -335,11 +403,65 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
     }
 }
 
-/// Worker threads by default: all cores.
+/// Worker threads by default: every core.
 fn cores() -> usize {
     std::thread::available_parallelism()
         .map(|n| n.get())
         .unwrap_or(1)
+}
+
+/// `kitesim compare`: every argument checked, every run prepared, then
+/// the runs; exit 1 if any did not complete.
+fn run_compare(
+    scenarios: &[String],
+    controllers: &[String],
+    no_stock: bool,
+    out: Option<PathBuf>,
+    threads: Option<usize>,
+    common: &Common,
+    signal: &Arc<AtomicUsize>,
+) -> Result<ExitCode, String> {
+    if scenarios.is_empty() {
+        return Err("compare: name at least one scenario (see `kitesim list`)".into());
+    }
+    if let Some(f) = common.fmus.iter().find(|f| f.starts_with("controller=")) {
+        return Err(format!(
+            "compare: --fmu {f}: give controllers as --controller NAME=PATH"
+        ));
+    }
+    let fmu_dir = common.fmu_dir.clone().unwrap_or_else(kitesim::fmu_dir);
+    let stock = (!no_stock).then(|| fmu_dir.join("KiteController.fmu"));
+    if let Some(s) = stock.as_ref().filter(|s| !s.is_file()) {
+        return Err(format!(
+            "compare: the stock controller {} does not exist (package it with `cargo xtask fmu`, or give --no-stock)",
+            s.display()
+        ));
+    }
+    let controllers = compare::controllers(controllers, stock)?;
+    let out = out.unwrap_or_else(compare::default_out);
+    let scen = common.scenarios.clone().unwrap_or_else(scenario_dir);
+    let req = compare::Request {
+        scenarios,
+        controllers: &controllers,
+        scenario_dir: &scen,
+        fmu_dir: &fmu_dir,
+        out: &out,
+        stop: common.stop,
+        step: common.step,
+        fmu_overrides: &common.fmus,
+        sets: &common.sets,
+        limits: limits(common),
+        cancel: signal.clone(),
+    };
+    let rows = compare::run_all(&req, threads.unwrap_or_else(cores))?;
+    let md = compare::write(&out, &rows)?;
+    say!("{md}");
+    say!("results in {}", out.display());
+    Ok(if rows.iter().all(|r| r.status == "completed") {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
 }
 
 /// `kitesim run`: the run into `out`, its SSP file, and its result on the
@@ -351,8 +473,11 @@ fn run_scenario(
     common: &Common,
     signal: &Arc<AtomicUsize>,
 ) -> Result<ExitCode, String> {
-    let cache = FmuCache::default();
+    let cache = FmuCache::with_python(common.python.clone());
     let p = run::prepare(s, &cache, common.stop, common.step)?;
+    for w in &p.schedule.warnings {
+        eprintln!("kitesim: warning: {w}");
+    }
     let opts = Options {
         plots,
         progress: true,
@@ -362,15 +487,24 @@ fn run_scenario(
     };
     check_limits(&p, &opts.limits, opts.csv)?;
     let f = run::execute(&p, &opts)?;
-    let line = format!("{}: {}", p.scenario.name, run::describe(&f));
+    let line = run::result_line(&f, &p.scenario.name);
     say!("{line}");
+    let name = &p.scenario.name;
     if matches!(f.outcome, Outcome::Interrupted { .. }) {
-        eprintln!("kitesim: {line}; partial results in {}", out.display());
+        eprintln!(
+            "kitesim: {name}: {}; partial results in {}",
+            run::describe(&f),
+            out.display()
+        );
         return Ok(ExitCode::from(1));
     }
     ssp::write(&p, &out.join("system.ssp"), TOOL)?;
     if f.outcome != Outcome::Completed {
-        eprintln!("kitesim: {line}; results so far in {}", out.display());
+        eprintln!(
+            "kitesim: {name}: {}; results so far in {}",
+            run::describe(&f),
+            out.display()
+        );
         return Ok(ExitCode::from(1));
     }
     let t = &f.summary["timing"];

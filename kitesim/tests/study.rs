@@ -142,7 +142,8 @@ seed = 7
     assert_eq!(planned["varied"], serde_json::json!(varied));
     let mut columns = vec!["run_id", "scenario", "controller", "seed"];
     columns.extend(varied);
-    columns.extend(["status", "mean_power_kw", "power_coefficient", "laps"]);
+    columns.push("status");
+    columns.extend(kitesim::metrics::NAMES);
     assert_eq!(planned["columns"], serde_json::json!(columns));
     assert_eq!(
         planned["study_file"],
@@ -161,7 +162,8 @@ seed = 7
         .collect();
     let mut random_values = std::collections::BTreeSet::new();
     for r in runs {
-        let keys: Vec<&str> = r.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+        let mut keys: Vec<&str> = r.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+        keys.sort();
         assert_eq!(
             keys,
             [

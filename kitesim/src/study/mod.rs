@@ -45,9 +45,10 @@ pub const CONTROLLER_ROLE: &str = "controller";
 /// entry of the partner's summary.json.
 pub const CONSTANT_FLOW: (&str, &str) = ("flow.profile.constant_speed", "mean_flow_mps");
 
-/// The metric columns of runs.csv, read from the runs' summary.json
-/// ([`output::metric`]: its `metrics` object, else its top level).
-pub const METRICS: &[&str] = &["mean_power_kw", "power_coefficient", "laps"];
+/// The metric columns of runs.csv (the plant-side metrics), read from the
+/// runs' summary.json ([`output::metric`]: its `metrics` object, else its
+/// top level).
+pub const METRICS: &[&str] = &crate::metrics::NAMES;
 
 /// The metric of the turbulent/constant ratio (ratios.csv).
 pub const RATIO_METRIC: &str = "mean_power_kw";
