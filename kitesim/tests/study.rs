@@ -162,18 +162,19 @@ seed = 7
         .collect();
     let mut random_values = std::collections::BTreeSet::new();
     for r in runs {
-        let keys: Vec<&str> = r.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+        let mut keys: Vec<&str> = r.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+        keys.sort();
         assert_eq!(
             keys,
             [
+                "argv",
+                "controller",
+                "files",
+                "needs",
                 "run_id",
                 "scenario",
-                "controller",
                 "seed",
-                "values",
-                "files",
-                "argv",
-                "needs"
+                "values"
             ]
         );
         let id = r["run_id"].as_str().unwrap();

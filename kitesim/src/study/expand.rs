@@ -331,12 +331,19 @@ fn run_id(r: &Run, hashes: &mut Hashes) -> Result<String, String> {
     for (k, p) in &r.files {
         files.insert(k.clone(), hashes.of(p)?);
     }
-    let spec = json!({
-        "argv": r.argv,
-        "files": files,
-        "needs": r.needs.as_ref().map(|n| json!({"run_id": n.run_id, "set": n.set, "from": n.from})),
-    });
-    let digest = Sha256::digest(spec.to_string().as_bytes());
+    // Maps with sorted keys, whatever serde_json's map keeps: the text
+    // hashed is canonical.
+    let needs = r
+        .needs
+        .as_ref()
+        .map(|n| BTreeMap::from([("from", &n.from), ("run_id", &n.run_id), ("set", &n.set)]));
+    let spec = BTreeMap::from([
+        ("argv", json!(r.argv)),
+        ("files", json!(files)),
+        ("needs", json!(needs)),
+    ]);
+    let text = serde_json::to_string(&spec).map_err(|e| e.to_string())?;
+    let digest = Sha256::digest(text.as_bytes());
     Ok(hex(&digest)[..16].to_string())
 }
 
@@ -385,6 +392,41 @@ pub fn write_plan(out: &Path, f: &StudyFile, runs: &[Run]) -> Result<(), String>
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The hashed text is the protocol's canonical JSON: sorted keys, no
+    /// spaces, files by their sha256.
+    #[test]
+    fn run_id_is_the_hash_of_the_canonical_spec() {
+        let d = tempfile::tempdir().unwrap();
+        let f = d.path().join("s.toml");
+        std::fs::write(&f, "abc").unwrap();
+        let r = Run {
+            run_id: String::new(),
+            scenario: "s".into(),
+            scenario_path: f.clone(),
+            controller: "stock".into(),
+            controller_fmu: None,
+            seed: None,
+            values: vec![],
+            sets: vec![],
+            stop: None,
+            files: BTreeMap::from([("scenarios/s.toml".to_string(), f)]),
+            argv: vec!["run".into(), "scenarios/s.toml".into()],
+            needs: Some(Needs {
+                run_id: "0123456789abcdef".into(),
+                index: 0,
+                set: "flow.x".into(),
+                from: "y".into(),
+            }),
+        };
+        // sha256("abc")
+        let abc = "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad";
+        let text = format!(
+            r#"{{"argv":["run","scenarios/s.toml"],"files":{{"scenarios/s.toml":"{abc}"}},"needs":{{"from":"y","run_id":"0123456789abcdef","set":"flow.x"}}}}"#
+        );
+        let want = hex(&Sha256::digest(text.as_bytes()))[..16].to_string();
+        assert_eq!(run_id(&r, &mut Hashes::default()).unwrap(), want);
+    }
 
     #[test]
     fn latin_hypercube_has_one_point_per_stratum_and_is_seeded() {
