@@ -44,7 +44,7 @@ pub struct Tuning {
     #[var(name = "roll.k_course", unit = "1", default = 0.4, tunable)]
     pub k_course: f64,
     /// largest tangent-roll set-point, either way
-    #[var(name = "roll.xi_max", unit = "rad", default = 20f64.to_radians(), tunable)]
+    #[var(name = "roll.xi_max", unit = "rad", default = 20f64.to_radians(), tunable, check = positive)]
     pub xi_max: f64,
     /// aileron per rad of tangent-roll error at roll.ref_speed
     #[var(name = "roll.kp", unit = "1", default = 3.0, tunable)]

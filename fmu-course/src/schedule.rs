@@ -72,7 +72,9 @@ pub struct Scale {
 impl ScheduleParams {
     /// Scale factors at apparent speed `speed` in a fluid of `density`.
     pub fn at(&self, speed: f64, density: f64) -> Scale {
-        let v = speed.clamp(self.min_speed, self.max_speed) / self.reference_speed;
+        // max/min rather than clamp: a master may set min_speed above
+        // max_speed (each is only checked positive), and clamp panics then.
+        let v = speed.max(self.min_speed).min(self.max_speed) / self.reference_speed;
         Scale {
             q: v * v,
             v,

@@ -12,7 +12,7 @@ the sequence (drops calls while it still fails the same way) and prints
 the seed and a ready-to-paste reproduction.
 
 FUZZ_SEED (default 1) makes a run reproducible; FUZZ_SECONDS (default 100)
-is the budget over the four FMUs (FUZZ_SECONDS=3600 for a long run);
+is the budget over the six FMUs (FUZZ_SECONDS=3600 for a long run);
 FUZZ_KEEP_GOING=1 goes on after a failure and reports every one at the end
 (the first few shrunk).
 """
@@ -31,7 +31,8 @@ import pytest
 from conftest import fmu_path
 
 HERE = pathlib.Path(__file__).resolve().parent
-MODELS = ["KitePlant", "OceanFlow", "KiteController", "MassSpringDamper"]
+MODELS = ["KitePlant", "OceanFlow", "KiteController", "CourseController", "TemplateController",
+          "MassSpringDamper"]
 SEED = os.environ.get("FUZZ_SEED", "1")
 SECONDS = float(os.environ.get("FUZZ_SECONDS", "100"))
 # A sequence is a few dozen calls. The slowest legitimate calls are bounded

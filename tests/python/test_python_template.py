@@ -1,7 +1,7 @@
 """The Python template (templates/python-controller/): built with the
 pinned pythonfmu, it passes `kitesim check` with no warning (its units and
 dependencies added by build.py), and flies the defaults system for at
-least 3 laps in kitesim and in the fmpy loop (tests/python/fmpy_loop.py,
+least 3 laps in kitesim and in the fmpy loop (`oceankite.System`,
 kitesim's stepping in Python over fmpy), to the same numbers: the same
 commands for the inputs of the same instant in both masters.
 """
@@ -14,8 +14,8 @@ import sys
 
 import pytest
 
-from conftest import FMU_DIR, ROOT, fmu_path
-from fmpy_loop import System
+import oceankite
+from conftest import FMU_DIR, ROOT
 
 KITESIM = pathlib.Path(os.environ.get("KITESIM_BIN", FMU_DIR.parent / "release" / "kitesim"))
 TEMPLATE = ROOT / "templates" / "python-controller"
@@ -65,16 +65,15 @@ def test_flies_three_laps_in_kitesim(kitesim_run):
 
 
 def test_flies_three_laps_in_the_fmpy_loop_as_in_kitesim(controller, kitesim_run):
-    system = System([("plant", fmu_path("KitePlant")), ("flow", fmu_path("OceanFlow")),
-                     ("controller", str(controller))])
+    res = oceankite.System("defaults", controller=str(controller), stop=STOP).run()
+    assert res.status == "completed" and res.end_time == pytest.approx(STOP)
     names = ["path.lap", "power", "ctrl.aileron", "ctrl.winch_speed"]
-    times, rec, _ = system.run(STOP, 0.01, names)
-    assert times[-1] == pytest.approx(STOP)
-    assert rec["path.lap"][-1] >= 3
-    # kitesim's rows are every 0.1 s, every 10th communication point.
+    assert res["path.lap"][-1] >= 3
+    # Both at kitesim's output interval (0.1 s): the same rows.
     with open(kitesim_run / "results.csv") as f:
         rows = list(csv.DictReader(f))
-    assert len(rows) == int(STOP / 0.1) + 1
-    for k, row in enumerate(rows):
-        for name in names:
-            assert float(row[name]) == rec[name][10 * k], (row["time"], name)
+    assert len(rows) == int(STOP / 0.1) + 1 == len(res.time)
+    for name in names:
+        col = res[name]
+        for k, row in enumerate(rows):
+            assert float(row[name]) == col[k], (row["time"], name)

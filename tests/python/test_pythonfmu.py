@@ -57,7 +57,10 @@ def test_flies_with_commands_of_the_same_instant(controller, tmp_path):
     assert summary["status"] == "completed"
     assert summary["end_time"] == pytest.approx(5.0)
     # pythonfmu declares no units: accepted, one line per pair of FMUs.
-    warnings = [l for l in r.stderr.splitlines() if l.startswith("kitesim: warning:")]
+    # (The test model has no path parameters: kitesim also warns that it
+    # counts no laps, a warning of its own, not of the wiring.)
+    warnings = [l for l in r.stderr.splitlines()
+                if l.startswith("kitesim: warning:") and "unit on one side only" in l]
     assert len(warnings) == 2, r.stderr
     assert summary["warnings"] == [w.removeprefix("kitesim: warning: ") for w in warnings]
     assert "4 connections from controller to plant with a unit on one side only" in warnings[1]
