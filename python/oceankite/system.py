@@ -309,8 +309,15 @@ class _Member:
         # None = not declared = depends on every input (FMI 2.0).
         self.deps = {u.variable.name: None if u.dependencies is None else {d.name for d in u.dependencies}
                      for u in self.md.outputs}
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
-                             modelIdentifier=self.model, instanceName=role)
+        # fmpy changes the working directory to the binary's folder while it
+        # loads it and leaves it there when the load fails; that folder is
+        # removed with the unpacked FMU.
+        cwd = os.getcwd()
+        try:
+            self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
+                                 modelIdentifier=self.model, instanceName=role)
+        finally:
+            os.chdir(cwd)
         self.parameters = []
 
     def depends(self, out, inp):

@@ -23,9 +23,10 @@ def main():
     scenario = sys.argv[1] if len(sys.argv) > 1 else "msr-125"
     stop = float(sys.argv[2]) if len(sys.argv) > 2 else 1000.0
     fmpy_stop = float(sys.argv[3]) if len(sys.argv) > 3 else 100.0
-    out = pathlib.Path(tempfile.mkdtemp()) / "bench"
-    kitesim("run", scenario, "--stop", stop, "--out", out, "--no-plots", "--interval", 1.0)
-    s = json.loads((out / "summary.json").read_text())
+    with tempfile.TemporaryDirectory() as tmp:
+        out = pathlib.Path(tmp) / "bench"
+        kitesim("run", scenario, "--stop", stop, "--out", out, "--no-plots", "--interval", 1.0)
+        s = json.loads((out / "summary.json").read_text())
     t = s["timing"]
     print(f"kitesim {scenario}: {t['steps']} steps of {s['step']} s, wall {t['wall_s']:.3f} s, "
           f"{t['real_time_factor']:.0f}x real time, {t['us_per_step']:.2f} us/step, "

@@ -52,3 +52,22 @@ def _restore_fmpy_default_logger():
     _KEEP_ALIVE.append(cb)
     fmi2.defaultCallbacks.logger = cb
     addLoggerProxy(ctypes.byref(fmi2.defaultCallbacks))
+
+
+@pytest.fixture(autouse=True)
+def _working_directory_unchanged(request):
+    """fmpy changes the working directory while it loads an FMU's binary
+    and does not change it back when the load fails; the folder is then
+    removed with the unpacked FMU, and every later test that asks for the
+    working directory fails far from the cause. A test that leaves it
+    changed is an error of that test, and the next one starts where the
+    session started."""
+    before = os.getcwd()
+    yield
+    try:
+        now = os.getcwd()
+    except FileNotFoundError:
+        now = "(a removed folder)"
+    if now != before:
+        os.chdir(before)
+        pytest.fail(f"the test left the working directory at {now}, not {before}")
