@@ -21,6 +21,7 @@ stepping: the rows are those of kitesim's results.csv to the last bit.
 
 import ctypes
 import math
+import os
 import pathlib
 import re
 import shutil
