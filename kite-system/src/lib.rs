@@ -5,6 +5,7 @@
 //! with. The closed-loop tests, the `fly` example (the controller's gains
 //! and step study) and the controller's `sample` bench fly it.
 
+pub mod cli;
 pub mod flight;
 
 use fmi_master::local::InProcess;
