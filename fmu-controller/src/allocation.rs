@@ -43,6 +43,16 @@ impl SurfaceModel {
             .map_err(|e| format!("the state's vehicle: {e}"))
     }
 
+    /// The vehicle the model was made from.
+    pub fn vehicle(&self) -> &Vehicle {
+        &self.vehicle
+    }
+
+    /// The surface table the model was made from.
+    pub fn table(&self) -> &SurfaceTable {
+        &self.table
+    }
+
     pub fn new(vehicle: Vehicle, table: SurfaceTable) -> SurfaceModel {
         let axes = surface_axes(&vehicle);
         SurfaceModel {

@@ -411,27 +411,26 @@ impl Diagnostics {
 /// and the lift of the turn law come from the same surfaces.
 #[derive(Clone, Serialize, Deserialize)]
 pub struct KiteModel {
-    pub vehicle: Vehicle,
-    pub table: SurfaceTable,
     pub surfaces: SurfaceModel,
 }
 
 impl KiteModel {
     pub fn new(vehicle: Vehicle, table: SurfaceTable) -> Self {
-        let surfaces = SurfaceModel::new(vehicle.clone(), table.clone());
         KiteModel {
-            vehicle,
-            table,
-            surfaces,
+            surfaces: SurfaceModel::new(vehicle, table),
         }
+    }
+
+    pub fn vehicle(&self) -> &Vehicle {
+        self.surfaces.vehicle()
     }
 
     /// Hydrodynamic force normal to the apparent flow `v_app` (body frame)
     /// with aileron and rudder neutral and the elevator at `elevator`, N.
     pub fn lift(&self, v_app: &V3, elevator: f64) -> f64 {
         let f = hydro_loads(
-            &self.vehicle,
-            &self.table,
+            self.surfaces.vehicle(),
+            self.surfaces.table(),
             &[*v_app; 4],
             [0.0, elevator, 0.0],
         )
@@ -588,7 +587,7 @@ impl Law {
         let scale = p
             .tuning
             .schedule
-            .at(v_app.norm(), kite.vehicle.fluid_density);
+            .at(v_app.norm(), kite.vehicle().fluid_density);
         let lift = kite.lift(&v_app_body, sc.elevator);
         let v_t = frame.tangential(&i.velocity).norm();
         let gamma = frame.velocity_angle(&i.velocity);
@@ -599,7 +598,7 @@ impl Law {
             g.curvature,
             v_t,
             lift,
-            kite.vehicle.mass,
+            kite.vehicle().mass,
         );
 
         // Roll and yaw.

@@ -186,14 +186,7 @@ impl Model for CourseController {
     }
 
     fn check_state(&self) -> Result<(), String> {
-        // The model keeps two copies of the vehicle (its own, for the turn
-        // law, and the allocation's): a restored state must bring both valid.
-        self.kite.as_ref().map_or(Ok(()), |k| {
-            k.vehicle
-                .validate()
-                .map_err(|e| format!("the state's vehicle: {e}"))?;
-            k.surfaces.check()
-        })
+        self.kite.as_ref().map_or(Ok(()), |k| k.surfaces.check())
     }
 
     fn do_step(&mut self, ctx: &mut Context, _t: f64, h: f64) -> Result<(), StepFailure> {
