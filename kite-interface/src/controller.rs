@@ -66,24 +66,9 @@ pub struct Commands {
     pub winch_speed: f64,
 }
 
-/// The target figure-8, a Lemniscate of Booth on the sphere of the
-/// kite's distance from the winch (parameters `path.*`; the curve itself
-/// is in docs/INTERFACE.md and the stock controller's `path` module).
-#[derive(Clone, Copy, Debug, PartialEq, Variables)]
-pub struct PathShape {
-    /// Lemniscate of Booth: a_booth (half-width in azimuth, rad)
-    #[var(name = "a", unit = "1", default = 0.8, check = positive)]
-    pub a: f64,
-    /// Lemniscate of Booth: b_booth ((a/b)^2 sets the height)
-    #[var(name = "b", unit = "1", default = 1.6, check = positive)]
-    pub b: f64,
-    /// elevation of the figure-8's centre (< 0 below a surface platform; the sign also sets the direction of travel)
-    #[var(name = "mean_elevation", unit = "rad", default = 0.3)]
-    pub mean_elevation: f64,
-    /// azimuth of the figure-8's centre
-    #[var(name = "mean_azimuth", unit = "rad", default = 0.0)]
-    pub mean_azimuth: f64,
-}
+/// The target figure-8: the contract's [`crate::path::Lemniscate`] (its curve, `s*`
+/// and laps are in [`crate::path`]).
+pub use crate::path::Lemniscate as PathShape;
 
 /// The parameters every standard scenario sets on the controller
 /// (`[parameters.controller]` holds only these).
