@@ -25,6 +25,7 @@ import os
 import pathlib
 import re
 import shutil
+import threading
 import tomllib
 
 from ._paths import fmu_dir, scenario_path
@@ -288,6 +289,10 @@ class _Batch:
             self._check(self.call(c, self.vr, self.n, self.buf))
 
 
+# One fmpy library load at a time in this process (see _Member).
+_FMPY_LOAD = threading.Lock()
+
+
 def _kind(var):
     return "Integer" if var.type == "Enumeration" else var.type
 
@@ -310,15 +315,18 @@ class _Member:
         # None = not declared = depends on every input (FMI 2.0).
         self.deps = {u.variable.name: None if u.dependencies is None else {d.name for d in u.dependencies}
                      for u in self.md.outputs}
-        # fmpy changes the working directory to the binary's folder while it
-        # loads it and leaves it there when the load fails; that folder is
-        # removed with the unpacked FMU.
-        cwd = os.getcwd()
-        try:
-            self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
-                                 modelIdentifier=self.model, instanceName=role)
-        finally:
-            os.chdir(cwd)
+        # fmpy changes the process's working directory to the binary's
+        # folder while it loads it, and leaves it there when the load fails;
+        # that folder is removed with the unpacked FMU. Two threads loading
+        # at once (a Dask worker with several threads) would restore each
+        # other's folder, so loads take turns.
+        with _FMPY_LOAD:
+            cwd = os.getcwd()
+            try:
+                self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
+                                     modelIdentifier=self.model, instanceName=role)
+            finally:
+                os.chdir(cwd)
         self.parameters = []
 
     def depends(self, out, inp):

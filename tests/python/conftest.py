@@ -57,7 +57,8 @@ def _restore_fmpy_default_logger():
 @pytest.fixture(autouse=True)
 def _working_directory_unchanged(request):
     """fmpy changes the working directory while it loads an FMU's binary
-    and does not change it back when the load fails; the folder is then
+    and does not change it back when the load fails (nor, when two threads
+    load at once, to the right folder); the folder is then
     removed with the unpacked FMU, and every later test that asks for the
     working directory fails far from the cause. A test that leaves it
     changed is an error of that test, and the next one starts where the

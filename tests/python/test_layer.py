@@ -128,11 +128,19 @@ class Log:
         return [m for (_, s, _, m) in self.messages if s >= fmi2Error]
 
 
+# fmpy's FMU2Slave changes the process's working directory to the binary's
+# folder while it loads the library and then changes it back. Two threads
+# loading at once restore each other's folder, and the process is left in a
+# binaries/ folder that is later removed: loads take turns.
+_FMPY_LOAD = threading.Lock()
+
+
 def slave(msd, name="msd", log=None):
     unzipdir, md, _ = msd
-    s = FMU2Slave(
-        guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name
-    )
+    with _FMPY_LOAD:
+        s = FMU2Slave(
+            guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name
+        )
     s.instantiate(callbacks=log.callbacks if log else None, loggingOn=log is not None)
     return s
 

@@ -5,7 +5,10 @@ as kitesim does: every column of results.csv, value for value, for a
 scenario with the paper's layer and turbulence, with a replaced FMU and
 with set parameters; and the errors kitesim gives before a run.
 """
+import os
 import shutil
+import threading
+import time
 
 import pytest
 
@@ -58,6 +61,36 @@ def test_a_replaced_fmu_and_set_parameters_bit_for_bit(tmp_path):
     # The settings did something: not the defaults' rows.
     base = System("defaults", stop=30, interval=0.5).run()
     assert list(base["kite.x"]) != list(res["kite.x"])
+
+
+def test_systems_built_in_threads_at_once_match_a_lone_run(monkeypatch):
+    """A Dask worker with several threads builds Systems at the same time:
+    fmpy's loads change the process's working directory, and must not leave
+    it in a removed binaries/ folder (the conftest fixture checks), nor
+    change a run."""
+    lone = System("defaults", stop=4, interval=0.5).run()
+    # Each directory change takes 20 ms, so that unserialised loads overlap
+    # on every round rather than once in a hundred.
+    chdir = os.chdir
+    monkeypatch.setattr(os, "chdir", lambda d: (chdir(d), time.sleep(0.02)))
+    rounds, n = 3, 4
+    got = [None] * (rounds * n)
+
+    def work(i, barrier):
+        barrier.wait()
+        got[i] = System("defaults", stop=4, interval=0.5).run()
+
+    for r in range(rounds):
+        barrier = threading.Barrier(n)
+        threads = [threading.Thread(target=work, args=(r * n + k, barrier)) for k in range(n)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+    for res in got:
+        assert res is not None and res.columns == lone.columns
+        for c in lone.columns:
+            assert list(res[c]) == list(lone[c]), c
 
 
 def test_errors_name_the_file_line_or_the_variable(tmp_path):
