@@ -19,11 +19,14 @@
 //!   each must have, with their types, causalities, units and which role
 //!   feeds each input; `docs/contract.json` is its JSON form;
 //! - [`fit`]: whether one FMU can fill a role, every shortfall in a
-//!   sentence (`kitesim check`).
+//!   sentence (`kitesim check`);
+//! - [`files`]: which parameters name files (`*_file`) and when a value
+//!   is a path, for the masters that ship a run's files.
 
 pub mod attitude;
 pub mod contract;
 pub mod controller;
+pub mod files;
 pub mod fit;
 pub mod path;
 pub mod query;

@@ -4,7 +4,6 @@
 use fmi_export::{Context, Variables};
 use kite_vehicle::{DynamicPressure, SurfaceId, SurfaceTable, Vehicle, CONTROL_NAMES};
 use nalgebra::Vector3;
-use std::path::PathBuf;
 
 /// The surface table shipped in the FMUs' resources.
 pub const SURFACE_FILE: &str = "surfaces_avl.csv";
@@ -207,13 +206,14 @@ impl VehicleParams {
 }
 
 /// The surface table `vehicle.surface_file` names: a name without a
-/// directory is a file of the FMU's resources, anything else a path.
+/// directory is a file of the FMU's resources, anything else a path
+/// ([`crate::files::as_path`]).
 pub fn load_surface_table(ctx: &Context, name: &str) -> Result<SurfaceTable, String> {
-    let path = if name.contains('/') || name.contains('\\') {
-        PathBuf::from(name)
-    } else {
-        ctx.resource(name)
-            .map_err(|e| format!("vehicle.surface_file = `{name}`: {e}"))?
+    let path = match crate::files::as_path(name) {
+        Some(p) => p.to_path_buf(),
+        None => ctx
+            .resource(name)
+            .map_err(|e| format!("vehicle.surface_file = `{name}`: {e}"))?,
     };
     SurfaceTable::from_csv_path(&path).map_err(|e| format!("vehicle.surface_file: {e}"))
 }

@@ -24,6 +24,13 @@ fn kitesim(args: &[&str], cwd: &Path) -> (i32, String, String) {
     )
 }
 
+/// `kitesim study P --out OUT EXTRA...` in `cwd`.
+fn kitesim_study(p: &Path, out: &Path, extra: &[&str], cwd: &Path) -> (i32, String, String) {
+    let mut args = vec!["study", p.to_str().unwrap(), "--out", out.to_str().unwrap()];
+    args.extend(extra);
+    kitesim(&args, cwd)
+}
+
 /// A study file in a fresh directory (under target/, removed at the end).
 fn study(text: &str) -> (tempfile::TempDir, PathBuf) {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/test-study");
@@ -32,6 +39,12 @@ fn study(text: &str) -> (tempfile::TempDir, PathBuf) {
     let p = d.path().join("study.toml");
     std::fs::write(&p, text).unwrap();
     (d, p)
+}
+
+/// A run's `kitesim` arguments in study.json.
+fn argv(run: &serde_json::Value) -> Vec<&str> {
+    let args = run["argv"].as_array().unwrap();
+    args.iter().map(|a| a.as_str().unwrap()).collect()
 }
 
 fn plan(dir: &Path) -> serde_json::Value {
@@ -75,10 +88,7 @@ fn errors_name_the_study_file_and_line_before_any_run() {
     for (text, needle) in cases {
         let (d, p) = study(text);
         let out = d.path().join("out");
-        let (code, _, err) = kitesim(
-            &["study", p.to_str().unwrap(), "--out", out.to_str().unwrap()],
-            d.path(),
-        );
+        let (code, _, err) = kitesim_study(&p, &out, &[], d.path());
         assert_eq!(code, 2, "{text}: {err}");
         assert!(
             err.lines().count() == 1 && err.contains(needle),
@@ -117,16 +127,7 @@ seed = 7
     )
     .unwrap();
     let out = d.path().join("out");
-    let (code, stdout, err) = kitesim(
-        &[
-            "study",
-            p.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-            "--plan",
-        ],
-        d.path(),
-    );
+    let (code, stdout, err) = kitesim_study(&p, &out, &["--plan"], d.path());
     assert_eq!(code, 0, "{err}");
     // scenarios x controllers x seeds x grid x linked x random
     let n = 2 * 2 * 3 * (2 * 3) * 2 * 4;
@@ -190,12 +191,7 @@ seed = 7
                     && Path::new(v.as_str().unwrap()).is_file()
             );
         }
-        let argv: Vec<&str> = r["argv"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|a| a.as_str().unwrap())
-            .collect();
+        let argv = argv(r);
         assert_eq!(
             argv[..6],
             [
@@ -243,16 +239,7 @@ seed = 7
     assert_eq!(std::fs::read_dir(out.join("runs")).unwrap().count(), 0);
     assert!(!out.join("runs.csv").exists());
     let out2 = d.path().join("out2");
-    kitesim(
-        &[
-            "study",
-            p.to_str().unwrap(),
-            "--out",
-            out2.to_str().unwrap(),
-            "--plan",
-        ],
-        d.path(),
-    );
+    kitesim_study(&p, &out2, &["--plan"], d.path());
     assert_eq!(plan(&out2)["runs"], plan(&out)["runs"]);
 }
 
@@ -277,17 +264,7 @@ seeds = [1, 2, 3, 4]
 "#;
 
 fn run_study(p: &Path, out: &Path, threads: &str) {
-    let (code, _, err) = kitesim(
-        &[
-            "study",
-            p.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-            "--threads",
-            threads,
-        ],
-        p.parent().unwrap(),
-    );
+    let (code, _, err) = kitesim_study(p, out, &["--threads", threads], p.parent().unwrap());
     assert_eq!(code, 0, "{err}");
 }
 
@@ -557,4 +534,158 @@ fn a_constant_flow_run_whose_partner_failed_fails_naming_it() {
     );
     let csv = std::fs::read_to_string(out.join("runs.csv")).unwrap();
     assert!(csv.contains(",error,") && csv.contains(",failed,"), "{csv}");
+}
+
+/// The surface table at `dir/rel`: the FMUs' own one with every lift
+/// coefficient times `cl_scale`.
+fn surface_table(dir: &Path, rel: &str, cl_scale: f64) {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../data/kite/surfaces_avl.csv");
+    let text = std::fs::read_to_string(src).unwrap();
+    let mut lines = text.lines();
+    let head = lines.next().unwrap();
+    let cl: Vec<bool> = head.split(',').map(|c| c.ends_with("_CL")).collect();
+    let mut out = format!("{head}\n");
+    for l in lines {
+        let row: Vec<String> = l
+            .split(',')
+            .zip(&cl)
+            .map(|(x, &is_cl)| match is_cl {
+                true => format!("{:.6}", x.parse::<f64>().unwrap() * cl_scale),
+                false => x.to_string(),
+            })
+            .collect();
+        out += &(row.join(",") + "\n");
+    }
+    let p = dir.join(rel);
+    std::fs::create_dir_all(p.parent().unwrap()).unwrap();
+    std::fs::write(p, out).unwrap();
+}
+
+const SURFACES: &str = r#"scenario = "defaults"
+stop = 20
+[bind]
+"surfaces" = ["plant.vehicle.surface_file", "controller.vehicle.surface_file"]
+[grid]
+"surfaces" = ["surfaces_avl.csv", "tables/a/s.csv", "tables/b/s.csv"]
+"#;
+
+/// A file a parameter names by a path (relative to the study file) is
+/// read from there whatever the working directory, travels in the run's
+/// bundle (so a worker without the study's folder runs it), and its
+/// content is part of the run's id; a bare name is the FMUs' resource.
+#[test]
+fn a_file_a_parameter_names_travels_with_its_runs() {
+    let (d, p) = study(SURFACES);
+    surface_table(d.path(), "tables/a/s.csv", 1.0);
+    surface_table(d.path(), "tables/b/s.csv", 0.8);
+    let elsewhere = d.path().join("elsewhere");
+    std::fs::create_dir(&elsewhere).unwrap();
+    let out = d.path().join("out");
+    let (code, _, err) = kitesim_study(&p, &out, &[], &elsewhere);
+    assert_eq!(code, 0, "{err}");
+    let spec = plan(&out);
+    let runs = spec["runs"].as_array().unwrap();
+    assert_eq!(runs.len(), 3);
+    let mut power = BTreeMap::new();
+    for r in runs {
+        let id = r["run_id"].as_str().unwrap();
+        let table = r["values"]["surfaces"].as_str().unwrap();
+        let shipped = r["files"]
+            .as_object()
+            .unwrap()
+            .iter()
+            .find(|(k, _)| k.starts_with("files/"));
+        let Some((key, file)) = shipped else {
+            assert_eq!(table, "surfaces_avl.csv", "{r}");
+            power.insert(
+                table.to_string(),
+                summary_of(&out, id)["mean_power_kw"].as_f64().unwrap(),
+            );
+            continue;
+        };
+        assert!(key.ends_with("/s.csv"), "{key}");
+        assert_eq!(
+            Path::new(file.as_str().unwrap()).canonicalize().unwrap(),
+            d.path().join(table).canonicalize().unwrap()
+        );
+        let argv = argv(r);
+        for role in ["plant", "controller"] {
+            assert!(argv.contains(&format!("{role}.vehicle.surface_file={key}").as_str()));
+        }
+        let mine = summary_of(&out, id);
+        assert_eq!(mine["status"], "completed", "{mine}");
+        let theirs = run_as_worker(r, &[]);
+        for k in ["status", "mean_power_kw", "laps", "end_time"] {
+            assert_eq!(mine[k], theirs[k], "{k} of {table}");
+        }
+        power.insert(table.to_string(), mine["mean_power_kw"].as_f64().unwrap());
+    }
+    // The copy flies as the FMUs' own table, to the last bit; the
+    // changed one does not: each run read its own file.
+    assert_eq!(power["tables/a/s.csv"], power["surfaces_avl.csv"]);
+    assert_ne!(power["tables/b/s.csv"], power["tables/a/s.csv"]);
+
+    // Another table under the same name: a new run; the other keeps its id.
+    let ids = |out: &Path| -> BTreeMap<String, String> {
+        plan(out)["runs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| {
+                let table = r["values"]["surfaces"].as_str().unwrap().to_string();
+                (table, r["run_id"].as_str().unwrap().to_string())
+            })
+            .collect()
+    };
+    let before = ids(&out);
+    surface_table(d.path(), "tables/b/s.csv", 0.9);
+    let (code, _, err) = kitesim_study(&p, &out, &["--plan"], &elsewhere);
+    assert_eq!(code, 0, "{err}");
+    let after = ids(&out);
+    assert_eq!(after["tables/a/s.csv"], before["tables/a/s.csv"]);
+    assert_ne!(after["tables/b/s.csv"], before["tables/b/s.csv"]);
+
+    // A scenario's own table (relative to the working directory, as in
+    // `kitesim run`) travels too, as a --set of its place in the bundle.
+    let defaults = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/defaults.toml");
+    let own = std::fs::read_to_string(defaults).unwrap()
+        + "\n[parameters.plant]\n\"vehicle.surface_file\" = \"tables/a/s.csv\"\n";
+    std::fs::write(d.path().join("own.toml"), own).unwrap();
+    let p3 = d.path().join("own-study.toml");
+    std::fs::write(&p3, "scenario = \"own.toml\"\nstop = 20\n").unwrap();
+    let out3 = d.path().join("out3");
+    run_study(&p3, &out3, "1");
+    let r = &plan(&out3)["runs"][0];
+    let key = r["files"]
+        .as_object()
+        .unwrap()
+        .keys()
+        .find(|k| k.starts_with("files/") && k.ends_with("/s.csv"))
+        .expect("the scenario's table is in the run's files");
+    let set = format!("plant.vehicle.surface_file={key}");
+    assert!(
+        r["argv"].as_array().unwrap().iter().any(|a| a == &set),
+        "{r}"
+    );
+    assert_eq!(
+        run_as_worker(r, &[])["mean_power_kw"],
+        power["tables/a/s.csv"]
+    );
+
+    // A file that is not there: the study's line, before any run.
+    std::fs::remove_file(d.path().join("tables/b/s.csv")).unwrap();
+    let out2 = d.path().join("out2");
+    let (code, _, err) = kitesim_study(&p, &out2, &[], &elsewhere);
+    assert_ne!(code, 0);
+    assert!(
+        err.contains("study.toml:6: plant.vehicle.surface_file = tables/b/s.csv: ")
+            && err.contains("tables/b/s.csv is not a file"),
+        "{err}"
+    );
+    assert!(!out2.join("runs").exists(), "a run started");
+}
+
+fn summary_of(out: &Path, id: &str) -> serde_json::Value {
+    let p = out.join("runs").join(id).join("summary.json");
+    serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
 }

@@ -18,6 +18,7 @@ import time
 
 import pytest
 
+from conftest import ROOT
 from test_kitesim import KITESIM, kitesim
 
 # Turbulent MSR runs and their constant-flow partners (a constant-flow run
@@ -121,6 +122,42 @@ def test_resume_runs_only_what_is_missing(both, tmp_path):
     # Nothing left to do: nothing is submitted, runs.csv is written again.
     r = dask_study(study, out, tmp_path, scheduler="local:1")
     assert "8 runs: 8 done before, 0 to run" in r.stdout, r.stdout
+
+
+def surface_table(path, cl_scale):
+    """The FMUs' surface table with every lift coefficient times cl_scale."""
+    src = ROOT / "data" / "kite" / "surfaces_avl.csv"
+    with open(src) as f:
+        rows = list(csv.reader(f))
+    cl = [c.endswith("_CL") for c in rows[0]]
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(rows[0])
+        for row in rows[1:]:
+            w.writerow([f"{float(x) * cl_scale:.6f}" if c else x for x, c in zip(row, cl)])
+
+
+def test_a_file_a_parameter_names_reaches_workers_that_share_no_folder(tmp_path):
+    """A surface table named relative to the study file: each worker runs
+    in a directory of its own, so the table arrives with the run, and
+    runs.csv is the local path's."""
+    d = tmp_path / "study"
+    surface_table(d / "tables" / "a" / "s.csv", 1.0)
+    surface_table(d / "tables" / "b" / "s.csv", 0.8)
+    study = d / "study.toml"
+    study.write_text('scenario = "defaults"\nstop = 20\n[bind]\n'
+                     '"surfaces" = ["plant.vehicle.surface_file", "controller.vehicle.surface_file"]\n'
+                     '[grid]\n"surfaces" = ["tables/a/s.csv", "tables/b/s.csv"]\n')
+    kitesim("study", study, "--out", tmp_path / "local")
+    dask_study(study, tmp_path / "dask", tmp_path, scheduler="local:2")
+    local = (tmp_path / "local" / "runs.csv").read_text()
+    assert (tmp_path / "dask" / "runs.csv").read_text() == local
+    with open(tmp_path / "dask" / "runs.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert sorted(r["surfaces"] for r in rows) == ["tables/a/s.csv", "tables/b/s.csv"]
+    assert {r["status"] for r in rows} == {"completed"}
+    assert len({r["mean_power_kw"] for r in rows}) == 2
 
 
 def test_a_worker_killed_mid_study_loses_and_duplicates_nothing(tmp_path):

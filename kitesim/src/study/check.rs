@@ -18,6 +18,18 @@ pub struct ScenarioInfo {
     pub constant_flow_of: Option<PathBuf>,
     /// role -> FMU file, as the scenario resolves them.
     pub fmus: Vec<(String, PathBuf)>,
+    /// The files the scenario's own settings name by a path, with each
+    /// controller of the study (its tunings may name others).
+    pub files: Vec<ScenarioFile>,
+}
+
+/// A file a scenario's setting names: `role.name` reads `path`.
+#[derive(Clone, Debug)]
+pub struct ScenarioFile {
+    pub controller: String,
+    pub role: String,
+    pub name: String,
+    pub path: PathBuf,
 }
 
 /// Load a scenario of the study with a controller's FMU.
@@ -41,14 +53,7 @@ pub fn check(f: &StudyFile, fmu_dir: &Path, cache: &FmuCache) -> Result<Vec<Scen
             .map_err(|e| format!("{e} (scenario of {})", sref.origin))?;
         let study = crate::scenario::Study::of(&s)?;
         let dir = sref.path.parent().unwrap_or(Path::new("/"));
-        infos.push(ScenarioInfo {
-            name: s.name.clone(),
-            path: sref.path.clone(),
-            constant_flow_of: study
-                .constant_flow_of
-                .map(|n| dir.join(format!("{n}.toml"))),
-            fmus: s.fmus.clone(),
-        });
+        let mut files = Vec::new();
         for c in &f.controllers {
             let s = scenario(&sref.path, fmu_dir, c.fmu.as_deref())?;
             let with = |e: String| format!("scenario {}, controller {}: {e}", s.name, c.name);
@@ -58,14 +63,59 @@ pub fn check(f: &StudyFile, fmu_dir: &Path, cache: &FmuCache) -> Result<Vec<Scen
             let mut s2 = s.clone();
             for (p, v) in &f.set {
                 for (role, name) in &p.targets {
-                    s2.add_set(&format!("{role}.{name}={}", text(v)))?;
+                    s2.add_set(&f.set_arg(role, name, v))?;
                 }
             }
             let p = run::prepare(s2, cache, f.stop, None).map_err(with)?;
             p.check_limits(&run::LIMITS, true).map_err(with)?;
+            files.extend(scenario_files(&p.scenario, &c.name).map_err(with)?);
         }
+        infos.push(ScenarioInfo {
+            name: s.name.clone(),
+            path: sref.path.clone(),
+            constant_flow_of: study
+                .constant_flow_of
+                .map(|n| dir.join(format!("{n}.toml"))),
+            fmus: s.fmus.clone(),
+            files,
+        });
     }
     Ok(infos)
+}
+
+/// The files the scenario's settings (its tunings applied) name by a
+/// path, relative to the working directory as in `kitesim run`; those the
+/// study sets are not the scenario's.
+fn scenario_files(s: &Scenario, controller: &str) -> Result<Vec<ScenarioFile>, String> {
+    let mut files = Vec::new();
+    for x in s.settings.iter().filter(|x| x.origin != "--set") {
+        let toml::Value::String(v) = &x.value else {
+            continue;
+        };
+        let Some(p) = kite_interface::files::names_file(&x.name)
+            .then(|| kite_interface::files::as_path(v))
+            .flatten()
+        else {
+            continue;
+        };
+        let path = std::path::absolute(p).map_err(|e| format!("{}: {v}: {e}", x.origin))?;
+        if !path.is_file() {
+            return Err(format!(
+                "{}: {}.{} = {v}: {} is not a file",
+                x.origin,
+                x.role,
+                x.name,
+                path.display()
+            ));
+        }
+        files.push(ScenarioFile {
+            controller: controller.into(),
+            role: x.role.clone(),
+            name: x.name.clone(),
+            path,
+        });
+    }
+    Ok(files)
 }
 
 /// The values of the study (fixed, varied, seeds, the constant flow) for
@@ -109,6 +159,14 @@ fn check_values(f: &StudyFile, s: &Scenario, cache: &FmuCache) -> Result<(), Str
             let (idx, value) = typed(&setting, md)?;
             within(&value, &md.variables[idx], &md.model_identifier)
                 .map_err(|e| format!("{}: {role}.{name} = {}: {e}", p.origin, text(&v)))?;
+            if let Some(file) = f.file_of(name, &v).filter(|file| !file.is_file()) {
+                return Err(format!(
+                    "{}: {role}.{name} = {}: {} is not a file",
+                    p.origin,
+                    text(&v),
+                    file.display()
+                ));
+            }
         }
     }
     Ok(())

@@ -2,13 +2,13 @@
 //! random, each with its `run_id` and the `kitesim run` command (with the
 //! files it reads) that reproduces it anywhere: DIR/study.json.
 
-use super::check::{text, ScenarioInfo};
+use super::check::ScenarioInfo;
 use super::file::{Param, StudyFile};
 use rand::seq::SliceRandom;
 use rand::{Rng, SeedableRng};
 use serde_json::json;
 use sha2::{Digest, Sha256};
-use std::collections::{BTreeMap, HashMap};
+use std::collections::{BTreeMap, HashMap, HashSet};
 use std::path::{Path, PathBuf};
 
 /// A constant-flow run's partner: the run whose summary.json entry `from`
@@ -164,6 +164,21 @@ fn bundle(
     }
 }
 
+/// Add a file a parameter names to a run's bundle, under a key of its
+/// content: two files of the same name do not collide.
+fn ship(
+    files: &mut BTreeMap<String, PathBuf>,
+    path: &Path,
+    hashes: &mut Hashes,
+) -> Result<String, String> {
+    let h = hashes.of(path)?;
+    bundle(
+        files,
+        format!("files/{}/{}", &h[..12], file_name(path)),
+        path,
+    )
+}
+
 fn file_name(p: &Path) -> String {
     p.file_name()
         .map(|n| n.to_string_lossy().into_owned())
@@ -184,7 +199,7 @@ pub fn expand(f: &StudyFile, infos: &[ScenarioInfo], fmu_dir: &Path) -> Result<V
         for c in &f.controllers {
             for &seed in &seeds {
                 for pt in &points {
-                    runs.push(run(f, info, c, seed, pt, fmu_dir)?);
+                    runs.push(run(f, info, c, seed, pt, fmu_dir, &mut hashes)?);
                 }
             }
         }
@@ -239,6 +254,7 @@ fn run(
     seed: Option<i64>,
     pt: &[(Param, toml::Value)],
     fmu_dir: &Path,
+    hashes: &mut Hashes,
 ) -> Result<Run, String> {
     let mut files = BTreeMap::new();
     let scen = bundle(
@@ -273,18 +289,37 @@ fn run(
         };
         bundle(&mut files, key, path)?;
     }
-    let mut sets = Vec::new();
-    if let Some(s) = seed {
-        sets.push(format!("{}.{}={s}", super::SEED.0, super::SEED.1));
-    }
+    // Each setting for a run here, and for the command that runs anywhere
+    // (the files its value names at their place in the bundle).
+    let mut pairs: Vec<(String, String)> = seed
+        .map(|s| format!("{}.{}={s}", super::SEED.0, super::SEED.1))
+        .map(|a| (a.clone(), a))
+        .into_iter()
+        .collect();
     let fixed = f.set.iter().map(|(p, v)| (p, v));
+    let mut targets = HashSet::new();
     for (p, v) in fixed.chain(pt.iter().map(|(p, v)| (p, v))) {
         for (role, name) in &p.targets {
-            sets.push(format!("{role}.{name}={}", text(v)));
+            targets.insert((role.as_str(), name.as_str()));
+            let here = f.set_arg(role, name, v);
+            let anywhere = match f.file_of(name, v) {
+                Some(path) => format!("{role}.{name}={}", ship(&mut files, &path, hashes)?),
+                None => here.clone(),
+            };
+            pairs.push((here, anywhere));
         }
     }
-    for s in &sets {
-        argv.extend(["--set".into(), s.clone()]);
+    let mut args: Vec<String> = Vec::new();
+    for x in info.files.iter().filter(|x| x.controller == c.name) {
+        if !targets.contains(&(x.role.as_str(), x.name.as_str())) {
+            let key = ship(&mut files, &x.path, hashes)?;
+            args.push(format!("{}.{}={key}", x.role, x.name));
+        }
+    }
+    let (sets, anywhere): (Vec<String>, Vec<String>) = pairs.into_iter().unzip();
+    args.extend(anywhere);
+    for a in args {
+        argv.extend(["--set".into(), a]);
     }
     if let Some(stop) = f.stop {
         argv.extend(["--stop".into(), stop.to_string()]);

@@ -22,7 +22,9 @@
 //! ```
 //! A parameter is `ROLE.NAME` or a name of `[bind]`, which sets each of
 //! its `ROLE.NAME`s to the same value. Paths (scenario files, controller
-//! FMUs) are relative to the study file. Every error names file:line.
+//! FMUs, the value of a parameter that names a file by a path, such as
+//! `plant.vehicle.surface_file`) are relative to the study file. Every
+//! error names file:line.
 
 use indexmap::IndexMap;
 use serde::Deserialize;
@@ -115,6 +117,25 @@ pub struct StudyFile {
 }
 
 impl StudyFile {
+    /// The file a value of the FMU parameter `name` names by a path
+    /// ([`kite_interface::files`]), relative to the study file.
+    pub fn file_of(&self, name: &str, v: &toml::Value) -> Option<PathBuf> {
+        let toml::Value::String(s) = v else {
+            return None;
+        };
+        let p = kite_interface::files::names_file(name)
+            .then(|| kite_interface::files::as_path(s))??;
+        Some(self.path.parent().unwrap_or(Path::new("/")).join(p))
+    }
+
+    /// `ROLE.NAME=VALUE` for `--set`, a file's path resolved.
+    pub fn set_arg(&self, role: &str, name: &str, v: &toml::Value) -> String {
+        match self.file_of(name, v) {
+            Some(p) => format!("{role}.{name}={}", p.display()),
+            None => format!("{role}.{name}={}", super::check::text(v)),
+        }
+    }
+
     /// The varied parameters, in the order of runs.csv: `[grid]`, each
     /// `[[linked]]`, `[random]`, each in the order written.
     pub fn varied(&self) -> Vec<&Param> {
