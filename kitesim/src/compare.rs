@@ -100,6 +100,8 @@ pub struct Request<'a> {
     pub sets: &'a [String],
     pub limits: Limits,
     pub cancel: Arc<AtomicUsize>,
+    /// The Python whose libpython pythonfmu FMUs run with (None: PATH's).
+    pub python: Option<PathBuf>,
 }
 
 /// One run of the comparison.
@@ -166,7 +168,7 @@ fn prepare_all(req: &Request, cache: &FmuCache) -> Result<Vec<Prepared>, String>
 /// Run every scenario with every controller on `threads` threads; rows in
 /// scenario order, then controller order.
 pub fn run_all(req: &Request, threads: usize) -> Result<Vec<Row>, String> {
-    let cache = FmuCache::default();
+    let cache = FmuCache::with_python(req.python.clone());
     let prepared = prepare_all(req, &cache)?;
     let nc = req.controllers.len();
     Ok(run::parallel(prepared.len(), threads, |j| {

@@ -150,6 +150,9 @@ enum Command {
         /// Directory of the scenario files (default: $KITESIM_SCENARIOS, else the workspace's scenarios/).
         #[arg(long)]
         scenarios: Option<PathBuf>,
+        /// The Python 3 whose libpython a pythonfmu FMU is run with (default: python3, then python, on PATH).
+        #[arg(long, value_name = "PATH")]
+        python: Option<PathBuf>,
     },
     /// Write a scenario as an SSP 1.0 file (SystemStructure.ssd plus FMUs).
     Ssp {
@@ -380,6 +383,7 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
             plan,
             fmu_dir,
             scenarios,
+            python,
         } => kitesim::study::main(&kitesim::study::Request {
             file,
             out,
@@ -389,6 +393,7 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
             fmu_dir: fmu_dir.unwrap_or_else(kitesim::fmu_dir),
             scenarios: scenarios.unwrap_or_else(scenario_dir),
             cancel: signal.clone(),
+            python,
         }),
         Command::Ssp {
             scenario,
@@ -458,6 +463,7 @@ fn run_compare(
         sets: &common.sets,
         limits: limits(common),
         cancel: signal.clone(),
+        python: common.python.clone(),
     };
     let rows = compare::run_all(&req, threads.unwrap_or_else(cores))?;
     let md = compare::write(&out, &rows)?;

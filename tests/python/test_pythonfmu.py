@@ -116,6 +116,25 @@ def test_without_a_usable_python_the_error_is_clear(controller, tmp_path):
                    "has no pythonfmu package, and the FMU brings none (no resources/pythonfmu/)")
 
 
+def test_compare_and_study_run_it_with_the_python_given(controller, tmp_path):
+    """`kitesim compare` and `kitesim study` load the libpython of
+    --python, as `kitesim run` does: a missing one is the same error, and
+    the PATH's Python is not used in its place."""
+    missing = tmp_path / "no" / "python3"
+    compare = ("compare", "defaults", "--controller", f"py={controller}", "--no-stock", "--stop", 5)
+    one_line_error(kitesim(*compare, "--out", tmp_path / "c1", "--python", missing),
+                   f"--python {missing}: no such file")
+    r = kitesim(*compare, "--out", tmp_path / "c2", "--python", sys.executable)
+    assert r.returncode == 0, r.stdout + r.stderr
+    study = tmp_path / "study.toml"
+    study.write_text(f'scenario = "defaults"\nstop = 5\ncontrollers = {{ py = "{controller}" }}\n')
+    one_line_error(kitesim("study", study, "--out", tmp_path / "s1", "--python", missing),
+                   f"--python {missing}: no such file")
+    r = kitesim("study", study, "--out", tmp_path / "s2", "--python", sys.executable)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "completed" in (tmp_path / "s2" / "runs.csv").read_text()
+
+
 def test_check_sees_the_python_and_the_delay_risk(controller):
     r = kitesim("check", f"controller={controller}", "--python", sys.executable)
     lines = r.stdout.splitlines()

@@ -72,6 +72,9 @@ pub struct Request {
     pub scenarios: PathBuf,
     /// Ends the runs once nonzero (the signal handler's).
     pub cancel: Arc<AtomicUsize>,
+    /// The Python whose libpython pythonfmu FMUs run with here (None:
+    /// PATH's; a Dask worker's runs use the worker's PATH).
+    pub python: Option<PathBuf>,
 }
 
 /// `kitesim study`: check and expand the study, write study.json; unless
@@ -86,7 +89,7 @@ pub fn main(req: &Request) -> Result<ExitCode, String> {
     };
     let (fmu_dir, scen_dir) = (abs(&req.fmu_dir)?, abs(&req.scenarios)?);
     let study = file::load(&req.file, &scen_dir)?;
-    let cache = FmuCache::default();
+    let cache = FmuCache::with_python(req.python.clone());
     let infos = check::check(&study, &fmu_dir, &cache)?;
     let runs = expand::expand(&study, &infos, &fmu_dir)?;
     std::fs::create_dir_all(req.out.join("runs"))
