@@ -689,3 +689,34 @@ fn summary_of(out: &Path, id: &str) -> serde_json::Value {
     let p = out.join("runs").join(id).join("summary.json");
     serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
 }
+
+/// Two studies on one directory would run the same missing runs: the
+/// second stops before it writes anything, unless its parent holds the
+/// lock for it (the Dask client).
+#[test]
+fn a_second_study_on_the_same_directory_stops_with_an_error() {
+    let (d, p) = study("scenario = \"defaults\"\nstop = 20\n");
+    let out = d.path().join("out");
+    std::fs::create_dir_all(&out).unwrap();
+    let held = std::fs::File::create(out.join("study.lock")).unwrap();
+    rustix::fs::flock(&held, rustix::fs::FlockOperation::LockExclusive).unwrap();
+    let (code, _, err) = kitesim_study(&p, &out, &[], d.path());
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("study.lock: another study is running in"),
+        "{err}"
+    );
+    assert!(!out.join("study.json").exists());
+    let o = Command::new(env!("CARGO_BIN_EXE_kitesim"))
+        .args(["study", p.to_str().unwrap(), "--out", out.to_str().unwrap()])
+        .env("KITE_FMU_DIR", fmu_dir())
+        .env("KITESIM_STUDY_LOCK", out.join("study.lock"))
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    drop(held);
+    let (code, stdout, err) = kitesim_study(&p, &out, &[], d.path());
+    assert_eq!(code, 0, "{err}");
+    assert!(stdout.contains("1 runs: 1 done before, 0 ran"), "{stdout}");
+}

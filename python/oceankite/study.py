@@ -1,8 +1,12 @@
 """``python -m oceankite.study FILE --out DIR --scheduler local:N | tcp://HOST:PORT``
 
 The runs of a study file on a dask.distributed cluster, writing what
-``kitesim study FILE --out DIR`` writes (the protocol between the two:
-study-protocol.md of the project):
+``kitesim study FILE --out DIR`` writes (the protocol between the two;
+the layout of DIR is in kitesim/README.md, "Studies"):
+
+0. the client holds DIR/study.lock (flock) for the whole study and tells
+   the kitesim it starts so (``KITESIM_STUDY_LOCK``): a second study on
+   the same DIR, here or by ``kitesim study``, stops with an error;
 
 1. ``kitesim study FILE --out DIR --plan`` checks and expands the study
    and writes DIR/study.json: every run's ``kitesim run`` arguments and
@@ -291,6 +295,28 @@ def _interrupt(*_):
     raise KeyboardInterrupt
 
 
+# kitesim's lock on a study's directory (kitesim/src/study/mod.rs): held
+# for the whole study, so that two studies on one DIR do not run the same
+# missing runs; the kernel lets go of it when the process ends.
+LOCK_FILE, LOCK_HELD = "study.lock", "KITESIM_STUDY_LOCK"
+
+
+def _lock(out):
+    """DIR/study.lock, open and locked; None (with the message) when
+    another study holds it."""
+    import fcntl
+    out.mkdir(parents=True, exist_ok=True)
+    f = open(out / LOCK_FILE, "w")
+    try:
+        fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        f.close()
+        print(f"oceankite.study: {out / LOCK_FILE}: another study is running in {out} (it holds "
+              f"{LOCK_FILE}); wait for it to end, or give another --out", file=sys.stderr)
+        return None
+    return f
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(
         prog="python -m oceankite.study",
@@ -311,7 +337,11 @@ def main(argv=None):
     except FileNotFoundError as e:
         print(f"oceankite.study: {e}", file=sys.stderr)
         return 2
-    env = kitesim_env()
+    lock = _lock(out)
+    if lock is None:
+        return 2
+    # The kitesim runs started here plan and write under this lock.
+    env = {**kitesim_env(), LOCK_HELD: str(pathlib.Path(lock.name).resolve())}
     common = [x for k, v in (("--fmu-dir", a.fmu_dir), ("--scenarios", a.scenarios)) if v for x in (k, v)]
     plan = subprocess.run([exe, "study", a.file, "--out", str(out), "--plan", *common], env=env,
                           stdin=subprocess.DEVNULL, capture_output=True, text=True)

@@ -124,6 +124,20 @@ def test_resume_runs_only_what_is_missing(both, tmp_path):
     assert "8 runs: 8 done before, 0 to run" in r.stdout, r.stdout
 
 
+def test_a_second_study_on_the_same_directory_stops_with_an_error(tmp_path):
+    import fcntl
+    study = tmp_path / "study.toml"
+    study.write_text('scenario = "defaults"\nstop = 20\n')
+    out = tmp_path / "out"
+    out.mkdir()
+    with open(out / "study.lock", "w") as held:
+        fcntl.flock(held, fcntl.LOCK_EX)
+        r = dask_study(study, out, tmp_path, scheduler="local:1", check=False)
+    assert r.returncode == 2, (r.stdout, r.stderr)
+    assert "study.lock: another study is running in" in r.stderr, r.stderr
+    assert not (out / "study.json").exists()
+
+
 def surface_table(path, cl_scale):
     """The FMUs' surface table with every lift coefficient times cl_scale."""
     src = ROOT / "data" / "kite" / "surfaces_avl.csv"

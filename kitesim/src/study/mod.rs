@@ -94,6 +94,7 @@ pub fn main(req: &Request) -> Result<ExitCode, String> {
     let runs = expand::expand(&study, &infos, &fmu_dir)?;
     std::fs::create_dir_all(req.out.join("runs"))
         .map_err(|e| format!("{}: {e}", req.out.display()))?;
+    let _lock = lock(&req.out)?;
     expand::write_plan(&req.out, &study, &runs)?;
     let done = runs
         .iter()
@@ -127,4 +128,34 @@ pub fn main(req: &Request) -> Result<ExitCode, String> {
     } else {
         ExitCode::from(1)
     })
+}
+
+/// The lock a study holds on its directory while it plans, runs and
+/// writes there: two studies on one DIR would run the same missing runs.
+pub const LOCK_FILE: &str = "study.lock";
+/// Set by a client that holds DIR/study.lock itself (`python -m
+/// oceankite.study`) to that file's path, for the kitesim it starts.
+pub const LOCK_HELD: &str = "KITESIM_STUDY_LOCK";
+
+/// DIR/study.lock, locked for this process (the kernel lets go of it when
+/// the process ends, however it ends).
+fn lock(out: &Path) -> Result<Option<std::fs::File>, String> {
+    let path = out.join(LOCK_FILE);
+    let f = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    use rustix::fs::{flock, FlockOperation};
+    match flock(&f, FlockOperation::NonBlockingLockExclusive) {
+        Ok(()) => Ok(Some(f)),
+        Err(rustix::io::Errno::WOULDBLOCK) if held_by_parent(&path) => Ok(None),
+        Err(rustix::io::Errno::WOULDBLOCK) => Err(format!(
+            "{}: another study is running in {} (it holds {LOCK_FILE}); wait for it to end, or give another --out",
+            path.display(),
+            out.display()
+        )),
+        Err(e) => Err(format!("{}: cannot lock: {e}", path.display())),
+    }
+}
+
+fn held_by_parent(path: &Path) -> bool {
+    let same = |a: &Path| a.canonicalize().ok() == path.canonicalize().ok();
+    std::env::var_os(LOCK_HELD).is_some_and(|v| same(Path::new(&v)))
 }
