@@ -3,7 +3,8 @@
 //! memory of the previous samples.
 //!
 //! The template's law, in four lines:
-//! 1. path following: the closest path point `s*` ([`crate::path`]), and a
+//! 1. path following: the closest path point `s*` (the contract's search,
+//!    [`kite_interface::path::closest_point`]), and a
 //!    desired direction that blends the path's tangent with the direction
 //!    towards it (all towards it beyond `track.distance` from the path);
 //! 2. course to bank: a tangent-roll set-point proportional to the course
@@ -26,10 +27,11 @@
 //! grows); aileron > 0 rolls the starboard wing up (raises `xi`); rudder
 //! > 0 swings the nose to port, into a flow from port (`beta > 0`).
 
-use crate::path::{self, V3};
 use fmi_export::Variables;
 use kite_interface::attitude::body_to_ground;
 use kite_interface::controller::{Commands, ContractParams, Inputs};
+use kite_interface::path::{closest_point, Search};
+use kite_interface::sphere::V3;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -155,7 +157,7 @@ impl Law {
         let x = V3::from(i.contract.position);
         let v = V3::from(i.contract.velocity);
         let r = x.norm();
-        let centre = path::direction(&c.path, 0.0);
+        let centre = c.path.direction(0.0);
         let usable = i.contract.tether_length > 0.0 && r > 1e-3 && x.dot(&centre) > 0.0;
         if !usable {
             // No path to follow (a master's zeros before the first real
@@ -172,7 +174,7 @@ impl Law {
         );
 
         // 1. Path following.
-        let (s, angle) = path::closest(&c.path, &u_r, &v, self.last_s);
+        let (s, angle, _) = closest_point(&c.path, &Search::default(), &x, &v, self.last_s);
         let window = *self.window.get_or_insert(t.window);
         self.halfway |= (0.4..0.6).contains(&s);
         if let Some(last) = self.last_s {
@@ -187,8 +189,8 @@ impl Law {
             }
         }
         self.last_s = Some(s);
-        let along = path::tangent(&c.path, s);
-        let towards = r * path::direction(&c.path, s) - x;
+        let along = c.path.tangent(s, 1.0).normalize();
+        let towards = c.path.point(s, r) - x;
         let towards = towards - u_r * towards.dot(&u_r);
         let w = (angle * r / t.distance).min(1.0);
         let desired = match towards.try_normalize(1e-9) {

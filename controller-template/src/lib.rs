@@ -14,7 +14,6 @@
 //! copy of the memory, and `fmi2DoStep` keeps that copy.
 
 pub mod law;
-pub mod path;
 
 use fmi_export::{Block, Context, Declarations, DefaultExperiment, Model, ModelInfo, StepFailure};
 use kite_interface::controller::{Commands, ContractParams};

@@ -33,7 +33,7 @@ fn commands_answer_the_inputs_of_the_same_instant() {
     // At the centre of the figure-8 (the default kite.x/y/z), flying along
     // the path at 7 m/s, wings level.
     let shape = kite_interface::controller::PathShape::default();
-    let v = 7.0 * controller_template::path::tangent(&shape, 0.0);
+    let v = 7.0 * shape.tangent(0.0, 1.0).normalize();
     for (name, x) in ["kite.vx", "kite.vy", "kite.vz"].iter().zip(v.iter()) {
         c.set_real(name, *x).unwrap();
     }
