@@ -17,6 +17,12 @@ pub fn as_path(value: &str) -> Option<&Path> {
     (value.contains('/') || value.contains('\\')).then(|| Path::new(value))
 }
 
+/// The path the value of parameter `name` names, if it names a file by
+/// a path.
+pub fn named_path<'a>(name: &str, value: &'a str) -> Option<&'a Path> {
+    names_file(name).then(|| as_path(value)).flatten()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -41,5 +47,10 @@ mod tests {
         assert_eq!(as_path("surfaces_avl.csv"), None);
         assert_eq!(as_path("data/s.csv"), Some(Path::new("data/s.csv")));
         assert_eq!(as_path("C:\\s.csv"), Some(Path::new("C:\\s.csv")));
+        assert_eq!(
+            named_path("vehicle.surface_file", "data/s.csv"),
+            Some(Path::new("data/s.csv"))
+        );
+        assert_eq!(named_path("vehicle.dynamic_pressure", "a/b"), None);
     }
 }

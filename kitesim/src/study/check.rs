@@ -92,10 +92,7 @@ fn scenario_files(s: &Scenario, controller: &str) -> Result<Vec<ScenarioFile>, S
         let toml::Value::String(v) = &x.value else {
             continue;
         };
-        let Some(p) = kite_interface::files::names_file(&x.name)
-            .then(|| kite_interface::files::as_path(v))
-            .flatten()
-        else {
+        let Some(p) = kite_interface::files::named_path(&x.name, v) else {
             continue;
         };
         let path = std::path::absolute(p).map_err(|e| format!("{}: {v}: {e}", x.origin))?;

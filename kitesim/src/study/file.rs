@@ -123,8 +123,7 @@ impl StudyFile {
         let toml::Value::String(s) = v else {
             return None;
         };
-        let p = kite_interface::files::names_file(name)
-            .then(|| kite_interface::files::as_path(s))??;
+        let p = kite_interface::files::named_path(name, s)?;
         Some(self.path.parent().unwrap_or(Path::new("/")).join(p))
     }
 
