@@ -27,6 +27,7 @@
 //! grows); aileron > 0 rolls the starboard wing up (raises `xi`); rudder
 //! > 0 swings the nose to port, into a flow from port (`beta > 0`).
 
+use fmi_export::checks::positive;
 use fmi_export::Variables;
 use kite_interface::attitude::body_to_ground;
 use kite_interface::controller::{Commands, ContractParams, Inputs};
@@ -81,13 +82,6 @@ pub struct Tuning {
     /// elevator while reeling in (nose down: low angle of attack, low tension)
     #[var(name = "spool.elevator_in", unit = "rad", default = 23f64.to_radians(), tunable)]
     pub elevator_in: f64,
-}
-
-fn positive(x: f64) -> Result<(), String> {
-    match x > 0.0 {
-        true => Ok(()),
-        false => Err("must be > 0".into()),
-    }
 }
 
 fn window(w: f64) -> Result<(), String> {

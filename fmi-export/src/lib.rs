@@ -16,6 +16,7 @@
 //! many instances may live in one process, each driven from its own thread.
 
 pub mod api;
+pub mod checks;
 pub mod doc;
 pub mod files;
 mod instance;

@@ -1,6 +1,7 @@
 //! `#[derive(Variables)]`: declaration order, names, starts, units,
 //! ranges, descriptions, the read and the checks.
 
+use fmi_export::checks::positive;
 use fmi_export::params::{declarations_of, IntEnum, Scope};
 use fmi_export::vars::{Causality, Start, Variability};
 use fmi_export::{Block, Declarations, Kind, Variables};
@@ -22,13 +23,6 @@ impl IntEnum for Mode {
     }
     fn codes() -> &'static str {
         "0 (slow) or 1 (fast)"
-    }
-}
-
-fn positive(v: f64) -> Result<(), String> {
-    match v > 0.0 {
-        true => Ok(()),
-        false => Err("must be > 0".into()),
     }
 }
 

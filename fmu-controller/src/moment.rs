@@ -72,7 +72,7 @@ pub struct MomentParams {
         unit = "s",
         default = crate::vars::COMMAND_RATE_TAU,
         tunable,
-        check = crate::vars::non_negative
+        check = fmi_export::checks::non_negative
     )]
     pub command_rate_tau: f64,
 }

@@ -28,7 +28,7 @@ pub struct PathParams {
         unit = "rad",
         default = 6f64.to_radians(),
         tunable,
-        check = crate::vars::positive
+        check = fmi_export::checks::positive
     )]
     pub alpha0: f64,
     /// width in s of the local search for s* around the previous s*

@@ -29,7 +29,7 @@ pub struct PidGains {
     #[var(name = "kd", tunable)]
     pub kd: f64,
     /// time constant of the derivative's first-order filter (0 = none)
-    #[var(name = "tau", unit = "s", tunable, check = crate::vars::non_negative)]
+    #[var(name = "tau", unit = "s", tunable, check = fmi_export::checks::non_negative)]
     pub tau: f64,
     /// anti-windup: largest |ki * integral|
     #[var(name = "i_limit", unit = "N.m", tunable)]

@@ -51,7 +51,7 @@ pub struct SpoolParams {
     #[var(name = "enabled", default = true, tunable)]
     pub enabled: bool,
     /// l_T0 of eq. 31: mean tether length set-point
-    #[var(name = "mean_length", unit = "m", default = 125.0, check = crate::vars::positive)]
+    #[var(name = "mean_length", unit = "m", default = 125.0, check = fmi_export::checks::positive)]
     pub mean_length: f64,
     /// sc: centre of the first reel-in window in s (the second is at 0.5 +
     /// sc); 0 < sc < 0.5

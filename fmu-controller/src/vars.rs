@@ -28,22 +28,6 @@ pub const ROLL_TAU: f64 = 0.05;
 /// mean power by 0.2 % rather than 1 % (study in the documentation).
 pub const COMMAND_RATE_TAU: f64 = 0.2;
 
-/// `x > 0` (and not NaN), for `#[var(check = ..)]`.
-pub(crate) fn positive(x: f64) -> Result<(), String> {
-    match x > 0.0 {
-        true => Ok(()),
-        false => Err("must be > 0".into()),
-    }
-}
-
-/// `x >= 0` (and not NaN), for `#[var(check = ..)]`.
-pub(crate) fn non_negative(x: f64) -> Result<(), String> {
-    match x >= 0.0 {
-        true => Ok(()),
-        false => Err("must be >= 0".into()),
-    }
-}
-
 /// The allocation's vehicle (`vehicle.*`, declared under that prefix): the
 /// plant's declarations of these parameters, defaults the reference kite.
 #[derive(Clone, Debug, PartialEq, Variables)]

@@ -38,10 +38,10 @@ pub struct AttitudeParams {
     #[var(name = "roll.kd", default = 3.0e5, tunable)]
     pub roll_kd: f64,
     /// time constant of the filter on the roll derivative
-    #[var(name = "roll.tau", unit = "s", default = 0.05, tunable, check = crate::law::non_negative)]
+    #[var(name = "roll.tau", unit = "s", default = 0.05, tunable, check = fmi_export::checks::non_negative)]
     pub roll_tau: f64,
     /// time constant of the filter on d xi_des/dt
-    #[var(name = "roll.command_rate_tau", unit = "s", default = 0.2, tunable, check = crate::law::non_negative)]
+    #[var(name = "roll.command_rate_tau", unit = "s", default = 0.2, tunable, check = fmi_export::checks::non_negative)]
     pub command_rate_tau: f64,
     /// kp_beta: yaw moment per rad of side-slip at the reference speed (times q/q_ref)
     #[var(name = "yaw.kp", unit = "N.m", default = 1.0e5, tunable)]

@@ -198,22 +198,6 @@ impl Params {
     }
 }
 
-/// `x > 0` (and not NaN), for `#[var(check = ..)]`.
-pub(crate) fn positive(x: f64) -> Result<(), String> {
-    match x > 0.0 {
-        true => Ok(()),
-        false => Err("must be > 0".into()),
-    }
-}
-
-/// `x >= 0` (and not NaN), for `#[var(check = ..)]`.
-pub(crate) fn non_negative(x: f64) -> Result<(), String> {
-    match x >= 0.0 {
-        true => Ok(()),
-        false => Err("must be >= 0".into()),
-    }
-}
-
 /// The controller's model of the kite (`vehicle.*`, the plant's
 /// declarations of these parameters, defaults the reference kite): the
 /// surfaces for the allocation and the lift of the turn law, the mass for

@@ -34,13 +34,13 @@ use serde::{Deserialize, Serialize};
 #[vars(validate = ScheduleParams::ordered)]
 pub struct ScheduleParams {
     /// apparent speed at the kite at which the gains have their nominal values
-    #[var(name = "reference_speed", unit = "m/s", default = 5.0, tunable, check = crate::law::positive)]
+    #[var(name = "reference_speed", unit = "m/s", default = 5.0, tunable, check = fmi_export::checks::positive)]
     pub reference_speed: f64,
     /// lowest apparent speed the gains are scheduled for (below: held)
-    #[var(name = "min_speed", unit = "m/s", default = 2.0, tunable, check = crate::law::positive)]
+    #[var(name = "min_speed", unit = "m/s", default = 2.0, tunable, check = fmi_export::checks::positive)]
     pub min_speed: f64,
     /// highest apparent speed the gains are scheduled for (above: held)
-    #[var(name = "max_speed", unit = "m/s", default = 15.0, tunable, check = crate::law::positive)]
+    #[var(name = "max_speed", unit = "m/s", default = 15.0, tunable, check = fmi_export::checks::positive)]
     pub max_speed: f64,
 }
 

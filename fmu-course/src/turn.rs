@@ -39,16 +39,16 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Variables)]
 pub struct TurnParams {
     /// Delta of the line-of-sight law: cross-track distance at which the course reference is 45 deg off the path's
-    #[var(name = "lookahead", unit = "m", default = 8.0, tunable, check = crate::law::positive)]
+    #[var(name = "lookahead", unit = "m", default = 8.0, tunable, check = fmi_export::checks::positive)]
     pub lookahead: f64,
     /// l_chi: distance of flight over which a course error is turned out
-    #[var(name = "turn_length", unit = "m", default = 10.0, tunable, check = crate::law::positive)]
+    #[var(name = "turn_length", unit = "m", default = 10.0, tunable, check = fmi_export::checks::positive)]
     pub turn_length: f64,
     /// r_min: radius of the tightest turn asked for (the curvature demand is limited to 1/r_min)
-    #[var(name = "min_turn_radius", unit = "m", default = 4.0, tunable, check = crate::law::positive)]
+    #[var(name = "min_turn_radius", unit = "m", default = 4.0, tunable, check = fmi_export::checks::positive)]
     pub min_turn_radius: f64,
     /// largest |xi_des|, the tangent roll of the tightest turn asked for
-    #[var(name = "xi_max", unit = "rad", default = 20f64.to_radians(), tunable, check = crate::law::positive)]
+    #[var(name = "xi_max", unit = "rad", default = 20f64.to_radians(), tunable, check = fmi_export::checks::positive)]
     pub xi_max: f64,
 }
 

@@ -3,6 +3,7 @@
 //! `kite_interface::VehicleParams`): name, default, unit, range, checks
 //! and description (its doc comment).
 
+use fmi_export::checks::{non_negative, positive};
 use fmi_export::params::{IntEnum, Scope};
 use fmi_export::Variables;
 use kite_interface::VehicleParams;
@@ -281,20 +282,6 @@ fn within_pi(v: f64) -> Result<(), String> {
     match v.is_finite() && v.abs() <= std::f64::consts::PI {
         true => Ok(()),
         false => Err("must be finite, |value| <= pi".into()),
-    }
-}
-
-fn positive(v: f64) -> Result<(), String> {
-    match v.is_finite() && v > 0.0 {
-        true => Ok(()),
-        false => Err("must be finite and > 0".into()),
-    }
-}
-
-fn non_negative(v: f64) -> Result<(), String> {
-    match v.is_finite() && v >= 0.0 {
-        true => Ok(()),
-        false => Err("must be finite and >= 0".into()),
     }
 }
 

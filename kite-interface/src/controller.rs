@@ -12,6 +12,7 @@
 //! and causalities are those of [`Role::Controller`](crate::Role)'s spec
 //! (checked by the tests below); the descriptions give the frames and signs.
 
+use fmi_export::checks::positive;
 use fmi_export::Variables;
 
 /// Initial guess of the kite's position before the first input: the
@@ -79,14 +80,6 @@ pub struct ContractParams {
     /// l_T,0: mean tether length set-point
     #[var(name = "spool.mean_length", unit = "m", default = 125.0, check = positive)]
     pub mean_length: f64,
-}
-
-/// `x > 0` (and not NaN), for `#[var(check = ..)]`.
-fn positive(x: f64) -> Result<(), String> {
-    match x > 0.0 {
-        true => Ok(()),
-        false => Err("must be > 0".into()),
-    }
 }
 
 #[cfg(test)]

@@ -37,17 +37,10 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use crate::sphere::{angle_between, wrap_half, wrap_unit, SphereFrame, V3};
+use fmi_export::checks::positive;
 use fmi_export::Variables;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
-
-/// `x > 0` (and not NaN), for `#[var(check = ..)]`.
-fn positive(x: f64) -> Result<(), String> {
-    match x > 0.0 {
-        true => Ok(()),
-        false => Err("must be > 0".into()),
-    }
-}
 
 /// The figure-8 (parameters `path.a`, `path.b`, `path.mean_elevation`,
 /// `path.mean_azimuth`).
