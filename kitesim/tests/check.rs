@@ -6,19 +6,9 @@ mod common;
 use common::*;
 use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 fn kitesim(args: &[&str]) -> (i32, String, String) {
-    let o = Command::new(env!("CARGO_BIN_EXE_kitesim"))
-        .args(args)
-        .env("KITE_FMU_DIR", fmu_dir())
-        .output()
-        .unwrap();
-    (
-        o.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&o.stdout).into(),
-        String::from_utf8_lossy(&o.stderr).into(),
-    )
+    common::kitesim(args, Path::new("."))
 }
 
 fn stock(file: &str) -> PathBuf {

@@ -9,21 +9,11 @@ use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
 fn kitesim_in(args: &[&str], cwd: &Path, tmp: Option<&Path>) -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_kitesim"));
-    c.args(args).current_dir(cwd).env("KITE_FMU_DIR", fmu_dir());
+    let mut c = kitesim_command(args, cwd);
     if let Some(t) = tmp {
         c.env("TMPDIR", t);
     }
     c
-}
-
-fn kitesim(args: &[&str], cwd: &Path) -> (i32, String, String) {
-    let o = kitesim_in(args, cwd, None).output().unwrap();
-    (
-        o.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&o.stdout).into(),
-        String::from_utf8_lossy(&o.stderr).into(),
-    )
 }
 
 /// The one line of `stderr`, which must start with "kitesim: ".

@@ -4,25 +4,10 @@
 //! Short runs (stop = 20 s) of the standard FMUs (`cargo xtask fmu`).
 
 mod common;
-use common::fmu_dir;
+use common::{fmu_dir, kitesim};
 use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
-
-fn kitesim(args: &[&str], cwd: &Path) -> (i32, String, String) {
-    let o = Command::new(env!("CARGO_BIN_EXE_kitesim"))
-        .args(args)
-        .current_dir(cwd)
-        .env("KITE_FMU_DIR", fmu_dir())
-        .stdin(Stdio::null())
-        .output()
-        .unwrap();
-    (
-        o.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&o.stdout).into(),
-        String::from_utf8_lossy(&o.stderr).into(),
-    )
-}
 
 /// `kitesim study P --out OUT EXTRA...` in `cwd`.
 fn kitesim_study(p: &Path, out: &Path, extra: &[&str], cwd: &Path) -> (i32, String, String) {

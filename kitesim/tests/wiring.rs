@@ -4,19 +4,9 @@
 
 mod common;
 use common::*;
-use std::process::Command;
 
 fn kitesim(args: &[&str]) -> (i32, String, String) {
-    let o = Command::new(env!("CARGO_BIN_EXE_kitesim"))
-        .args(args)
-        .env("KITE_FMU_DIR", fmu_dir())
-        .output()
-        .unwrap();
-    (
-        o.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&o.stdout).into(),
-        String::from_utf8_lossy(&o.stderr).into(),
-    )
+    common::kitesim(args, std::path::Path::new("."))
 }
 
 const WARNING: &str = "1 connection from a to b with a unit on one side only, accepted (FMI 2.0 does not require units): `x_A`";

@@ -5,9 +5,35 @@
 
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
 
 pub fn fmu_dir() -> PathBuf {
     kitesim::fmu_dir()
+}
+
+/// `kitesim ARGS` in `cwd` with the packaged FMUs, stdin closed.
+pub fn kitesim_command(args: &[&str], cwd: &Path) -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_kitesim"));
+    c.args(args)
+        .current_dir(cwd)
+        .env("KITE_FMU_DIR", fmu_dir())
+        .stdin(Stdio::null());
+    c
+}
+
+/// A finished command's (exit code, stdout, stderr); -1 for a signal.
+pub fn outcome(c: &mut Command) -> (i32, String, String) {
+    let o = c.output().unwrap();
+    (
+        o.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&o.stdout).into(),
+        String::from_utf8_lossy(&o.stderr).into(),
+    )
+}
+
+/// [`kitesim_command`], run to its end.
+pub fn kitesim(args: &[&str], cwd: &Path) -> (i32, String, String) {
+    outcome(&mut kitesim_command(args, cwd))
 }
 
 /// The packaged MassSpringDamper.fmu; a missing one fails the test.
