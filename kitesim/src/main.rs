@@ -43,15 +43,31 @@ struct Common {
     /// Refuse a run of more rows of results.csv (default 1000000).
     #[arg(long, value_name = "N", value_parser = count)]
     max_rows: Option<u64>,
+    #[command(flatten)]
+    places: Places,
+}
+
+/// Where the FMUs, the scenarios and the Python of pythonfmu FMUs are.
+#[derive(Args, Clone)]
+struct Places {
     /// Directory of the packaged FMUs (default: $KITE_FMU_DIR, else $CARGO_TARGET_DIR/fmu, else target/fmu).
-    #[arg(long)]
-    fmu_dir: Option<PathBuf>,
+    #[arg(long = "fmu-dir", value_name = "FMU_DIR")]
+    fmu_dir_arg: Option<PathBuf>,
     /// Directory of the scenario files (default: $KITESIM_SCENARIOS, else the workspace's scenarios/).
-    #[arg(long)]
-    scenarios: Option<PathBuf>,
+    #[arg(long = "scenarios", value_name = "SCENARIOS")]
+    scenarios_arg: Option<PathBuf>,
     /// The Python 3 whose libpython a pythonfmu FMU is run with (default: python3, then python, on PATH).
     #[arg(long, value_name = "PATH")]
     python: Option<PathBuf>,
+}
+
+impl Places {
+    fn fmu_dir(&self) -> PathBuf {
+        self.fmu_dir_arg.clone().unwrap_or_else(kitesim::fmu_dir)
+    }
+    fn scenarios(&self) -> PathBuf {
+        self.scenarios_arg.clone().unwrap_or_else(scenario_dir)
+    }
 }
 
 #[derive(Subcommand)]
@@ -144,15 +160,8 @@ enum Command {
         /// Check and expand the study, write DIR/study.json, run nothing.
         #[arg(long)]
         plan: bool,
-        /// Directory of the packaged FMUs (default: $KITE_FMU_DIR, else $CARGO_TARGET_DIR/fmu, else target/fmu).
-        #[arg(long)]
-        fmu_dir: Option<PathBuf>,
-        /// Directory of the scenario files (default: $KITESIM_SCENARIOS, else the workspace's scenarios/).
-        #[arg(long)]
-        scenarios: Option<PathBuf>,
-        /// The Python 3 whose libpython a pythonfmu FMU is run with (default: python3, then python, on PATH).
-        #[arg(long, value_name = "PATH")]
-        python: Option<PathBuf>,
+        #[command(flatten)]
+        places: Places,
     },
     /// Write a scenario as an SSP 1.0 file (SystemStructure.ssd plus FMUs).
     Ssp {
@@ -277,8 +286,7 @@ fn check_limits(p: &run::Prepared, l: &Limits, csv: bool) -> Result<(), String> 
 }
 
 fn load(arg: &str, c: &Common) -> Result<Scenario, String> {
-    let dir = c.scenarios.clone().unwrap_or_else(scenario_dir);
-    let fmu_dir = c.fmu_dir.clone().unwrap_or_else(kitesim::fmu_dir);
+    let (dir, fmu_dir) = (c.places.scenarios(), c.places.fmu_dir());
     let mut s = kitesim::scenario::load(&scenario_path(arg, &dir)?, &fmu_dir)?;
     for f in &c.fmus {
         s.replace_fmu(f)?;
@@ -323,8 +331,7 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
             common,
         } => {
             let out = out.unwrap_or_else(table2::default_out);
-            let scen = common.scenarios.clone().unwrap_or_else(scenario_dir);
-            let fmu_dir = common.fmu_dir.clone().unwrap_or_else(kitesim::fmu_dir);
+            let (scen, fmu_dir) = (common.places.scenarios(), common.places.fmu_dir());
             let req = table2::Request {
                 scenarios: &scen,
                 fmu_dir: &fmu_dir,
@@ -335,7 +342,7 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
                 sets: &common.sets,
                 limits: limits(&common),
                 cancel: signal.clone(),
-                python: common.python.clone(),
+                python: common.places.python.clone(),
             };
             let rows = table2::run_all(&req, threads.unwrap_or_else(cores));
             let md = table2::write(&out, &rows)?;
@@ -381,19 +388,17 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
             threads,
             keep_results,
             plan,
-            fmu_dir,
-            scenarios,
-            python,
+            places,
         } => kitesim::study::main(&kitesim::study::Request {
             file,
             out,
             threads: threads.unwrap_or_else(cores),
             keep_results,
             plan,
-            fmu_dir: fmu_dir.unwrap_or_else(kitesim::fmu_dir),
-            scenarios: scenarios.unwrap_or_else(scenario_dir),
+            fmu_dir: places.fmu_dir(),
+            scenarios: places.scenarios(),
             cancel: signal.clone(),
-            python,
+            python: places.python,
         }),
         Command::Ssp {
             scenario,
@@ -405,7 +410,7 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
             if let Some(d) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
                 std::fs::create_dir_all(d).map_err(|e| format!("{}: {e}", d.display()))?;
             }
-            let cache = FmuCache::with_python(common.python.clone());
+            let cache = FmuCache::with_python(common.places.python.clone());
             let p = run::prepare(s, &cache, common.stop, common.step)?;
             ssp::write(&p, &out, TOOL)?;
             say!("wrote {}", out.display());
@@ -440,7 +445,7 @@ fn run_compare(
             "compare: --fmu {f}: give controllers as --controller NAME=PATH"
         ));
     }
-    let fmu_dir = common.fmu_dir.clone().unwrap_or_else(kitesim::fmu_dir);
+    let fmu_dir = common.places.fmu_dir();
     let stock = (!no_stock).then(|| fmu_dir.join("KiteController.fmu"));
     if let Some(s) = stock.as_ref().filter(|s| !s.is_file()) {
         return Err(format!(
@@ -450,7 +455,7 @@ fn run_compare(
     }
     let controllers = compare::controllers(controllers, stock)?;
     let out = out.unwrap_or_else(compare::default_out);
-    let scen = common.scenarios.clone().unwrap_or_else(scenario_dir);
+    let scen = common.places.scenarios();
     let req = compare::Request {
         scenarios,
         controllers: &controllers,
@@ -463,7 +468,7 @@ fn run_compare(
         sets: &common.sets,
         limits: limits(common),
         cancel: signal.clone(),
-        python: common.python.clone(),
+        python: common.places.python.clone(),
     };
     let rows = compare::run_all(&req, threads.unwrap_or_else(cores))?;
     let md = compare::write(&out, &rows)?;
@@ -486,7 +491,7 @@ fn run_scenario(
     common: &Common,
     signal: &Arc<AtomicUsize>,
 ) -> Result<ExitCode, String> {
-    let cache = FmuCache::with_python(common.python.clone());
+    let cache = FmuCache::with_python(common.places.python.clone());
     let p = run::prepare(s, &cache, common.stop, common.step)?;
     for w in &p.schedule.warnings {
         eprintln!("kitesim: warning: {w}");
