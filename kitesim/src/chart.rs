@@ -5,6 +5,7 @@
 //! (DejaVu/Bitstream Vera font licence: free to bundle and redistribute).
 //! No fontconfig, no freetype.
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
@@ -77,6 +78,63 @@ fn colour_range(vals: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
 }
 
 /// Axis tick text: "2" for lap 2 (not "2.0"), "0.3" for 0.30000000000000004.
+/// Draw `$c` with `$draw` into `dir/stem.png` and `dir/stem.svg`.
+macro_rules! write_both {
+    ($dir:expr, $stem:expr, $draw:ident, $c:expr) => {{
+        register_font();
+        let png = $dir.join(format!("{}.png", $stem));
+        let svg = $dir.join(format!("{}.svg", $stem));
+        $draw(BitMapBackend::new(&png, SIZE).into_drawing_area(), $c)?;
+        $draw(SVGBackend::new(&svg, SIZE).into_drawing_area(), $c)
+    }};
+}
+
+type Plane<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// Axes with a title and labelled ticks over `xr` x `yr`.
+fn axes<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    labels: (&str, &str),
+    (xr, yr): ((f64, f64), (f64, f64)),
+    mesh: bool,
+) -> Result<Plane<'a, DB>, String> {
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("plot {title:?}: {e:?}");
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 22))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+        .map_err(e)?;
+    let mut m = chart.configure_mesh();
+    if !mesh {
+        m.disable_mesh();
+    }
+    m.x_desc(labels.0)
+        .y_desc(labels.1)
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
+        .label_style(("sans-serif", 15))
+        .draw()
+        .map_err(e)?;
+    Ok(chart)
+}
+
+/// The legend of a chart of more than one series.
+fn legend<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Plane<'a, DB>,
+    title: &str,
+) -> Result<(), String> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 15))
+        .draw()
+        .map_err(|e| format!("plot {title:?}: {e:?}"))
+}
+
 fn tick(v: &f64) -> String {
     format!("{}", (v * 1e9).round() / 1e9)
 }
@@ -93,22 +151,7 @@ fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, c: &Chart) -> Result<(
         xr = (xm - half, xm + half);
         yr = (ym - half_y, ym + half_y);
     }
-    let mut chart = ChartBuilder::on(&root)
-        .caption(c.title, ("sans-serif", 22))
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
-        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
-        .map_err(e)?;
-    chart
-        .configure_mesh()
-        .x_desc(c.x_label)
-        .y_desc(c.y_label)
-        .x_label_formatter(&tick)
-        .y_label_formatter(&tick)
-        .label_style(("sans-serif", 15))
-        .draw()
-        .map_err(e)?;
+    let mut chart = axes(&root, c.title, (c.x_label, c.y_label), (xr, yr), true)?;
     for (i, (name, pts)) in c.lines.iter().enumerate() {
         let col = COLORS[i % COLORS.len()];
         let pts = pts
@@ -129,24 +172,14 @@ fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, c: &Chart) -> Result<(
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(3)));
     }
     if c.lines.len() > 1 {
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 15))
-            .draw()
-            .map_err(e)?;
+        legend(&mut chart, c.title)?;
     }
     root.present().map_err(e)
 }
 
 /// Write `dir/stem.png` and `dir/stem.svg`.
 pub fn chart(dir: &Path, stem: &str, c: &Chart) -> Result<(), String> {
-    register_font();
-    let png = dir.join(format!("{stem}.png"));
-    let svg = dir.join(format!("{stem}.svg"));
-    draw(BitMapBackend::new(&png, SIZE).into_drawing_area(), c)?;
-    draw(SVGBackend::new(&svg, SIZE).into_drawing_area(), c)
+    write_both!(dir, stem, draw, c)
 }
 
 /// The i-th series' colour: the four of [`COLORS`], then plotters'
@@ -184,22 +217,7 @@ fn draw_intervals<DB: DrawingBackend>(
     let pts = || c.series.iter().flat_map(|s| s.1.iter());
     let xr = range(pts().map(|p| p.0));
     let yr = range(pts().flat_map(|p| [p.2, p.3]));
-    let mut chart = ChartBuilder::on(&root)
-        .caption(c.title, ("sans-serif", 22))
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
-        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
-        .map_err(e)?;
-    chart
-        .configure_mesh()
-        .x_desc(c.x_label)
-        .y_desc(c.y_label)
-        .x_label_formatter(&tick)
-        .y_label_formatter(&tick)
-        .label_style(("sans-serif", 15))
-        .draw()
-        .map_err(e)?;
+    let mut chart = axes(&root, c.title, (c.x_label, c.y_label), (xr, yr), true)?;
     for (i, (name, pts)) in c.series.iter().enumerate() {
         let col = colour(i);
         let pts: Vec<_> = pts
@@ -230,24 +248,14 @@ fn draw_intervals<DB: DrawingBackend>(
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(3)));
     }
     if c.series.len() > 1 {
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 15))
-            .draw()
-            .map_err(e)?;
+        legend(&mut chart, c.title)?;
     }
     root.present().map_err(e)
 }
 
 /// Write `dir/stem.png` and `dir/stem.svg` of means with intervals.
 pub fn intervals(dir: &Path, stem: &str, c: &IntervalChart) -> Result<(), String> {
-    register_font();
-    let png = dir.join(format!("{stem}.png"));
-    let svg = dir.join(format!("{stem}.svg"));
-    draw_intervals(BitMapBackend::new(&png, SIZE).into_drawing_area(), c)?;
-    draw_intervals(SVGBackend::new(&svg, SIZE).into_drawing_area(), c)
+    write_both!(dir, stem, draw_intervals, c)
 }
 
 /// A heat map of `values[iz][iy]` on the y-z plane (Fig. 3).
@@ -274,9 +282,6 @@ pub fn heat_map(
     zs: &[f64],
     values: &[Vec<f64>],
 ) -> Result<(), String> {
-    register_font();
-    let png = dir.join(format!("{stem}.png"));
-    let svg = dir.join(format!("{stem}.svg"));
     let h = Heat {
         title,
         labels,
@@ -284,8 +289,7 @@ pub fn heat_map(
         zs,
         v: values,
     };
-    draw_heat(BitMapBackend::new(&png, SIZE).into_drawing_area(), &h)?;
-    draw_heat(SVGBackend::new(&svg, SIZE).into_drawing_area(), &h)
+    write_both!(dir, stem, draw_heat, &h)
 }
 
 /// The cells of sorted centres: each from the midpoint with its left
@@ -329,23 +333,8 @@ fn draw_heat<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, h: &Heat) -> Resu
     let (main, bar) = root.split_horizontally(SIZE.0 - 130);
     let (lo, hi) = colour_range(v.iter().flatten().copied());
     let (ey, ez) = (cells(ys), cells(zs));
-    let mut chart = ChartBuilder::on(&main)
-        .caption(title, ("sans-serif", 22))
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
-        .build_cartesian_2d(ey[0].0..ey[ey.len() - 1].1, ez[0].0..ez[ez.len() - 1].1)
-        .map_err(e)?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc(h.labels[0])
-        .y_desc(h.labels[1])
-        .x_label_formatter(&tick)
-        .y_label_formatter(&tick)
-        .label_style(("sans-serif", 15))
-        .draw()
-        .map_err(e)?;
+    let extent = ((ey[0].0, ey[ey.len() - 1].1), (ez[0].0, ez[ez.len() - 1].1));
+    let mut chart = axes(&main, title, (h.labels[0], h.labels[1]), extent, false)?;
     let color = |x: f64| ViridisRGB::get_color_normalized(x, lo, hi);
     chart
         .draw_series(ez.iter().enumerate().flat_map(|(iz, &(z0, z1))| {
