@@ -16,12 +16,10 @@
 use crate::chart::{chart, Chart};
 use crate::laps::Lap;
 use crate::metrics::NAMES;
-use crate::run::{self, FmuCache, Limits, Options, Prepared};
+use crate::run::{self, FmuCache, Options, Prepared};
 use fmi_master::record;
 use fmi_master::scenario::Scenario;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::AtomicUsize;
-use std::sync::Arc;
 
 /// The stock controller's name in the comparison.
 pub const STOCK: &str = "stock";
@@ -90,18 +88,9 @@ pub struct Request<'a> {
     /// Scenario names or files.
     pub scenarios: &'a [String],
     pub controllers: &'a [Controller],
-    pub scenario_dir: &'a Path,
-    pub fmu_dir: &'a Path,
     pub out: &'a Path,
-    pub stop: Option<f64>,
-    pub step: Option<f64>,
-    /// `--fmu ROLE=PATH` of the other roles.
-    pub fmu_overrides: &'a [String],
-    pub sets: &'a [String],
-    pub limits: Limits,
-    pub cancel: Arc<AtomicUsize>,
-    /// The Python whose libpython pythonfmu FMUs run with (None: PATH's).
-    pub python: Option<PathBuf>,
+    /// `--fmu` (of the other roles), `--set`, stop, step, limits.
+    pub batch: run::Batch<'a>,
 }
 
 /// One run of the comparison.
@@ -124,15 +113,10 @@ pub struct Row {
 }
 
 fn load(req: &Request, arg: &str, c: &Controller) -> Result<Scenario, String> {
-    let mut s = crate::scenario::load(&crate::scenario_path(arg, req.scenario_dir)?, req.fmu_dir)?;
-    for f in req.fmu_overrides {
-        s.replace_fmu(f)?;
-    }
-    s.replace_fmu(&format!("controller={}", c.fmu.display()))?;
-    for a in req.sets {
-        s.add_set(a)?;
-    }
-    Ok(s)
+    let path = crate::scenario_path(arg, &req.batch.scenario_dir)?;
+    req.batch.load(&path, |s| {
+        s.replace_fmu(&format!("controller={}", c.fmu.display()))
+    })
 }
 
 /// Check and prepare every run (every scenario with every controller)
@@ -142,9 +126,11 @@ fn prepare_all(req: &Request, cache: &FmuCache) -> Result<Vec<Prepared>, String>
     for arg in req.scenarios {
         for c in req.controllers {
             let s = load(req, arg, c).map_err(|e| format!("{arg} with {}: {e}", c.name))?;
-            let p = run::prepare(s, cache, req.stop, req.step)
+            let p = req
+                .batch
+                .prepare(s, cache)
                 .map_err(|e| format!("{arg} with {}: {e}", c.name))?;
-            p.check_limits(&req.limits, true)
+            p.check_limits(&req.batch.limits, true)
                 .map_err(|e| format!("{arg} with {}: {e}", c.name))?;
             all.push(p);
         }
@@ -168,7 +154,7 @@ fn prepare_all(req: &Request, cache: &FmuCache) -> Result<Vec<Prepared>, String>
 /// Run every scenario with every controller on `threads` threads; rows in
 /// scenario order, then controller order.
 pub fn run_all(req: &Request, threads: usize) -> Result<Vec<Row>, String> {
-    let cache = FmuCache::with_python(req.python.clone());
+    let cache = req.batch.cache();
     let prepared = prepare_all(req, &cache)?;
     let nc = req.controllers.len();
     Ok(run::parallel(prepared.len(), threads, |j| {
@@ -177,8 +163,8 @@ pub fn run_all(req: &Request, threads: usize) -> Result<Vec<Row>, String> {
         let dir = req.out.join(&p.scenario.name).join(&c.name);
         let opts = Options {
             plots: false,
-            limits: req.limits,
-            cancel: Some(req.cancel.clone()),
+            limits: req.batch.limits,
+            cancel: Some(req.batch.cancel.clone()),
             ..Options::new(dir.clone())
         };
         let target = crate::figures::booth_target(p);

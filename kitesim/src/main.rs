@@ -279,6 +279,21 @@ fn limits(c: &Common) -> Limits {
     }
 }
 
+/// The command line's part of every run of table2 and compare.
+fn batch<'a>(c: &'a Common, signal: &Arc<AtomicUsize>) -> run::Batch<'a> {
+    run::Batch {
+        scenario_dir: c.places.scenarios(),
+        fmu_dir: c.places.fmu_dir(),
+        stop: c.stop,
+        step: c.step,
+        fmu_overrides: &c.fmus,
+        sets: &c.sets,
+        limits: limits(c),
+        cancel: signal.clone(),
+        python: c.places.python.clone(),
+    }
+}
+
 /// The limits' error with the flags that raise them.
 fn check_limits(p: &run::Prepared, l: &Limits, csv: bool) -> Result<(), String> {
     p.check_limits(l, csv)
@@ -331,18 +346,9 @@ fn dispatch(cmd: Command, signal: &Arc<AtomicUsize>) -> Result<ExitCode, String>
             common,
         } => {
             let out = out.unwrap_or_else(table2::default_out);
-            let (scen, fmu_dir) = (common.places.scenarios(), common.places.fmu_dir());
             let req = table2::Request {
-                scenarios: &scen,
-                fmu_dir: &fmu_dir,
+                batch: batch(&common, signal),
                 out: &out,
-                stop: common.stop,
-                step: common.step,
-                fmu_overrides: &common.fmus,
-                sets: &common.sets,
-                limits: limits(&common),
-                cancel: signal.clone(),
-                python: common.places.python.clone(),
             };
             let rows = table2::run_all(&req, threads.unwrap_or_else(cores));
             let md = table2::write(&out, &rows)?;
@@ -455,20 +461,11 @@ fn run_compare(
     }
     let controllers = compare::controllers(controllers, stock)?;
     let out = out.unwrap_or_else(compare::default_out);
-    let scen = common.places.scenarios();
     let req = compare::Request {
         scenarios,
         controllers: &controllers,
-        scenario_dir: &scen,
-        fmu_dir: &fmu_dir,
         out: &out,
-        stop: common.stop,
-        step: common.step,
-        fmu_overrides: &common.fmus,
-        sets: &common.sets,
-        limits: limits(common),
-        cancel: signal.clone(),
-        python: common.places.python.clone(),
+        batch: batch(common, signal),
     };
     let rows = compare::run_all(&req, threads.unwrap_or_else(cores))?;
     let md = compare::write(&out, &rows)?;

@@ -251,6 +251,60 @@ pub fn result_line(f: &Finished, name: &str) -> String {
     }
 }
 
+/// What a command of many runs (table2, compare) takes from its command
+/// line for each of them: where the scenarios and FMUs are, the
+/// `--fmu`/`--set` overrides, stop and step, the limits, the Python of
+/// pythonfmu FMUs, and the flag that ends them.
+pub struct Batch<'a> {
+    pub scenario_dir: PathBuf,
+    pub fmu_dir: PathBuf,
+    pub stop: Option<f64>,
+    pub step: Option<f64>,
+    /// `--fmu ROLE=PATH`.
+    pub fmu_overrides: &'a [String],
+    /// `--set ROLE.NAME=VALUE`.
+    pub sets: &'a [String],
+    pub limits: Limits,
+    /// Ends the runs once nonzero (the signal handler's).
+    pub cancel: Arc<AtomicUsize>,
+    /// The Python whose libpython pythonfmu FMUs run with (None: PATH's).
+    pub python: Option<PathBuf>,
+}
+
+impl Batch<'_> {
+    /// The scenario file `path`: `edit` (the command's own change), then
+    /// the `--fmu` and `--set` overrides.
+    pub fn load(
+        &self,
+        path: &Path,
+        edit: impl FnOnce(&mut fmi_master::scenario::Scenario) -> Result<(), String>,
+    ) -> Result<fmi_master::scenario::Scenario, String> {
+        let mut s = crate::scenario::load(path, &self.fmu_dir)?;
+        edit(&mut s)?;
+        for f in self.fmu_overrides {
+            s.replace_fmu(f)?;
+        }
+        for a in self.sets {
+            s.add_set(a)?;
+        }
+        Ok(s)
+    }
+
+    /// The FMUs' cache for the runs.
+    pub fn cache(&self) -> FmuCache {
+        FmuCache::with_python(self.python.clone())
+    }
+
+    /// `p` prepared with the batch's stop and step.
+    pub fn prepare(
+        &self,
+        s: fmi_master::scenario::Scenario,
+        cache: &FmuCache,
+    ) -> Result<Prepared, String> {
+        prepare(s, cache, self.stop, self.step)
+    }
+}
+
 /// `run(j)` for every job `j` in `0..jobs` on `threads` worker threads
 /// (each takes the next job in order); the results in job order.
 pub fn parallel<T: Send>(jobs: usize, threads: usize, run: impl Fn(usize) -> T + Sync) -> Vec<T> {

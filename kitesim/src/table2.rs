@@ -20,8 +20,6 @@ use crate::run::{self, FmuCache, Options};
 use fmi_master::record;
 use fmi_master::scenario::Scenario;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::AtomicUsize;
-use std::sync::Arc;
 
 /// Which model a case runs in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -67,32 +65,18 @@ pub struct Row {
 }
 
 pub struct Request<'a> {
-    pub scenarios: &'a Path,
-    pub fmu_dir: &'a Path,
+    pub batch: run::Batch<'a>,
     pub out: &'a Path,
-    pub stop: Option<f64>,
-    pub step: Option<f64>,
-    pub fmu_overrides: &'a [String],
-    pub sets: &'a [String],
-    pub limits: run::Limits,
-    /// Ends the runs once nonzero (the signal handler's).
-    pub cancel: Arc<AtomicUsize>,
-    /// The Python 3 for FMUs that embed one (`None`: the one on PATH).
-    pub python: Option<PathBuf>,
 }
 
 fn load(req: &Request, model: Model, name: &str) -> Result<Scenario, String> {
-    let mut s = crate::scenario::load(&req.scenarios.join(format!("{name}.toml")), req.fmu_dir)?;
-    if model == Model::Converged {
-        crate::scenario::converged(&mut s);
-    }
-    for f in req.fmu_overrides {
-        s.replace_fmu(f)?;
-    }
-    for a in req.sets {
-        s.add_set(a)?;
-    }
-    Ok(s)
+    let path = req.batch.scenario_dir.join(format!("{name}.toml"));
+    req.batch.load(&path, |s| {
+        if model == Model::Converged {
+            crate::scenario::converged(s);
+        }
+        Ok(())
+    })
 }
 
 fn run_case(
@@ -106,16 +90,16 @@ fn run_case(
     if let Some(v) = constant_speed {
         s.add_set(&format!("flow.profile.constant_speed={v}"))?;
     }
-    if req.cancel.load(std::sync::atomic::Ordering::Relaxed) != 0 {
+    if req.batch.cancel.load(std::sync::atomic::Ordering::Relaxed) != 0 {
         return Err("not run: interrupted".into());
     }
-    let p = run::prepare(s, cache, req.stop, req.step)?;
+    let p = req.batch.prepare(s, cache)?;
     let out = model.dir(req.out).join(name);
     let f = run::execute(
         &p,
         &Options {
-            limits: req.limits,
-            cancel: Some(req.cancel.clone()),
+            limits: req.batch.limits,
+            cancel: Some(req.batch.cancel.clone()),
             ..Options::new(out)
         },
     )?;
@@ -133,7 +117,7 @@ fn run_case(
 /// The turbulent cases run first, then the constant-flow cases at their
 /// partners' mean flow.
 pub fn run_all(req: &Request, threads: usize) -> Vec<Row> {
-    let cache = FmuCache::with_python(req.python.clone());
+    let cache = req.batch.cache();
     let cases = table2();
     let n = cases.len();
     let job = |job: usize, constant: Option<Result<f64, String>>| -> Row {
